@@ -15,7 +15,7 @@
 // file name without `.bench.mjs`). A benchmark that exits non-zero or prints
 // no JSON is recorded with an `error` and makes the run exit non-zero.
 //
-// Goals (issue 3): JS ≤ 250 KB gz, WASM ≤ 150 KB gz, first frame ≤ 1 s.
+// Goals of the app's size and start: JS ≤ 250 KB gz, WASM ≤ 150 KB gz, first frame ≤ 1 s.
 // They are reported, not enforced: timings on a shared 2-core machine vary.
 
 import { spawnSync } from 'node:child_process';

@@ -1,6 +1,6 @@
 // The paper as FOLD 1.2 (Demaine, Ku, Lang), the interchange format that
 // Origami Simulator, Rabbit Ear, ORIPA and Flat-Folder read
-// (../shared/docs/fold-format.md).
+// (https://github.com/edemaine/fold/blob/main/doc/spec.md).
 //
 // - Frame 0 (the top level) is the final crease pattern: 2D coordinates,
 //   every edge with its assignment (B, M, V, F) and fold angle, faces

@@ -1,4 +1,4 @@
-// Opening FOLD files (../../shared/docs/fold-format.md).
+// Opening FOLD files (the FOLD specification: https://github.com/edemaine/fold/blob/main/doc/spec.md).
 //
 // - A file Tsuru wrote carries its operation log under `tsuru:ops` (files
 //   from before: `tsuru:operations`): it opens as that sequence, replayed.

@@ -7,6 +7,14 @@
 // pointer starts a gesture; from then on only that pointer (by pointerId) is
 // followed until it goes up or is cancelled. Escape cancels the gesture in
 // progress and leaves the paper as it was.
+//
+// Wiring (web/interaction/ does it for the page): pointer events go to the
+// ToolManager in CSS pixels relative to the canvas; when `pointerDown`
+// returns true the page captures the pointer, when it returns false (a press
+// off the paper, a second finger) the camera controls may have it;
+// `pointercancel` and `lostpointercapture` become `pointerCancel`. Keys go to
+// `keyDown`/`keyUp`, so that Escape and the snap-off modifier work while the
+// mouse stays still.
 
 import type { RecordedOperation } from '../sequence/recorded-operation';
 import type { PaperOperation } from '../solver/protocol';
@@ -115,12 +123,20 @@ export interface ToolContext {
   /** The camera ray through a screen point. Under perspective the origin must be the eye (the same for every point). */
   ray(screen: ScreenPoint): Ray;
   project(world: Vec3): ScreenPoint;
-  /** The visible (topmost) vertices and edges, projected, for snapping. */
+  /**
+   * The visible (topmost) vertices and edges, projected, for snapping. Each
+   * edge end carries its vertex id (matching a vertex of the list), its
+   * crease-pattern point and its clip-space `w`, so that the 1/2, 1/4 and 1/3
+   * points are true fractions of the paper's edge, not of its length on screen.
+   */
   visibleGeometry(): ScreenGeometry;
   /** The camera's forward direction (unit), world space. */
   viewDirection(): Vec3;
   readonly isPerspective: boolean;
-  /** The current world positions of an edge's first and second vertex. */
+  /**
+   * The current world positions of an edge's first and second vertex: the
+   * angle sent to `setRotation` is right-handed about first → second.
+   */
   edgeEndpoints(edge: number): readonly [Vec3, Vec3] | null;
 
   axisFor(face: number, world: Vec3): Promise<number>;

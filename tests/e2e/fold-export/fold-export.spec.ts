@@ -82,7 +82,10 @@ test('crease, valley fold and squash by hand: the crease pattern, the folded for
   const folded = file.file_frames[0]!;
   expect(folded).toMatchObject({ frame_classes: ['foldedForm'], frame_inherit: true, frame_parent: 0 });
   expect(Math.max(...folded.vertices_coords!.map((v) => v[0]!))).toBeCloseTo(0.5, 3);
-  expect(folded.faceOrders!.length).toBeGreaterThan(0);
+  // The two halves lie on each other: one pair, naming both faces.
+  expect(folded.faceOrders).toHaveLength(1);
+  expect(folded.faceOrders![0]!.slice(0, 2).sort()).toEqual([0, 1]);
+  expect(Math.abs(folded.faceOrders![0]![2]!)).toBe(1);
 
   // One frame per step, each with its own topology.
   const steps = file.file_frames.slice(1);

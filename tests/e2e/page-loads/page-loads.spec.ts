@@ -19,7 +19,7 @@ test('after ready(), state() reports one face and four vertices', async ({ page 
   expect(state.creases).toBe(0);
   expect(state.operations).toBe(0);
   expect(state.settled).toBe(true);
-  expect(state.maxSpringError).toBeGreaterThanOrEqual(0);
-  expect(state.maxSpringError).toBeLessThan(1e-3);
+  // The unit square is exactly at its rest lengths.
+  expect(state.maxSpringError).toBeLessThan(1e-12);
   await expect(page.locator('#status')).toContainText('1 face');
 });
