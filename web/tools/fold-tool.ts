@@ -21,11 +21,15 @@ import { FoldRotating } from './fold/rotating';
 import {
   angleOnDisc,
   continueAngle,
+  followPointer,
   formatAngle,
+  pointOnDisc,
   snapAngle,
+  towardViewerSign,
   type Axis,
   type Disc,
 } from './rotation-angle';
+import { dot, normalize, scale, sub } from './vec3';
 import { Tool, type PickHit, type ToolContext, type ToolOptions, type ToolPointerEvent } from './tool';
 import type { Vec3 } from './vec3';
 
@@ -43,6 +47,14 @@ export interface FoldGesture {
   axisEnds: readonly [Vec3, Vec3] | null;
   axis: Axis | null;
   disc: Disc | null;
+  /** Unit direction from the pressed point towards the eye, at the press. */
+  towardEye: Vec3;
+  /**
+   * +1 or −1: the sign of the angles that lift the pressed point towards the
+   * viewer (a valley fold as the viewer sees it); 0 when the disc is seen
+   * nearly face-on and the cursor's angle on it says which way.
+   */
+  side: -1 | 0 | 1;
   /** The continuous (unwrapped, unsnapped) angle of the cursor, radians. */
   rawAngle: number;
   /** The angle to apply (snapped), radians. */
@@ -88,6 +100,8 @@ export class FoldTool extends Tool<FoldStateId> {
       axisEnds: null,
       axis: null,
       disc: null,
+      towardEye: [0, 0, 1],
+      side: 0,
       rawAngle: 0,
       angle: 0,
       snappedTo: null,
@@ -108,25 +122,71 @@ export class FoldTool extends Tool<FoldStateId> {
     return this.gesture === gesture;
   }
 
-  /** The cursor's angle on the disc, snapped unless the modifier is held; the disc is redrawn. */
+  /** Sets the disc of the gesture, and which way is towards the viewer. */
+  setDisc(g: FoldGesture, disc: Disc): void {
+    g.disc = disc;
+    const view = this.ctx.ray({ x: g.press.x, y: g.press.y }).direction;
+    g.towardEye = normalize(scale(view, -1)) ?? [0, 0, 1];
+    g.side = towardViewerSign(disc, g.towardEye);
+  }
+
+  /**
+   * The angle the pointer asks for, snapped unless the snapping modifier is
+   * held; the disc is redrawn.
+   *
+   * Seen nearly face-on, the angle is the cursor's on the disc (paper §3.2).
+   * Otherwise the pressed point follows the pointer: the angle is the one
+   * that puts it nearest the pointer on screen, over the half-turn that
+   * lifts it towards the viewer (a valley fold as the viewer sees it), or
+   * with the fold-behind modifier the half-turn that takes it away (a
+   * mountain fold), so that a straight drag from above to where the point
+   * must land folds it there. Within `flatSnapPx` of where the point lies
+   * flat, the fold snaps flat.
+   */
   updateAngle(event: ToolPointerEvent): void {
     const g = this.gesture;
     if (!g) return;
     g.lastEvent = event;
-    if (!g.disc) return;
-    const hit = angleOnDisc(g.disc, this.ctx.ray({ x: event.x, y: event.y }));
-    // A ray parallel to the disc (or through its centre) keeps the last angle.
-    if (hit) {
-      g.rawAngle = continueAngle(g.rawAngle, hit.angle);
+    const disc = g.disc;
+    if (!disc) return;
+    const pointer = { x: event.x, y: event.y };
+    let flat: number;
+    if (g.side === 0) {
+      const hit = angleOnDisc(disc, this.ctx.ray(pointer));
+      // A ray parallel to the disc (or through its centre) keeps the last angle.
+      if (hit) {
+        g.rawAngle = continueAngle(g.rawAngle, hit.angle);
+        g.cursor = hit.point;
+      }
+      flat = g.rawAngle >= 0 ? Math.PI : -Math.PI;
+    } else {
+      const sign = event[this.options.foldBehindModifier] ? -g.side : g.side;
+      const hit = followPointer(disc, (p) => this.ctx.project(p), pointer, sign > 0 ? 0 : -Math.PI, sign > 0 ? Math.PI : 0);
+      g.rawAngle = hit.angle;
       g.cursor = hit.point;
+      flat = sign * Math.PI;
     }
-    const snapped = snapAngle(g.rawAngle, {
-      enabled: this.snappingEnabled(event),
-      toleranceDegrees: this.options.angleSnapDegrees,
-    });
-    g.angle = snapped.angle;
-    g.snappedTo = snapped.snappedTo;
+    const snapping = this.snappingEnabled(event);
+    const flatOnScreen = this.ctx.project(pointOnDisc(disc, flat));
+    if (snapping && Math.hypot(flatOnScreen.x - pointer.x, flatOnScreen.y - pointer.y) <= this.options.flatSnapPx) {
+      g.angle = flat;
+      g.snappedTo = flat > 0 ? 180 : -180;
+    } else {
+      const snapped = snapAngle(g.rawAngle, { enabled: snapping, toleranceDegrees: this.options.angleSnapDegrees });
+      g.angle = snapped.angle;
+      g.snappedTo = snapped.snappedTo;
+    }
     this.showDisc();
+  }
+
+  /**
+   * Whether the gesture's angle carries the pressed point towards the viewer
+   * (a valley fold as the viewer sees it) rather than away (a mountain fold).
+   */
+  towardViewer(g: FoldGesture): boolean {
+    if (!g.disc) return g.angle >= 0;
+    const moved = sub(pointOnDisc(g.disc, g.angle / 2), g.hit.world);
+    return dot(moved, g.towardEye) >= 0;
   }
 
   showDisc(): void {
@@ -139,7 +199,7 @@ export class FoldTool extends Tool<FoldStateId> {
       axis: g.axisEnds,
       angle: g.angle,
       snappedTo: g.snappedTo,
-      label: formatAngle(g.angle),
+      label: g.angle === 0 ? formatAngle(0) : `${this.towardViewer(g) ? 'Valley' : 'Mountain'} ${formatAngle(Math.abs(g.angle))}`,
       cursor: g.cursor,
     });
   }

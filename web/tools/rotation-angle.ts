@@ -11,6 +11,7 @@
 // positive, looking along −Z) has the sign of (u × w)·Z = sign(angle)·(a·Z).
 // The tests check this equivalence.
 
+import type { ScreenPoint } from './snapping';
 import { add, cross, dot, length, normalize, rotateAbout, scale, sub, type Vec3 } from './vec3';
 
 export interface Axis {
@@ -87,6 +88,93 @@ export function rotationAngle(axis: Axis, pressed: Vec3, ray: Ray): (DiscHit & {
   if (!disc) return null;
   const hit = angleOnDisc(disc, ray);
   return hit ? { ...hit, disc } : null;
+}
+
+/** Where the pressed point is once the face has turned by `angle` about the axis. */
+export function pointOnDisc(disc: Disc, angle: number): Vec3 {
+  const across = cross(disc.normal, disc.start);
+  return add(disc.centre, add(scale(disc.start, disc.radius * Math.cos(angle)), scale(across, disc.radius * Math.sin(angle))));
+}
+
+/**
+ * Below this, the pressed point's first motion runs across the line of
+ * sight (|tangent · toward the eye| < it): the disc is seen nearly face-on
+ * and the cursor's angle on it is well defined, both ways.
+ */
+export const faceOnLimit = 0.25;
+
+/**
+ * The sign of the angles that first carry the pressed point towards the eye
+ * (+1 or −1), or 0 when the disc is seen nearly face-on. `towardEye` is the
+ * unit direction from the pressed point to the eye (minus the view ray).
+ *
+ * The point moves along t = axis × start at angle 0, so turning by a small
+ * positive angle brings it nearer the eye when t · towardEye > 0.
+ */
+export function towardViewerSign(disc: Disc, towardEye: Vec3): -1 | 0 | 1 {
+  const t = dot(cross(disc.normal, disc.start), towardEye);
+  if (Math.abs(t) < faceOnLimit) return 0;
+  return t > 0 ? 1 : -1;
+}
+
+export interface FollowHit {
+  /** Radians, within the range searched. */
+  angle: number;
+  /** The pressed point turned by `angle`. */
+  point: Vec3;
+  /** CSS pixels from the pointer to where that point is on screen. */
+  distance: number;
+}
+
+/**
+ * The angle in [lo, hi] that puts the pressed point nearest the pointer on
+ * screen: the pressed point follows the pointer, as a corner does a finger.
+ * Seen from above, the circle the point travels is edge-on and the cursor's
+ * angle on the disc is badly conditioned; where the point lands on screen is
+ * not. The search samples the range by the degree, then narrows the best
+ * sample's neighbourhood by golden sections (the distance is smooth and has
+ * one minimum there).
+ */
+export function followPointer(
+  disc: Disc,
+  project: (world: Vec3) => ScreenPoint,
+  pointer: ScreenPoint,
+  lo: number,
+  hi: number,
+): FollowHit {
+  const distance = (angle: number) => {
+    const s = project(pointOnDisc(disc, angle));
+    return Math.hypot(s.x - pointer.x, s.y - pointer.y);
+  };
+  const samples = Math.max(2, Math.ceil((hi - lo) / (Math.PI / 180)));
+  const step = (hi - lo) / samples;
+  let best = 0;
+  let bestDistance = Infinity;
+  for (let k = 0; k <= samples; k++) {
+    const d = distance(lo + k * step);
+    if (d < bestDistance) [best, bestDistance] = [k, d];
+  }
+  let a = lo + Math.max(0, best - 1) * step;
+  let b = lo + Math.min(samples, best + 1) * step;
+  const golden = (Math.sqrt(5) - 1) / 2;
+  let c = b - golden * (b - a);
+  let d = a + golden * (b - a);
+  let [fc, fd] = [distance(c), distance(d)];
+  for (let i = 0; i < 60 && b - a > 1e-13; i++) {
+    if (fc <= fd) {
+      [b, d, fd] = [d, c, fc];
+      c = b - golden * (b - a);
+      fc = distance(c);
+    } else {
+      [a, c, fc] = [c, d, fd];
+      d = a + golden * (b - a);
+      fd = distance(d);
+    }
+  }
+  let angle = (a + b) / 2;
+  // An end of the range (dragging past a flat fold) is its own best.
+  for (const end of [lo, hi]) if (distance(end) < distance(angle)) angle = end;
+  return { angle, point: pointOnDisc(disc, angle), distance: distance(angle) };
 }
 
 /**

@@ -177,6 +177,17 @@ export interface ToolOptions {
   dragThresholdPx: number;
   /** Rotation angle snapping tolerance, degrees. */
   angleSnapDegrees: number;
+  /** Held during a fold, the face turns away from the viewer (a mountain fold) instead of towards. */
+  foldBehindModifier: Modifier;
+  /** A fold snaps flat when the pressed point is this near (CSS pixels) where it lies flat. */
+  flatSnapPx: number;
+  /**
+   * A fold released below this angle (degrees), or this near (CSS pixels)
+   * where it was pressed, was a twitch of the hand, not a fold: it records
+   * nothing. (Seen from above a few pixels turn a face by tens of degrees.)
+   */
+  minFoldDegrees: number;
+  minFoldPx: number;
 }
 
 export const defaultToolOptions: ToolOptions = {
@@ -184,6 +195,10 @@ export const defaultToolOptions: ToolOptions = {
   snapThresholdPx: 10,
   dragThresholdPx: 3,
   angleSnapDegrees: 4,
+  foldBehindModifier: 'shiftKey',
+  flatSnapPx: 12,
+  minFoldDegrees: 10,
+  minFoldPx: 8,
 };
 
 /** One state of a tool; every handler is optional. */

@@ -53,11 +53,11 @@ describe('the fold tool', () => {
     tool.pointerMove(at(45));
     expect(setAngles(ctx)).toHaveLength(1);
     expect(setAngles(ctx)[0]).toBeCloseTo(deg(45), 12);
-    expect(ctx.lastDisc!.label).toBe('45°');
+    expect(ctx.lastDisc!.label).toBe('Valley 45°');
     await flush();
     tool.pointerMove(at(91)); // snaps to 90°
     expect(setAngles(ctx)[1]).toBe(Math.PI / 2);
-    expect(ctx.lastDisc).toMatchObject({ snappedTo: 90, label: '90°' });
+    expect(ctx.lastDisc).toMatchObject({ snappedTo: 90, label: 'Valley 90°' });
     tool.pointerUp(at(91));
     expect(tool.state).toBe('fold.committing');
     await tool.whenIdle();
@@ -233,29 +233,92 @@ describe('the fold tool', () => {
     expect(Math.min(...setAngles(ctx))).toBeGreaterThan(0);
   });
 
-  it('tilts the view for an edge-on disc and restores it after the gesture', async () => {
-    const { ctx, tool } = setup();
-    // Looking straight down at an axis in the sheet: the disc is seen edge-on.
-    ctx.rayFn = topView.ray;
-    ctx.pickFn = () => ({ face: 1, world: pressed, creasePattern: [0.5, 1] });
-    tool.pointerDown(topView.project(pressed));
-    await flush();
-    expect(ctx.tilts).toHaveLength(1);
-    expect(ctx.tilts[0]!.angle).toBeCloseTo(deg(30), 12);
-    expect(ctx.restoreCount).toBe(0);
-    tool.keyDown({ key: 'Escape' });
-    expect(ctx.restoreCount).toBe(1);
+  describe('seen from above (the disc edge-on): the pressed point follows the pointer', () => {
+    // The top view: world (x, y) → screen (100 + 100x, 300 − 100y), looking down −z.
+    // The crease runs along y = 0.5; the press at (0.5, 1) is on screen (150, 200),
+    // the point it lands on when folded flat, (0.5, 0), is (150, 300).
+    function fromAbove() {
+      const { ctx, tool } = setup();
+      ctx.projectFn = topView.project;
+      ctx.rayFn = topView.ray;
+      ctx.viewDirectionFn = topView.viewDirection;
+      ctx.pickFn = () => ({ face: 1, world: pressed, creasePattern: [0.5, 1] });
+      return { ctx, tool };
+    }
+
+    it('a straight drag onto where the point must land folds it flat towards the viewer (a valley fold), with no tilt', async () => {
+      const { ctx, tool } = fromAbove();
+      tool.pointerDown({ x: 150, y: 200 });
+      await flush();
+      expect(tool.state).toBe('fold.rotating');
+      // Halfway to the crease on screen: the point is raised by 60° (cos 60° = ½ of the radius left).
+      tool.pointerMove({ x: 150, y: 225 });
+      await flush();
+      expect(setAngles(ctx).at(-1)).toBeCloseTo(deg(60), 9);
+      expect(ctx.lastDisc!.label).toBe('Valley 60°');
+      // Over the crease: standing up.
+      tool.pointerMove({ x: 150, y: 250 });
+      await flush();
+      expect(setAngles(ctx).at(-1)).toBeCloseTo(deg(90), 9);
+      // 10 px short of the landing point: snapped flat.
+      tool.pointerMove({ x: 153, y: 290 });
+      await flush();
+      expect(ctx.lastDisc).toMatchObject({ snappedTo: 180, angle: Math.PI, label: 'Valley 180°' });
+      tool.pointerUp({ x: 153, y: 290 });
+      await tool.whenIdle();
+      expect(ctx.tilts).toEqual([]);
+      expect(ctx.commits).toEqual([{ operation: fakeFoldRecord(1, 4, Math.PI), snapshot: Uint8Array.of(1) }]);
+    });
+
+    it('past the landing point it stays flat, and does not snap 13 px away', async () => {
+      const { ctx, tool } = fromAbove();
+      tool.pointerDown({ x: 150, y: 200 });
+      await flush();
+      tool.pointerMove({ x: 150, y: 380 });
+      await flush();
+      expect(setAngles(ctx).at(-1)).toBe(Math.PI);
+      tool.pointerMove({ x: 150, y: 287 });
+      await flush();
+      expect(ctx.lastDisc!.snappedTo).toBeNull();
+      expect(setAngles(ctx).at(-1)).toBeCloseTo(Math.acos(-0.74), 9);
+    });
+
+    it('with Shift held the same drag folds behind (a mountain fold)', async () => {
+      const { ctx, tool } = fromAbove();
+      tool.pointerDown({ x: 150, y: 200, shiftKey: true });
+      await flush();
+      tool.pointerMove({ x: 150, y: 250, shiftKey: true });
+      await flush();
+      expect(setAngles(ctx).at(-1)).toBeCloseTo(deg(-90), 9);
+      expect(ctx.lastDisc!.label).toBe('Mountain 90°');
+      tool.pointerUp({ x: 151, y: 298, shiftKey: true });
+      await tool.whenIdle();
+      expect(ctx.commits).toEqual([{ operation: fakeFoldRecord(1, 4, -Math.PI), snapshot: Uint8Array.of(1) }]);
+    });
+
+    it('a twitch of a few pixels records nothing, though from above it turns the face by tens of degrees', async () => {
+      const { ctx, tool } = fromAbove();
+      tool.pointerDown({ x: 150, y: 200 });
+      await flush();
+      tool.pointerMove({ x: 151, y: 205 });
+      await flush();
+      expect(Math.abs(setAngles(ctx).at(-1)!)).toBeGreaterThan(deg(20));
+      tool.pointerUp({ x: 151, y: 205 });
+      await tool.whenIdle();
+      expect(ctx.commits).toEqual([]);
+      expect(ctx.callKinds.at(-1)).toBe('cancelRotation');
+    });
   });
 
-  it('does not tilt when the disc is seen well', async () => {
+  it('a release below the smallest fold (4° on a disc seen face-on) records nothing', async () => {
     const { ctx, tool } = setup();
     tool.pointerDown(press);
     await flush();
-    tool.pointerMove(at(90));
-    tool.pointerUp(at(90));
+    tool.pointerMove(at(30));
+    tool.pointerUp(at(6, { altKey: true })); // unsnapped, but still a twitch
     await tool.whenIdle();
-    expect(ctx.tilts).toEqual([]);
-    expect(ctx.restoreCount).toBe(0);
+    expect(ctx.commits).toEqual([]);
+    expect(ctx.callKinds.at(-1)).toBe('cancelRotation');
   });
 
   it('reports a failing solver call, cancels the rotation and idles', async () => {

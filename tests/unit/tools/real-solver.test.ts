@@ -182,7 +182,10 @@ describe('the tools on the real solver', () => {
     // The axis rule picked the diagonal.
     expect(Math.abs(a[0] - a[1])).toBeLessThan(1e-12);
     expect(Math.abs(b[0] - b[1])).toBeLessThan(1e-12);
-    const direction = normalize(sub(b, a))!;
+    const axisDirection = normalize(sub(b, a))!;
+    // Turned towards the viewer, as a hand lifts a corner: a valley fold as the viewer sees it.
+    const lifts = dot(cross(axisDirection, sub(pressed, a)), forward) < 0;
+    const direction = lifts ? axisDirection : scale(axisDirection, -1);
     const turned = (angle: number): Vec3 => add(a, rotateAbout(sub(pressed, a), direction, angle));
 
     manager.pointerMove(ctx.project(turned(Math.PI / 2)));

@@ -1,6 +1,7 @@
 // Fold tool, committing: the final angle is set and the rotation ended; the
-// solver's snapshot and its recorded fold become one history entry. A gesture that ends at 0° is no
-// fold: it is cancelled instead, and leaves no entry. Escape is too late here.
+// solver's snapshot and its recorded fold become one history entry. A gesture that ends below the
+// tool's smallest fold (a twitch of the hand) is no fold: it is cancelled instead, and leaves no entry.
+// Escape is too late here.
 
 import type { FoldTool } from '../fold-tool';
 import { ToolState } from '../tool';
@@ -15,7 +16,9 @@ export class FoldCommitting extends ToolState<FoldTool> {
       this.tool.finish();
       return;
     }
-    if (g.angle === 0) {
+    const { minFoldDegrees, minFoldPx } = this.tool.options;
+    const moved = Math.hypot(g.lastEvent.x - g.press.x, g.lastEvent.y - g.press.y);
+    if (Math.abs(g.angle) < (minFoldDegrees * Math.PI) / 180 || moved < minFoldPx) {
       this.tool.abandon();
       return;
     }

@@ -3,7 +3,7 @@
 // so that nothing of a quick drag is lost.
 
 import type { FoldGesture, FoldTool } from '../fold-tool';
-import { axisThrough, discFor, suggestedTilt } from '../rotation-angle';
+import { axisThrough, discFor } from '../rotation-angle';
 import { ToolState, type ToolPointerEvent } from '../tool';
 import { foldMessages } from './messages';
 
@@ -55,12 +55,8 @@ export class FoldPressing extends ToolState<FoldTool> {
         this.tool.finish();
         return;
       }
-      Object.assign(g, { edge, axisEnds: ends, axis, disc });
-      const tilt = suggestedTilt(ctx.ray({ x: g.press.x, y: g.press.y }).direction, axis.direction);
-      if (tilt && ctx.tiltView) {
-        ctx.tiltView(tilt);
-        g.tilted = true;
-      }
+      Object.assign(g, { edge, axisEnds: ends, axis });
+      this.tool.setDisc(g, disc);
       this.tool.updateAngle(g.lastEvent); // moves made while the axis was being found
       g.beginSent = true;
       await this.tool.track(ctx.beginRotation(g.hit.face, edge));
