@@ -17,8 +17,12 @@ import { dirname, join, relative, resolve } from 'node:path';
 import { fileURLToPath } from 'node:url';
 
 export const repoRoot = resolve(dirname(fileURLToPath(import.meta.url)), '..');
-/** The solver crate. TSURU_SOLVER_DIR points elsewhere, for working on the app against another checkout. */
+/** The solver's Cargo workspace (crates core/ and wasm/). TSURU_SOLVER_DIR points elsewhere, for working on the app against another checkout. */
 export const solverDir = resolve(repoRoot, process.env.TSURU_SOLVER_DIR ?? 'solver-rs');
+/** The workspace's crates: `tsuru-core` (no wasm-bindgen) and `tsuru-wasm` (the bindings, a cdylib). */
+const solverCrates = ['core', 'wasm'];
+/** The bindings crate, whose manifest pins wasm-bindgen. */
+const bindingsDir = join(solverDir, 'wasm');
 /** Generated wasm-bindgen glue (git-ignored), imported by web/solver/solver.worker.ts. */
 export const wasmOutDir = join(repoRoot, 'web', 'solver-wasm');
 /** The glue's file stem: web/solver-wasm/solver.js, solver_bg.wasm, solver.d.ts. */
@@ -97,11 +101,11 @@ function ensureWasmTarget() {
 
 /** The exact wasm-bindgen version the crate pins (`wasm-bindgen = "=0.2.x"`); the CLI must match it. */
 export function pinnedWasmBindgenVersion() {
-  const manifest = readFileSync(join(solverDir, 'Cargo.toml'), 'utf8');
+  const manifest = readFileSync(join(bindingsDir, 'Cargo.toml'), 'utf8');
   const match =
     manifest.match(/^\s*wasm-bindgen\s*=\s*"=?\s*([0-9][^"]*)"/m) ??
     manifest.match(/^\s*wasm-bindgen\s*=\s*\{[^}]*version\s*=\s*"=?\s*([0-9][^"]*)"/m);
-  if (!match) throw new SetupError(`no wasm-bindgen version found in ${relative(repoRoot, solverDir)}/Cargo.toml`);
+  if (!match) throw new SetupError(`no wasm-bindgen version found in ${relative(repoRoot, bindingsDir)}/Cargo.toml`);
   return match[1].trim();
 }
 
@@ -146,13 +150,16 @@ function listFiles(dir) {
   return files.sort();
 }
 
-/** Everything that changes the built WASM: the crate's manifest, lock file and sources. */
+/** Everything that changes the built WASM: the workspace's manifests, lock file and the crates' sources. */
 function solverFingerprint(bindgenVersion) {
   const inputs = [
     join(solverDir, 'Cargo.toml'),
     join(solverDir, 'Cargo.lock'),
-    join(solverDir, 'build.rs'),
-    ...listFiles(join(solverDir, 'src')),
+    ...solverCrates.flatMap((crate) => [
+      join(solverDir, crate, 'Cargo.toml'),
+      join(solverDir, crate, 'build.rs'),
+      ...listFiles(join(solverDir, crate, 'src')),
+    ]),
   ].filter((path) => existsSync(path));
   const hash = createHash('sha256');
   hash.update(`wasm-bindgen ${bindgenVersion}\n`);
@@ -183,7 +190,7 @@ function cdylibArtifact() {
       }
     }
   }
-  throw new SetupError('the solver crate has no cdylib target (crate-type = ["cdylib", ...] in [lib])');
+  throw new SetupError('the solver workspace has no cdylib target (crate-type = ["cdylib", ...] in [lib] of wasm/Cargo.toml)');
 }
 
 function ensureWasmBuilt(bindgenVersion) {

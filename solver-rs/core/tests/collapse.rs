@@ -8,9 +8,9 @@ use std::f64::consts::PI;
 use common::*;
 use glam::{DVec2, DVec3};
 use proptest::prelude::*;
-use tsuru_solver::kinematics::creases_on_segment;
-use tsuru_solver::model::Assignment;
-use tsuru_solver::{Sheet, SheetError};
+use tsuru_core::kinematics::creases_on_segment;
+use tsuru_core::model::Assignment;
+use tsuru_core::{Sheet, SheetError};
 
 /// The unit square creased along both diagonals and both centre lines.
 fn waterbomb_creases() -> Sheet {
@@ -157,7 +157,7 @@ fn a_collapse_replays_bit_identically_and_from_a_snapshot() {
     };
     let live = waterbomb_creases();
     let restored = Sheet::new(
-        tsuru_solver::snapshot::decode(&tsuru_solver::snapshot::encode(&live.paper)).unwrap(),
+        tsuru_core::snapshot::decode(&tsuru_core::snapshot::encode(&live.paper)).unwrap(),
     );
     let (a, b, c) = (run(live.clone()), run(live), run(restored));
     assert_eq!(a.paper, b.paper);
@@ -337,7 +337,7 @@ fn a_collapse_animates_from_where_the_paper_is_to_exactly_where_it_lands() {
     assert!(halfway.iter().any(|p| p.z.abs() > 0.1), "halfway is not 3D");
     // Each face moves rigidly, and the springs take up where faces disagree:
     // an animation frame is paper, every edge within 1% of its rest length.
-    let frame = sheet.animation_frame(fixed, &targets, 0.5, 100).unwrap();
+    let frame = sheet.collapse_frame(fixed, &targets, 0.5).unwrap();
     assert_eq!(sheet.paper.pos, before);
     for edge in &sheet.paper.edges {
         let (a, b) = (edge.a as usize, edge.b as usize);

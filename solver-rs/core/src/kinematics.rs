@@ -15,7 +15,7 @@
 
 use glam::{DAffine3, DVec2, DVec3};
 
-use crate::model::{EdgeId, FaceId, Paper};
+use crate::model::{on_segment, EdgeId, FaceId, Paper};
 
 /// Fold angles are read to this step (radians, a hundredth of a degree —
 /// the step recorded operations keep angles in): a settled model's angles
@@ -29,26 +29,15 @@ pub fn snapped(angle: f64) -> f64 {
     ((angle / ANGLE_STEP).round() * ANGLE_STEP).clamp(-pi, pi)
 }
 
-/// How far a crease's crease-pattern ends may lie from a segment that
-/// selects it (recorded segments are quantised to 2⁻²⁰).
-pub const SEGMENT_TOLERANCE: f64 = 1e-5;
+pub use crate::model::SEGMENT_TOLERANCE;
 
 /// The creases whose crease-pattern segment lies on the segment a–b (both
-/// ends within [`SEGMENT_TOLERANCE`] of it), in handle order.
+/// ends [`on_segment`]), in handle order.
 pub fn creases_on_segment(paper: &Paper, a: DVec2, b: DVec2) -> Vec<EdgeId> {
-    let near = |p: DVec2| {
-        let d = b - a;
-        let t = if d.length_squared() > 0.0 {
-            ((p - a).dot(d) / d.length_squared()).clamp(0.0, 1.0)
-        } else {
-            0.0
-        };
-        p.distance(a + d * t) <= SEGMENT_TOLERANCE
-    };
     (0..paper.edges.len() as EdgeId)
         .filter(|&e| {
             let edge = &paper.edges[e as usize];
-            edge.is_crease() && near(paper.cp[edge.a as usize]) && near(paper.cp[edge.b as usize])
+            edge.is_crease() && on_segment(paper.cp[edge.a as usize], a, b) && on_segment(paper.cp[edge.b as usize], a, b)
         })
         .collect()
 }
@@ -93,8 +82,9 @@ pub fn face_motions(
                 // so g lies on its left and h on its right; a valley lifts h
                 // towards g's front: a turn of −angle about from → to.
                 let shift = lift(g, h);
-                let from = paper.pos[face.vertices[k] as usize] + shift;
-                let to = paper.pos[face.vertices[(k + 1) % n] as usize] + shift;
+                let (from, to) = paper.edge_in_loop(g, e).expect("a face's own edge");
+                let from = paper.pos[from as usize] + shift;
+                let to = paper.pos[to as usize] + shift;
                 let axis = (to - from).normalize_or_zero();
                 if axis == DVec3::ZERO {
                     motion

@@ -6,7 +6,7 @@ use glam::{DQuat, DVec2, DVec3};
 
 use crate::kinematics;
 use crate::layers;
-use crate::model::{EdgeId, FaceId, Paper, NO_FACE};
+use crate::model::{EdgeId, FaceId, Paper};
 use crate::split::{split_faces_by_wedge, Wedge};
 use crate::springs::{relax, NewtonScratch, SolveReport, SolverDef, SpringNetwork};
 
@@ -22,6 +22,28 @@ pub enum SheetError {
     /// A NaN or infinite argument.
     NotFinite,
 }
+
+impl SheetError {
+    /// A short stable code.
+    pub fn reason(&self) -> &'static str {
+        match self {
+            SheetError::NoSuchFace | SheetError::NoSuchEdge => "not-there",
+            SheetError::NotAnAxis => "not-an-axis",
+            SheetError::RotationState => "rotation-state",
+            SheetError::NotFinite => "not-finite",
+        }
+    }
+}
+
+/// How a frame of an animated collapse relaxes, on a copy of the sheet:
+/// a short budget, enough for the paper to bend as paper would on the way.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct FrameDef {
+    pub max_iterations: u32,
+    pub tolerance: f64,
+}
+
+pub const FRAME: FrameDef = FrameDef { max_iterations: 100, tolerance: 1e-4 };
 
 impl std::fmt::Display for SheetError {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
@@ -85,10 +107,6 @@ impl Sheet {
 
     pub fn network(&self) -> &SpringNetwork {
         &self.network
-    }
-
-    pub fn is_rotating(&self) -> bool {
-        self.rotation.is_some()
     }
 
     /// After a change of topology: springs anew, nothing kinematic.
@@ -278,7 +296,8 @@ impl Sheet {
 
     /// Folds face `f` about crease `e` by `angle` in a deterministic way, as
     /// a replay does: in increments of at most `max_step` radians, each
-    /// relaxed to the solver's tolerance.
+    /// relaxed to `self.def`'s tolerance (looser than settling's: the
+    /// increments are on the way; the paper settles after the fold).
     pub fn rotate_face(&mut self, f: FaceId, e: EdgeId, angle: f64, max_step: f64) -> Result<SolveReport, SheetError> {
         if !angle.is_finite() || !max_step.is_finite() || max_step <= 0.0 {
             return Err(SheetError::NotFinite);
@@ -388,7 +407,7 @@ impl Sheet {
     /// change: the frames of an animated collapse. Nothing changes. Most
     /// collapses are not rigid on the way (a waterbomb's centre cannot close
     /// up at every angle), so each face's motion is exact but a vertex
-    /// shared by faces that disagree goes to their mean; `animation_frame`
+    /// shared by faces that disagree goes to their mean; `collapse_frame`
     /// lets the springs take that up.
     pub fn collapse_positions(
         &self,
@@ -414,18 +433,12 @@ impl Sheet {
     }
 
     /// A frame of an animated collapse: `collapse_positions`, then the
-    /// springs relaxed within `max_iterations` on a copy, so the paper bends
-    /// as paper would on the way. Nothing changes.
-    pub fn animation_frame(
-        &self,
-        fixed: FaceId,
-        targets: &[(EdgeId, f64)],
-        t: f64,
-        max_iterations: u32,
-    ) -> Result<Vec<DVec3>, SheetError> {
+    /// springs relaxed as [`FRAME`] says on a copy, so the paper bends as
+    /// paper would on the way. Nothing changes.
+    pub fn collapse_frame(&self, fixed: FaceId, targets: &[(EdgeId, f64)], t: f64) -> Result<Vec<DVec3>, SheetError> {
         let mut frame = self.clone();
         frame.paper.pos = self.collapse_positions(fixed, targets, t)?;
-        frame.relax(max_iterations, 1e-4);
+        frame.relax(FRAME.max_iterations, FRAME.tolerance);
         Ok(frame.paper.pos)
     }
 
@@ -449,13 +462,6 @@ impl Sheet {
             *p -= view * ((*p - point).dot(view) * factor);
         }
         Ok(())
-    }
-
-    /// The face on the other side of crease `e` from face `f`.
-    pub fn across(&self, e: EdgeId, f: FaceId) -> Option<FaceId> {
-        let edge = self.paper.edges.get(e as usize)?;
-        let other = if edge.faces[0] == f { edge.faces[1] } else { edge.faces[0] };
-        (other != NO_FACE).then_some(other)
     }
 }
 

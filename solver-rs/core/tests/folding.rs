@@ -7,9 +7,9 @@ use std::f64::consts::PI;
 
 use common::*;
 use glam::{DVec2, DVec3};
-use tsuru_solver::model::Assignment;
-use tsuru_solver::springs::{reference_relax, relax, NewtonScratch, ReferenceDef, SolverDef};
-use tsuru_solver::{snapshot, Sheet};
+use tsuru_core::model::Assignment;
+use tsuru_core::springs::{reference_relax, relax, NewtonScratch, ReferenceDef, SolverDef};
+use tsuru_core::{snapshot, Sheet};
 
 fn diagonal_folded() -> Sheet {
     let mut sheet = Sheet::default();
@@ -138,7 +138,7 @@ fn folding_the_diagonal_lands_the_flap_flat_on_top() {
     let still = face_at(&sheet, [0.9, 0.1]);
     let world_offset = |f: u32| paper.faces[f as usize].layer as f64 * paper.face_normal(f).z;
     assert!(world_offset(flap) > world_offset(still), "flap on top");
-    assert_eq!(tsuru_solver::layers::face_orders(paper).len(), 1);
+    assert_eq!(tsuru_core::layers::face_orders(paper).len(), 1);
 }
 
 #[test]
@@ -171,7 +171,7 @@ fn folding_the_triangle_in_half_through_both_layers() {
     assert!(sheet.paper.pos.iter().all(|p| p.z.abs() < 2e-3), "flat");
     assert!((footprint_area(&sheet.paper, 200) - 0.25).abs() < 0.02, "{}", footprint_area(&sheet.paper, 200));
     // Four layers, all stacked, each pair ordered.
-    assert_eq!(tsuru_solver::layers::face_orders(&sheet.paper).len(), 6);
+    assert_eq!(tsuru_core::layers::face_orders(&sheet.paper).len(), 6);
     let mut offsets: Vec<i32> = (0..4u32)
         .map(|f| sheet.paper.faces[f as usize].layer * sheet.paper.face_normal(f).z.round() as i32)
         .collect();

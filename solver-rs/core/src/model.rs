@@ -25,6 +25,24 @@ pub const NO_FACE: FaceId = u32::MAX;
 /// ever made shorter than this.
 pub const LENGTH_TOLERANCE: f64 = 1e-6;
 
+/// How far (crease-pattern units) a point may lie from a crease-pattern
+/// segment and count as on it: recorded points and segments are quantised
+/// to 2⁻²⁰ (about 1e-6), far below this, and distinct creases of a model lie
+/// far further apart.
+pub const SEGMENT_TOLERANCE: f64 = 1e-5;
+
+/// The distance from `p` to the segment a–b.
+pub fn distance_to_segment(p: DVec2, a: DVec2, b: DVec2) -> f64 {
+    let d = b - a;
+    let t = if d.length_squared() > 0.0 { ((p - a).dot(d) / d.length_squared()).clamp(0.0, 1.0) } else { 0.0 };
+    p.distance(a + d * t)
+}
+
+/// The one "point on a crease segment" predicate.
+pub fn on_segment(p: DVec2, a: DVec2, b: DVec2) -> bool {
+    distance_to_segment(p, a, b) <= SEGMENT_TOLERANCE
+}
+
 /// Fold angles with a magnitude below this (radians) read as "flat": creased
 /// but not folded. Above the spring noise of a settled model (~1e-5 rad).
 pub const FLAT_ANGLE: f64 = 0.5 * std::f64::consts::PI / 180.0;
@@ -243,18 +261,22 @@ impl Paper {
         (0..self.faces.len() as FaceId).find(|&f| self.face_contains_cp(f, point, LENGTH_TOLERANCE))
     }
 
-    /// The edge of face `f` nearest to `point` in the crease pattern, if it
-    /// passes within 1e-4 of it (recorded points are quantised).
+    /// The face at a crease-pattern point, which may be anything (None when not finite).
+    pub fn face_at_point(&self, u: f64, v: f64) -> Option<FaceId> {
+        (u.is_finite() && v.is_finite()).then(|| self.face_at_cp(DVec2::new(u, v))).flatten()
+    }
+
+    /// The edge of face `f` nearest to `point` in the crease pattern, if the
+    /// point is on it ([`on_segment`]).
     pub fn edge_of_face_at_cp(&self, f: FaceId, point: DVec2) -> Option<EdgeId> {
         let face = self.faces.get(f as usize)?;
         let n = face.vertices.len();
         (0..n)
             .map(|k| {
                 let (a, b) = (self.cp[face.vertices[k] as usize], self.cp[face.vertices[(k + 1) % n] as usize]);
-                let t = ((point - a).dot(b - a) / (b - a).length_squared()).clamp(0.0, 1.0);
-                (point.distance(a.lerp(b, t)), face.edges[k])
+                (distance_to_segment(point, a, b), face.edges[k])
             })
-            .filter(|&(d, _)| d <= 1e-4)
+            .filter(|&(d, _)| d <= SEGMENT_TOLERANCE)
             .min_by(|x, y| x.0.total_cmp(&y.0))
             .map(|(_, e)| e)
     }
@@ -277,6 +299,39 @@ impl Paper {
         let s = (r1 * g22 - r2 * g12) / det;
         let t = (r2 * g11 - r1 * g12) / det;
         self.cp[a] + s * (self.cp[b] - self.cp[a]) + t * (self.cp[c] - self.cp[a])
+    }
+
+    /// `cp_of_world`, None when there is no face `f`.
+    pub fn checked_cp_of_world(&self, f: FaceId, world: DVec3) -> Option<DVec2> {
+        ((f as usize) < self.faces.len()).then(|| self.cp_of_world(f, world))
+    }
+
+    /// `world_of_cp`, None when there is no face `f`.
+    pub fn checked_world_of_cp(&self, f: FaceId, point: DVec2) -> Option<DVec3> {
+        ((f as usize) < self.faces.len()).then(|| self.world_of_cp(f, point))
+    }
+
+    /// Stride 4: a, b, c, face — a fan over each convex face, counter-clockwise
+    /// seen from the front.
+    pub fn triangles(&self) -> Vec<u32> {
+        let mut out = Vec::new();
+        for (f, face) in self.faces.iter().enumerate() {
+            let v = &face.vertices;
+            for k in 1..v.len() - 1 {
+                out.extend_from_slice(&[v[0], v[k], v[k + 1], f as u32]);
+            }
+        }
+        out
+    }
+
+    /// [n, v0 … v(n−1), n, …]: each face's loop.
+    pub fn face_vertex_list(&self) -> Vec<u32> {
+        let mut out = Vec::new();
+        for face in &self.faces {
+            out.push(face.vertices.len() as u32);
+            out.extend_from_slice(&face.vertices);
+        }
+        out
     }
 
     /// The current 3D point of a crease-pattern point on face `f`.
@@ -311,6 +366,27 @@ impl Paper {
         (a, face.vertices[best.1] as usize, face.vertices[best.2] as usize)
     }
 
+    /// Edge `e` as it runs in face `f`'s counter-clockwise loop (from, to):
+    /// the face lies on its left. The one rule every fold-angle sign follows
+    /// (fold angles, a collapse's turns, recorded folds). None when `e` is not
+    /// an edge of `f`.
+    pub fn edge_in_loop(&self, f: FaceId, e: EdgeId) -> Option<(VertexId, VertexId)> {
+        let face = self.faces.get(f as usize)?;
+        let k = face.edges.iter().position(|&x| x == e)?;
+        Some((face.vertices[k], face.vertices[(k + 1) % face.vertices.len()]))
+    }
+
+    /// +1 when edge `e` runs a → b in face `f`'s loop, −1 when b → a (or not
+    /// in it): the factor between a turn right-handed about a → b (the
+    /// rotation gesture's sense) and one about the loop's direction (a fold
+    /// angle's, a recorded fold's).
+    pub fn loop_sign(&self, f: FaceId, e: EdgeId) -> f64 {
+        match (self.edge_in_loop(f, e), self.edges.get(e as usize)) {
+            (Some((from, _)), Some(edge)) if from == edge.a => 1.0,
+            _ => -1.0,
+        }
+    }
+
     /// Recomputes every crease's signed fold angle from the current 3D
     /// positions. The dihedral gives the angle modulo 2π; the value closest to
     /// the previous one is kept, so a crease folded flat stays on its side.
@@ -340,10 +416,11 @@ impl Paper {
         // faces[0] sees the edge as a→b or b→a; orient the axis as it runs
         // in faces[0]'s counter-clockwise loop, which keeps that face on the left.
         let f0 = edge.faces[0];
-        let face = &self.faces[f0 as usize];
-        let k = face.edges.iter().position(|&x| x == e).unwrap_or(0);
-        let from = face.vertices[k] as usize;
-        let to = face.vertices[(k + 1) % face.vertices.len()] as usize;
+        let (from, to) = self.edge_in_loop(f0, e).unwrap_or_else(|| {
+            let face = &self.faces[f0 as usize];
+            (face.vertices[0], face.vertices[1 % face.vertices.len()])
+        });
+        let (from, to) = (from as usize, to as usize);
         let axis = (self.pos[to] - self.pos[from]).normalize_or_zero();
         let n0 = self.face_normal(f0);
         let n1 = self.face_normal(edge.faces[1]);

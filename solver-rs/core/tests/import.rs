@@ -6,8 +6,8 @@ mod common;
 use common::*;
 use glam::{DVec2, DVec3};
 use proptest::prelude::*;
-use tsuru_solver::import::{paper_from_crease_pattern, ImportError};
-use tsuru_solver::{Sheet, Wedge};
+use tsuru_core::import::{paper_from_crease_pattern, ImportError};
+use tsuru_core::{Sheet, Wedge};
 
 fn seg(a: [f64; 2], b: [f64; 2]) -> [DVec2; 2] {
     [DVec2::new(a[0], a[1]), DVec2::new(b[0], b[1])]
@@ -53,7 +53,7 @@ fn bad_patterns_are_refused_with_a_reason() {
     // An L of two creases makes a face that is not convex.
     let l = [seg([0.5, 0.0], [0.5, 0.5]), seg([0.5, 0.5], [1.0, 0.5])];
     assert_eq!(paper_from_crease_pattern(&l), Err(ImportError::NotConvex));
-    let many = vec![seg([0.0, 0.0], [1.0, 1.0]); tsuru_solver::import::MAX_SEGMENTS + 1];
+    let many = vec![seg([0.0, 0.0], [1.0, 1.0]); tsuru_core::import::MAX_SEGMENTS + 1];
     assert_eq!(paper_from_crease_pattern(&many), Err(ImportError::TooLarge));
 }
 

@@ -3,8 +3,8 @@
 #![allow(dead_code)]
 
 use glam::{DVec2, DVec3};
-use tsuru_solver::model::{Paper, LENGTH_TOLERANCE};
-use tsuru_solver::{Sheet, Wedge};
+use tsuru_core::model::{Paper, LENGTH_TOLERANCE};
+use tsuru_core::{Sheet, Wedge};
 
 /// The wedge of a line drawn between two points of the xy-plane, seen by an
 /// orthographic camera looking down −z.

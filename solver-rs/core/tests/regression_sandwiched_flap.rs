@@ -12,7 +12,7 @@ use std::f64::consts::PI;
 
 use common::*;
 use glam::DVec3;
-use tsuru_solver::Sheet;
+use tsuru_core::Sheet;
 
 fn fold_over(sheet: &mut Sheet, at: [f64; 2], axis_point: [f64; 2], towards_viewer: bool) {
     let f = face_at(sheet, at);

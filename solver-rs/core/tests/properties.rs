@@ -8,7 +8,7 @@ use std::f64::consts::PI;
 use common::*;
 use glam::{DVec2, DVec3};
 use proptest::prelude::*;
-use tsuru_solver::{Sheet, Wedge};
+use tsuru_core::{Sheet, Wedge};
 
 #[derive(Clone, Debug)]
 enum Op {

@@ -7,7 +7,7 @@ use std::f64::consts::PI;
 
 use common::*;
 use glam::{DVec2, DVec3};
-use tsuru_solver::Sheet;
+use tsuru_core::Sheet;
 
 fn first_half() -> Sheet {
     let mut sheet = Sheet::default();
@@ -60,7 +60,7 @@ fn the_same_operations_give_the_same_bits() {
 #[test]
 fn a_model_restored_from_its_snapshot_continues_bit_identically() {
     let live = first_half();
-    let restored = Sheet::new(tsuru_solver::snapshot::decode(&tsuru_solver::snapshot::encode(&live.paper)).unwrap());
+    let restored = Sheet::new(tsuru_core::snapshot::decode(&tsuru_core::snapshot::encode(&live.paper)).unwrap());
     assert_eq!(second_half(live).paper, second_half(restored).paper);
 }
 

@@ -1,19 +1,19 @@
 //! Tsuru's solver: the paper model, the crease splitter and the spring
 //! solver of Furuta, Mitani and Fukui's virtual origami system.
 //!
-//! The core modules use glam and std only; `bindings` alone knows
-//! wasm-bindgen.
+//! glam and std only: the WebAssembly bindings are the crate `tsuru-wasm`.
 
 pub mod import;
 pub mod kinematics;
 pub mod layers;
 pub mod model;
+pub mod operation;
+pub mod recording;
+pub mod settle;
 pub mod sheet;
 pub mod snapshot;
 pub mod split;
 pub mod springs;
-
-mod bindings;
 
 pub use model::{Assignment, Paper};
 pub use sheet::{Sheet, SheetError};

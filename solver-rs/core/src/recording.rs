@@ -1,0 +1,487 @@
+//! Recording and applying operations (box2d's recording.c is the
+//! precedent): a gesture on the live paper — a fold line drawn through the
+//! camera, a face turned about a crease, a squash — becomes a recorded
+//! [`Operation`] on the crease-pattern grid, and a recorded operation is
+//! applied by finding its face and crease again by their crease-pattern
+//! points.
+//!
+//! A gesture commits in three steps ([`Folding`]): it is recorded on the
+//! live paper, the paper goes back to the state before the gesture (the
+//! snapshot bytes of that state, decoded), and the recorded operation is
+//! applied to it. What the user sees after a commit is therefore exactly
+//! what a replay of the log gives.
+
+use glam::{DVec2, DVec3};
+
+use crate::import::paper_from_crease_pattern;
+use crate::kinematics::creases_on_segment;
+use crate::model::{EdgeId, FaceId, Paper};
+use crate::operation::{
+    angle_radians, angle_steps, from_grid, js_round, segment_coordinates, to_grid, GridSegment, Operation, FACTOR_STEPS,
+    FOLD_STEP,
+};
+use crate::settle::{SettleReport, Settling, SETTLE};
+use crate::sheet::{Sheet, SheetError};
+use crate::snapshot;
+use crate::split::Wedge;
+
+/// Why an operation cannot be recorded or applied. Nothing is recorded;
+/// a sheet it was applied to may have changed (callers restore a snapshot).
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct OperationError {
+    /// A short stable code: 'not-there', 'crease-pattern', 'too-thin',
+    /// 'bad-snapshot', 'no-gesture', or a [`SheetError::reason`].
+    pub reason: &'static str,
+    pub message: String,
+}
+
+impl OperationError {
+    fn new(reason: &'static str, message: impl Into<String>) -> Self {
+        OperationError { reason, message: message.into() }
+    }
+    pub fn reason(&self) -> &'static str {
+        self.reason
+    }
+}
+
+impl std::fmt::Display for OperationError {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(&self.message)
+    }
+}
+
+impl std::error::Error for OperationError {}
+
+impl From<SheetError> for OperationError {
+    fn from(e: SheetError) -> Self {
+        OperationError::new(e.reason(), e.to_string())
+    }
+}
+
+// ------------------------------------------------------------------ recording
+
+/// The creases a split made, as a recorded fold line.
+pub fn record_crease(paper: &Paper, creases: &[EdgeId]) -> Operation {
+    let segments = creases
+        .iter()
+        .map(|&e| {
+            let edge = &paper.edges[e as usize];
+            let (a, b) = (paper.cp[edge.a as usize], paper.cp[edge.b as usize]);
+            [to_grid(a.x), to_grid(a.y), to_grid(b.x), to_grid(b.y)]
+        })
+        .collect();
+    Operation::Crease { segments }
+}
+
+/// A fold of face `f` about its crease `e` by `angle` radians (right-handed
+/// about the edge's a → b, the rotation gesture's sense), as recorded: a
+/// grid point well inside the face and one on the crease, each checked to
+/// find the same face and crease again, and the angle about the crease as
+/// it runs in the face's loop.
+pub fn record_fold(paper: &Paper, f: FaceId, e: EdgeId, angle: f64) -> Result<Operation, OperationError> {
+    let face = paper.faces.get(f as usize).ok_or_else(|| OperationError::new("not-there", format!("no face {f}")))?;
+    let edge = paper.edges.get(e as usize).ok_or_else(|| OperationError::new("not-there", format!("no edge {e}")))?;
+    // The points are read as f32 crease-pattern positions: the recorded logs
+    // (share links, the gallery) were first recorded from the f32 copy the
+    // page held, and reading f64 moves some points by a grid step.
+    let cp = |v: u32| {
+        let p = paper.cp[v as usize];
+        DVec2::new(f64::from(p.x as f32), f64::from(p.y as f32))
+    };
+    let n = face.vertices.len() as f64;
+    let centre = face.vertices.iter().fold(DVec2::ZERO, |c, &v| DVec2::new(c.x + cp(v).x / n, c.y + cp(v).y / n));
+    let (a, b) = (cp(edge.a), cp(edge.b));
+    let on_grid = |x: f64| from_grid(to_grid(x));
+    let axis = DVec2::new(on_grid((a.x + b.x) / 2.0), on_grid((a.y + b.y) / 2.0));
+    // The centroid, or (for a sliver the grid would leave) points nearer the
+    // crease's middle, where the face is widest along the way.
+    for w in [0.0, 0.25, 0.5, 0.75] {
+        let inside = DVec2::new(on_grid(centre.x + (axis.x - centre.x) * w), on_grid(centre.y + (axis.y - centre.y) * w));
+        if paper.face_at_cp(inside) == Some(f) && paper.edge_of_face_at_cp(f, axis) == Some(e) {
+            let degrees = (paper.loop_sign(f, e) * angle * 180.0) / std::f64::consts::PI;
+            return Ok(Operation::Fold {
+                face: [to_grid(inside.x), to_grid(inside.y)],
+                axis: [to_grid(axis.x), to_grid(axis.y)],
+                angle: js_round(degrees * crate::operation::ANGLE_STEPS_PER_DEGREE) as i64,
+            });
+        }
+    }
+    Err(OperationError::new("too-thin", "this face is too thin to fold"))
+}
+
+/// A squash as recorded: the view direction and a point of the plane on
+/// the grid, the factor (clamped to 0–1) in thousandths.
+pub fn record_squash(direction: DVec3, point: DVec3, factor: f64) -> Operation {
+    let grid = |p: DVec3| [to_grid(p.x), to_grid(p.y), to_grid(p.z)];
+    Operation::Squash {
+        direction: grid(direction),
+        point: grid(point),
+        factor: js_round(factor.clamp(0.0, 1.0) * FACTOR_STEPS) as i64,
+    }
+}
+
+/// A collapse as recorded: crease-pattern segments with a target angle
+/// each (radians, positive valley), and a point of the face that stays still.
+pub fn record_collapse(face: DVec2, segments: &[[DVec2; 2]], angles: &[f64]) -> Operation {
+    Operation::Collapse {
+        face: [to_grid(face.x), to_grid(face.y)],
+        segments: segments.iter().map(|[p, q]| [to_grid(p.x), to_grid(p.y), to_grid(q.x), to_grid(q.y)]).collect(),
+        angles: angles.iter().map(|&a| angle_steps(a)).collect(),
+    }
+}
+
+/// A crease pattern from a file, as the first step of a log.
+pub fn record_crease_pattern(segments: &[[DVec2; 2]]) -> Operation {
+    Operation::CreasePattern {
+        segments: segments.iter().map(|[p, q]| [to_grid(p.x), to_grid(p.y), to_grid(q.x), to_grid(q.y)]).collect(),
+    }
+}
+
+// ------------------------------------------------------------------ locating
+
+fn segments_of(segments: &[GridSegment]) -> Vec<[DVec2; 2]> {
+    segment_coordinates(segments)
+        .chunks_exact(4)
+        .map(|s| [DVec2::new(s[0], s[1]), DVec2::new(s[2], s[3])])
+        .collect()
+}
+
+fn point_of(p: [i64; 2]) -> DVec2 {
+    DVec2::new(from_grid(p[0]), from_grid(p[1]))
+}
+
+/// A recorded fold found again: its face, its crease, and its angle in the
+/// rotation gesture's sense (right-handed about the edge's a → b).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct LocatedFold {
+    pub face: FaceId,
+    pub edge: EdgeId,
+    pub angle: f64,
+}
+
+pub fn locate_fold(paper: &Paper, face: [i64; 2], axis: [i64; 2], angle: i64) -> Result<LocatedFold, OperationError> {
+    let not_there = || OperationError::new("not-there", "this fold refers to paper that is not there");
+    let f = paper.face_at_cp(point_of(face)).ok_or_else(not_there)?;
+    let e = paper.edge_of_face_at_cp(f, point_of(axis)).ok_or_else(not_there)?;
+    Ok(LocatedFold { face: f, edge: e, angle: paper.loop_sign(f, e) * angle_radians(angle) })
+}
+
+/// The creases lying on each segment, each with its segment's angle (radians).
+pub fn crease_targets(paper: &Paper, segments: &[[DVec2; 2]], angles: &[f64]) -> Result<Vec<(EdgeId, f64)>, OperationError> {
+    let mut targets = Vec::new();
+    for (k, (&[a, b], &angle)) in segments.iter().zip(angles).enumerate() {
+        if !(a.is_finite() && b.is_finite()) {
+            return Err(OperationError::new("not-finite", "a segment is not finite"));
+        }
+        let creases = creases_on_segment(paper, a, b);
+        if creases.is_empty() {
+            return Err(OperationError::new("not-there", format!("segment {k} lies on no crease")));
+        }
+        targets.extend(creases.into_iter().map(|e| (e, angle)));
+    }
+    Ok(targets)
+}
+
+/// A recorded collapse found again: the face that stays still and the
+/// creases with their target angles (radians).
+pub fn locate_collapse(
+    paper: &Paper,
+    face: [i64; 2],
+    segments: &[GridSegment],
+    angles: &[i64],
+) -> Result<(FaceId, Vec<(EdgeId, f64)>), OperationError> {
+    let f = paper
+        .face_at_cp(point_of(face))
+        .ok_or_else(|| OperationError::new("not-there", "this collapse refers to paper that is not there"))?;
+    let radians: Vec<f64> = angles.iter().map(|&a| angle_radians(a)).collect();
+    let targets = crease_targets(paper, &segments_of(segments), &radians).map_err(|e| {
+        OperationError::new("not-there", format!("this collapse refers to paper that is not there ({e})"))
+    })?;
+    Ok((f, targets))
+}
+
+// ------------------------------------------------------------------ applying
+
+/// What applying an operation made.
+#[derive(Clone, Debug, PartialEq, Default)]
+pub struct Applied {
+    /// Faces split (a fold line), the faces of the sheet (a crease pattern), 0 otherwise.
+    pub faces_split: u32,
+    /// The creases a fold line made.
+    pub creases: Vec<EdgeId>,
+}
+
+/// Applies a recorded operation to a sheet (not settled afterwards).
+pub fn apply(sheet: &mut Sheet, op: &Operation) -> Result<Applied, OperationError> {
+    match op {
+        Operation::CreasePattern { segments } => {
+            if sheet.paper.faces.len() != 1 {
+                return Err(OperationError::new("crease-pattern", "a crease pattern can only be laid on a fresh sheet"));
+            }
+            let paper = paper_from_crease_pattern(&segments_of(segments))
+                .map_err(|e| OperationError::new("crease-pattern", e.to_string()))?;
+            let def = sheet.def;
+            *sheet = Sheet::new(paper);
+            sheet.def = def;
+            Ok(Applied { faces_split: sheet.paper.faces.len() as u32, creases: Vec::new() })
+        }
+        Operation::Crease { segments } => {
+            let creases = sheet.crease_along(&segments_of(segments))?;
+            Ok(Applied { faces_split: creases.len() as u32, creases })
+        }
+        &Operation::Fold { face, axis, angle } => {
+            let fold = locate_fold(&sheet.paper, face, axis, angle)?;
+            sheet.rotate_face(fold.face, fold.edge, fold.angle, FOLD_STEP)?;
+            Ok(Applied::default())
+        }
+        Operation::Squash { direction, point, factor } => {
+            let vector = |p: &[i64; 3]| DVec3::new(from_grid(p[0]), from_grid(p[1]), from_grid(p[2]));
+            sheet.squash(vector(direction), vector(point), *factor as f64 / FACTOR_STEPS)?;
+            Ok(Applied::default())
+        }
+        Operation::Collapse { face, segments, angles } => {
+            let (f, targets) = locate_collapse(&sheet.paper, *face, segments, angles)?;
+            sheet.fold_creases(f, &targets).map_err(|e| {
+                OperationError::new("not-there", format!("this collapse refers to paper that is not there ({e})"))
+            })?;
+            Ok(Applied::default())
+        }
+    }
+}
+
+// ------------------------------------------------------------------ the live paper
+
+/// A gesture on the live paper, as the camera and the pointer made it.
+#[derive(Clone, Debug, PartialEq)]
+pub enum Gesture {
+    /// A fold line drawn through the camera (creases every layer under it).
+    Crease(Wedge),
+    /// Face `face` turned about its crease `edge` by `angle` (radians,
+    /// right-handed about the edge's a → b).
+    Rotate { face: FaceId, edge: EdgeId, angle: f64 },
+    /// See [`Sheet::squash`].
+    Squash { direction: DVec3, point: DVec3, factor: f64 },
+    /// See [`record_collapse`] (the app has no such gesture yet; scripts
+    /// plan collapses on the model and commit them as the app would).
+    Collapse { face: DVec2, segments: Vec<[DVec2; 2]>, angles: Vec<f64> },
+}
+
+/// A committed gesture.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Commit {
+    pub faces_split: u32,
+    /// What the log records; None when nothing changed (a fold line that cut nothing).
+    pub recorded: Option<Operation>,
+}
+
+/// An open rotation gesture: where it started.
+#[derive(Clone, Debug)]
+struct OpenRotation {
+    before: Vec<u8>,
+    face: FaceId,
+    edge: EdgeId,
+}
+
+/// The paper as the app folds it: the sheet, the creases the last split
+/// made, the rotation gesture in progress, and how far the sheet has
+/// settled since it last changed.
+#[derive(Clone, Debug)]
+pub struct Folding {
+    pub sheet: Sheet,
+    last_creases: Vec<EdgeId>,
+    rotation: Option<OpenRotation>,
+    settling: Settling,
+}
+
+impl Default for Folding {
+    fn default() -> Self {
+        Folding::new(Sheet::default())
+    }
+}
+
+impl Folding {
+    /// A sheet that starts settling.
+    pub fn new(sheet: Sheet) -> Self {
+        let settling = Settling::start(SETTLE, sheet.max_spring_error());
+        Folding { sheet, last_creases: Vec::new(), rotation: None, settling }
+    }
+
+    pub fn from_snapshot(bytes: &[u8]) -> Result<Self, OperationError> {
+        Ok(Folding::new(Sheet::new(decode_snapshot(bytes)?)))
+    }
+
+    pub fn last_creases(&self) -> &[EdgeId] {
+        &self.last_creases
+    }
+
+    /// Whether a rotation gesture is open (its states are no restore points).
+    pub fn gesture_open(&self) -> bool {
+        self.rotation.is_some()
+    }
+
+    fn changed(&mut self) {
+        self.settling = Settling::start(SETTLE, self.sheet.max_spring_error());
+    }
+
+    /// Goes back to snapshot bytes (taken by this paper: they decode).
+    fn restore(&mut self, before: &[u8]) -> Result<(), OperationError> {
+        let def = self.sheet.def;
+        self.sheet = Sheet::new(decode_snapshot(before)?);
+        self.sheet.def = def;
+        self.rotation = None;
+        Ok(())
+    }
+
+    // ---------------------------------------------------------- settling
+
+    /// One call into the solver (none when at rest).
+    pub fn settle_step(&mut self) -> SettleReport {
+        self.settling.step(&mut self.sheet)
+    }
+
+    /// Settles what is still settling, at once: a gesture starts from the
+    /// settled state a replay starts from, however fast the user was.
+    pub fn settle_finish(&mut self) -> SettleReport {
+        self.settling.finish(&mut self.sheet)
+    }
+
+    pub fn settle_report(&self) -> SettleReport {
+        self.settling.report()
+    }
+
+    // ---------------------------------------------------------- live operations
+
+    /// A fold line on the live paper, not recorded; returns the faces split.
+    pub fn crease(&mut self, wedge: &Wedge) -> Result<u32, OperationError> {
+        self.last_creases = self.sheet.crease(wedge)?;
+        Ok(self.last_creases.len() as u32)
+    }
+
+    /// Creases along crease-pattern segments, live; returns the faces split.
+    pub fn crease_along(&mut self, segments: &[[DVec2; 2]]) -> Result<u32, OperationError> {
+        self.last_creases = self.sheet.crease_along(segments)?;
+        Ok(self.last_creases.len() as u32)
+    }
+
+    /// The crease-pattern segments of the creases the last split made.
+    pub fn last_crease_segments(&self) -> Vec<[DVec2; 2]> {
+        let paper = &self.sheet.paper;
+        self.last_creases
+            .iter()
+            .map(|&e| {
+                let edge = &paper.edges[e as usize];
+                [paper.cp[edge.a as usize], paper.cp[edge.b as usize]]
+            })
+            .collect()
+    }
+
+    /// Records a fold without making it (what `commit` would record).
+    pub fn record_fold(&self, face: FaceId, edge: EdgeId, angle: f64) -> Result<Operation, OperationError> {
+        record_fold(&self.sheet.paper, face, edge, angle)
+    }
+
+    /// Applies a recorded operation to the live paper (not settled, not
+    /// counted as a change for settling: a replay settles it fully).
+    pub fn apply(&mut self, op: &Operation) -> Result<Applied, OperationError> {
+        let applied = apply(&mut self.sheet, op)?;
+        if matches!(op, Operation::Crease { .. } | Operation::CreasePattern { .. }) {
+            self.last_creases.clone_from(&applied.creases);
+        }
+        Ok(applied)
+    }
+
+    /// Records a gesture on the live paper (a fold line is made live to
+    /// learn its creases: the paper is left changed).
+    fn record(&mut self, gesture: &Gesture) -> Result<Option<Operation>, OperationError> {
+        Ok(match *gesture {
+            Gesture::Crease(ref wedge) => {
+                (self.crease(wedge)? > 0).then(|| record_crease(&self.sheet.paper, &self.last_creases))
+            }
+            Gesture::Rotate { face, edge, angle } => Some(record_fold(&self.sheet.paper, face, edge, angle)?),
+            Gesture::Squash { direction, point, factor } => Some(record_squash(direction, point, factor)),
+            Gesture::Collapse { face, ref segments, ref angles } => Some(record_collapse(face, segments, angles)),
+        })
+    }
+
+    /// Commits a gesture: settled first, recorded on the live paper, the
+    /// paper back to its state before, the recorded operation applied.
+    pub fn commit(&mut self, gesture: &Gesture) -> Result<Commit, OperationError> {
+        self.settle_finish();
+        let before = snapshot::encode(&self.sheet.paper);
+        let Some(recorded) = self.record(gesture)? else {
+            return Ok(Commit { faces_split: 0, recorded: None });
+        };
+        let faces_split = self.commit_recorded(&before, &recorded)?;
+        Ok(Commit { faces_split, recorded: Some(recorded) })
+    }
+
+    fn commit_recorded(&mut self, before: &[u8], recorded: &Operation) -> Result<u32, OperationError> {
+        self.restore(before)?;
+        let applied = self.apply(recorded);
+        self.changed();
+        Ok(applied?.faces_split)
+    }
+
+    /// Opens a rotation gesture of face `face` about its crease `edge`.
+    pub fn begin_rotation(&mut self, face: FaceId, edge: EdgeId) -> Result<(), OperationError> {
+        self.settle_finish();
+        let before = snapshot::encode(&self.sheet.paper);
+        self.sheet.begin_rotation(face, edge)?;
+        self.rotation = Some(OpenRotation { before, face, edge });
+        Ok(())
+    }
+
+    /// Opens a rotation gesture for a recorded fold (to animate it);
+    /// returns the angle it turns by, in the gesture's sense.
+    pub fn begin_fold(&mut self, op: &Operation) -> Result<f64, OperationError> {
+        let &Operation::Fold { face, axis, angle } = op else {
+            return Err(OperationError::new("not-a-fold", "the operation is not a fold"));
+        };
+        self.settle_finish();
+        let fold = locate_fold(&self.sheet.paper, face, axis, angle)?;
+        self.begin_rotation(fold.face, fold.edge)?;
+        Ok(fold.angle)
+    }
+
+    pub fn set_rotation(&mut self, angle: f64) -> Result<(), OperationError> {
+        self.sheet.set_rotation(angle)?;
+        self.changed();
+        Ok(())
+    }
+
+    /// Ends the rotation gesture and commits it as a recorded fold.
+    pub fn end_rotation(&mut self) -> Result<Operation, OperationError> {
+        let angle = self.sheet.rotation_axis().map_or(0.0, |(_, _, angle)| angle);
+        self.sheet.end_rotation()?;
+        let open = self
+            .rotation
+            .take()
+            .ok_or_else(|| OperationError::new("no-gesture", "no rotation to end"))?;
+        let recorded = record_fold(&self.sheet.paper, open.face, open.edge, angle)?;
+        self.commit_recorded(&open.before, &recorded)?;
+        Ok(recorded)
+    }
+
+    /// Drops the rotation gesture: the paper as it was before it. Whether one was open.
+    pub fn cancel_rotation(&mut self) -> Result<bool, OperationError> {
+        let Some(open) = self.rotation.take() else { return Ok(false) };
+        self.restore(&open.before)?;
+        self.changed();
+        Ok(true)
+    }
+
+    /// The positions `t` (0–1) of the way through a recorded collapse,
+    /// without making it: a frame of its animation.
+    pub fn collapse_frame(&mut self, op: &Operation, t: f64) -> Result<Vec<DVec3>, OperationError> {
+        let Operation::Collapse { face, segments, angles } = op else {
+            return Err(OperationError::new("not-a-collapse", "the operation is not a collapse"));
+        };
+        self.settle_finish();
+        let (f, targets) = locate_collapse(&self.sheet.paper, *face, segments, angles)?;
+        Ok(self.sheet.collapse_frame(f, &targets, t)?)
+    }
+}
+
+pub fn decode_snapshot(bytes: &[u8]) -> Result<Paper, OperationError> {
+    snapshot::decode(bytes).map_err(|e| OperationError::new("bad-snapshot", e))
+}

@@ -1,0 +1,183 @@
+//! Recorded operations (`tsuru_core::recording`, `operation`, `settle`'s
+//! replay): gestures committed as the log records them, operations in and
+//! out as bytes (a log in the share link's binary format).
+
+use glam::DVec2;
+use wasm_bindgen::prelude::*;
+
+use crate::split::{orthographic, perspective};
+use crate::{fail, operation_error, step_error, vec3, PaperHandle};
+use tsuru_core::operation::{encode_operation, read_log, read_operation_bytes, DecodeError, Operation};
+use tsuru_core::recording::{Folding, Gesture};
+use tsuru_core::settle::MAX_FACES;
+
+fn decode_error(e: DecodeError) -> JsValue {
+    fail(e.reason(), &e.to_string())
+}
+
+fn operation_of(bytes: &[u8]) -> Result<Operation, JsValue> {
+    read_operation_bytes(bytes).map_err(decode_error)
+}
+
+/// A committed gesture.
+#[wasm_bindgen]
+pub struct Commit {
+    faces_split: u32,
+    recorded: Option<Vec<u8>>,
+}
+
+#[wasm_bindgen]
+impl Commit {
+    /// Faces split by a fold line, 0 otherwise.
+    #[wasm_bindgen(getter, js_name = facesSplit)]
+    pub fn faces_split(&self) -> u32 {
+        self.faces_split
+    }
+    /// What the log records, as a log of one operation; undefined when
+    /// nothing changed (a fold line that cut nothing).
+    #[wasm_bindgen(getter)]
+    pub fn recorded(&self) -> Option<Vec<u8>> {
+        self.recorded.clone()
+    }
+}
+
+impl PaperHandle {
+    fn commit(&mut self, gesture: &Gesture) -> Result<Commit, JsValue> {
+        let commit = self.folding.commit(gesture).map_err(operation_error)?;
+        Ok(Commit { faces_split: commit.faces_split, recorded: commit.recorded.as_ref().map(encode_operation) })
+    }
+}
+
+#[wasm_bindgen(js_class = Paper)]
+impl PaperHandle {
+    /// Commits a fold line seen in perspective (see `splitPerspective`):
+    /// recorded on the live paper, the paper back to its state before, the
+    /// recorded operation applied — what a replay gives.
+    #[wasm_bindgen(js_name = commitPerspective)]
+    pub fn commit_perspective(&mut self, eye: &[f64], ray_a: &[f64], ray_b: &[f64]) -> Result<Commit, JsValue> {
+        self.commit(&Gesture::Crease(perspective(eye, ray_a, ray_b)?))
+    }
+
+    /// The same with an orthographic camera.
+    #[wasm_bindgen(js_name = commitOrthographic)]
+    pub fn commit_orthographic(&mut self, a: &[f64], b: &[f64], view: &[f64]) -> Result<Commit, JsValue> {
+        self.commit(&Gesture::Crease(orthographic(a, b, view)?))
+    }
+
+    /// Commits a whole fold of `face` about its crease `edge` by `angle`
+    /// (radians, right-handed about the edge's first → second vertex).
+    #[wasm_bindgen(js_name = commitRotate)]
+    pub fn commit_rotate(&mut self, face: u32, edge: u32, angle: f64) -> Result<Commit, JsValue> {
+        self.commit(&Gesture::Rotate { face, edge, angle })
+    }
+
+    /// Commits a squash: every vertex towards the plane through `point`
+    /// perpendicular to `direction` by `factor` of its distance (1 = flat).
+    #[wasm_bindgen(js_name = commitSquash)]
+    pub fn commit_squash(&mut self, direction: &[f64], point: &[f64], factor: f64) -> Result<Commit, JsValue> {
+        self.commit(&Gesture::Squash { direction: vec3(direction)?, point: vec3(point)?, factor })
+    }
+
+    /// Commits a collapse: every crease on crease-pattern segment k (stride
+    /// 4) driven to `angles[k]` (radians, positive valley), the face at the
+    /// crease-pattern point `face` ([u, v]) staying still.
+    #[wasm_bindgen(js_name = commitCollapse)]
+    pub fn commit_collapse(&mut self, face: &[f64], segments: &[f64], angles: &[f64]) -> Result<Commit, JsValue> {
+        let [u, v] = *face else { return Err(fail("not-a-point", "a crease-pattern point is two numbers")) };
+        if segments.len() != 4 * angles.len() {
+            return Err(fail("bad-segments", "one angle per segment (x0, y0, x1, y1)"));
+        }
+        self.commit(&Gesture::Collapse { face: DVec2::new(u, v), segments: crate::segments_of(segments), angles: angles.to_vec() })
+    }
+
+    /// Ends the rotation gesture and commits it; returns the recorded fold.
+    #[wasm_bindgen(js_name = endRotation)]
+    pub fn end_rotation(&mut self) -> Result<Vec<u8>, JsValue> {
+        Ok(encode_operation(&self.folding.end_rotation().map_err(operation_error)?))
+    }
+
+    /// The fold `commitRotate` would record, without making it.
+    #[wasm_bindgen(js_name = recordFold)]
+    pub fn record_fold(&self, face: u32, edge: u32, angle: f64) -> Result<Vec<u8>, JsValue> {
+        Ok(encode_operation(&self.folding.record_fold(face, edge, angle).map_err(operation_error)?))
+    }
+
+    /// Opens a rotation gesture for a recorded fold (to animate it with
+    /// `setRotation`); returns the angle it turns by, in that sense.
+    #[wasm_bindgen(js_name = beginFold)]
+    pub fn begin_fold(&mut self, operation: &[u8]) -> Result<f64, JsValue> {
+        self.folding.begin_fold(&operation_of(operation)?).map_err(operation_error)
+    }
+
+    /// Positions (stride 3) `t` (0–1) of the way through a recorded
+    /// collapse, without making it: a frame of its animation.
+    #[wasm_bindgen(js_name = collapseFrame)]
+    pub fn collapse_frame(&mut self, operation: &[u8], t: f64) -> Result<Vec<f32>, JsValue> {
+        Ok(crate::positions_f32(&self.folding.collapse_frame(&operation_of(operation)?, t).map_err(operation_error)?))
+    }
+
+    /// Applies a recorded operation (a log of one) to the live paper, not
+    /// settled afterwards; returns the faces split (a fold line), the faces
+    /// (a crease pattern) or 0.
+    pub fn apply(&mut self, operation: &[u8]) -> Result<u32, JsValue> {
+        Ok(self.folding.apply(&operation_of(operation)?).map_err(operation_error)?.faces_split)
+    }
+
+    /// The unit square creased along a crease pattern (stride 4, the sheet
+    /// being [0,1]²), unfolded; throws ('crease-pattern') when it cannot be made.
+    #[wasm_bindgen(js_name = fromCreasePattern)]
+    pub fn from_crease_pattern(segments: &[f64]) -> Result<PaperHandle, JsValue> {
+        let paper = tsuru_core::import::paper_from_crease_pattern(&crate::segments_of(segments))
+            .map_err(|e| fail("crease-pattern", &e.to_string()))?;
+        Ok(PaperHandle { folding: Folding::new(tsuru_core::Sheet::new(paper)) })
+    }
+
+    /// A whole log replayed from a fresh sheet (as `Replay` does).
+    pub fn replay(log: &[u8], max_faces: Option<u32>) -> Result<PaperHandle, JsValue> {
+        let mut replay = Replay::new(log, max_faces)?;
+        while replay.step()? {}
+        Ok(PaperHandle { folding: Folding::new(replay.replay.into_sheet()) })
+    }
+}
+
+/// A log replayed one step at a time from a fresh sheet: the state after
+/// every step, progress on the way.
+#[wasm_bindgen]
+pub struct Replay {
+    replay: tsuru_core::settle::Replay,
+}
+
+#[wasm_bindgen]
+impl Replay {
+    /// From a log's bytes; a replay that would make more than `maxFaces`
+    /// faces (default `Limits.MAX_FACES`) stops with an error.
+    #[wasm_bindgen(constructor)]
+    pub fn new(log: &[u8], max_faces: Option<u32>) -> Result<Replay, JsValue> {
+        let ops = read_log(log).map_err(decode_error)?;
+        Ok(Replay { replay: tsuru_core::settle::Replay::new(ops, max_faces.map_or(MAX_FACES, |n| n as usize)) })
+    }
+
+    /// Makes the next step and settles; false when none is left. Throws an
+    /// Error with `reason` and `step` (its index) when a step cannot be made.
+    pub fn step(&mut self) -> Result<bool, JsValue> {
+        self.replay.step().map_err(|e| step_error(e.reason, &e.message, e.step))
+    }
+
+    /// The state now (the fresh settled sheet before the first step).
+    pub fn snapshot(&self) -> Vec<u8> {
+        tsuru_core::snapshot::encode(&self.replay.sheet().paper)
+    }
+
+    /// Steps made.
+    #[wasm_bindgen(getter)]
+    pub fn done(&self) -> u32 {
+        self.replay.done() as u32
+    }
+
+    /// Steps in the log.
+    #[wasm_bindgen(getter)]
+    pub fn total(&self) -> u32 {
+        self.replay.len() as u32
+    }
+}
+
