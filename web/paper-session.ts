@@ -8,11 +8,11 @@
 // the gesture requests (`applyGesture`, the rotation calls) and `commit`
 // themselves once the gesture is closed, so that one gesture is one entry.
 
-import { defaultReplayLimits } from './sequence/replay';
+import { encodeLog, operationBytes, operationOf } from './sequence/share-link';
 import { History } from './history/history';
 import type { RecordedOperation } from './sequence/recorded-operation';
 import { SolverClient, SolverCrashedError, type SolverClientCallbacks, type SolverCrash } from './solver/client';
-import type { ModelBuffers, PaperOperation, RelaxStatus, ResponsePayloads, SolverEvent, Vec3 } from './solver/protocol';
+import type { ModelBuffers, PaperOperation, RelaxStatus, SolverEvent, Vec3 } from './solver/protocol';
 
 /** A whole history, as data: what `loadSequence` replaced, to bring it back. */
 export interface HistoryState {
@@ -123,9 +123,10 @@ export class PaperSession {
   }
 
   /** Applies a gesture's operation without committing it: the caller commits (the tools do). */
-  async applyGesture(operation: PaperOperation): Promise<ResponsePayloads['apply']> {
+  async applyGesture(operation: PaperOperation): Promise<{ facesSplit: number; snapshot: Uint8Array; recorded: RecordedOperation | null }> {
     await this.loading;
-    const response = await this.client.request({ kind: 'apply', operation });
+    const answer = await this.client.request({ kind: 'apply', operation });
+    const response = { ...answer, recorded: answer.recorded && operationOf(answer.recorded) };
     // The worker relaxes after every change and posts `settled` when done; until then
     // the paper is moving, even before the first positions arrive.
     if (response.recorded) {
@@ -170,11 +171,11 @@ export class PaperSession {
     await this.client.request({ kind: 'setRotation', angleRadians });
     this.markUnsettled();
   }
-  async endRotation(): Promise<ResponsePayloads['endRotation']> {
+  async endRotation(): Promise<{ snapshot: Uint8Array; recorded: RecordedOperation }> {
     const response = await this.client.request({ kind: 'endRotation' });
     this.markUnsettled();
     this.gestureMade();
-    return response;
+    return { snapshot: response.snapshot, recorded: operationOf(response.recorded) };
   }
   async cancelRotation(): Promise<void> {
     await this.client.request({ kind: 'cancelRotation' });
@@ -196,12 +197,8 @@ export class PaperSession {
   async loadSequence(operations: readonly RecordedOperation[], position = operations.length): Promise<HistoryState> {
     await this.loading;
     const previous = this.historyState();
-    const response = await this.client.request({
-      kind: 'replay',
-      operations: structuredClone([...operations]),
-      // A hostile link cannot make the solver build more faces than a replay allows.
-      maxFaces: defaultReplayLimits.maxFaces,
-    });
+    // The solver's replay stops a hostile link before it builds more faces than a replay allows.
+    const response = await this.client.request({ kind: 'replay', log: encodeLog(operations) });
     // The replay ran on a temporary paper: on failure nothing has changed.
     if (response.failed) throw new SequenceError(response.failed.message, response.failed.step);
     const steps = operations.map((operation, i) => ({ operation: structuredClone(operation), after: response.snapshots[i]! }));
@@ -239,13 +236,13 @@ export class PaperSession {
   /** Shows the paper `t` (0–1) of the way through a recorded collapse, without making it (an animation frame). */
   async collapseFrame(operation: Extract<RecordedOperation, { kind: 'collapse' }>, t: number): Promise<void> {
     await this.loading;
-    await this.client.request({ kind: 'collapseFrame', operation, t });
+    await this.client.request({ kind: 'collapseFrame', operation: operationBytes(operation), t });
   }
 
   /** Opens a recorded fold as a rotation gesture, to animate it with `setRotation`; resolves to the angle it turns by. */
   async beginFold(operation: Extract<RecordedOperation, { kind: 'fold' }>): Promise<number> {
     await this.loading;
-    return (await this.client.request({ kind: 'beginFold', operation })).angleRadians;
+    return (await this.client.request({ kind: 'beginFold', operation: operationBytes(operation) })).angleRadians;
   }
 
   /** A gesture that will not be committed after all (its result is on screen): back to the history's current state. */

@@ -44,7 +44,7 @@ export class Folder {
   crease(caption, [x0, y0], [x1, y1]) {
     const [dx, dy] = [(x1 - x0) * 1e-3, (y1 - y0) * 1e-3];
     return this.commit(caption, (p) => {
-      const split = p.splitOrthographic(x0 - dx, y0 - dy, 5, x1 + dx, y1 + dy, 5, 0, 0, -1);
+      const split = p.splitOrthographic([x0 - dx, y0 - dy, 5], [x1 + dx, y1 + dy, 5], [0, 0, -1]);
       if (split === 0) throw new Error(`${caption}: the line cut nothing`);
       return this.t.recordCrease(p);
     });
@@ -64,7 +64,7 @@ export class Folder {
       const e = p.edges();
       const pos = p.positions();
       const [a, b] = [e[3 * edge], e[3 * edge + 1]];
-      const press = p.worldPointOf(face, at[0], at[1]);
+      const press = p.worldPointOf(face, [at[0], at[1]]);
       const ax = [pos[3 * b] - pos[3 * a], pos[3 * b + 1] - pos[3 * a + 1]];
       const toPress = [press[0] - pos[3 * a], press[1] - pos[3 * a + 1]];
       // Right-handed about a → b, a positive angle lifts what lies to the left of the axis.

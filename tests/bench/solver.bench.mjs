@@ -51,7 +51,7 @@ function creaseRandomly(paper, faces, seed) {
     }
     const x = x0 + (x1 - x0) * next(), y = y0 + (y1 - y0) * next(), a = Math.PI * next();
     const dx = 3 * Math.cos(a), dy = 3 * Math.sin(a);
-    paper.splitOrthographic(x - dx, y - dy, 5, x + dx, y + dy, 5, 0, 0, -1);
+    paper.splitOrthographic([x - dx, y - dy, 5], [x + dx, y + dy, 5], [0, 0, -1]);
   }
   return paper;
 }
@@ -59,7 +59,7 @@ function creaseRandomly(paper, faces, seed) {
 /** The face at the sheet's corner (0, 0) and its axis for a press there. */
 function cornerFold(paper) {
   const face = paper.faceAt(0.001, 0.001);
-  return { face, edge: paper.axisForCreasePattern(face, 0, 0) };
+  return { face, edge: paper.axisForCreasePattern(face, [0, 0]) };
 }
 
 function faceVertexList(paper, face) {
@@ -179,12 +179,12 @@ function trackingBenchmark(faces, seed, predict) {
 function splitBenchmark(faces, seed) {
   // Layers first: the square folded in half twice (4 layers), then creased.
   const paper = new Paper();
-  paper.splitOrthographic(-1, -1, 5, 2, 2, 5, 0, 0, -1);
+  paper.splitOrthographic([-1, -1, 5], [2, 2, 5], [0, 0, -1]);
   let f = paper.faceAt(0.1, 0.9);
-  paper.rotateFace(f, paper.axisForCreasePattern(f, 0.1, 0.9), Math.PI, 0.1);
-  paper.splitOrthographic(1.5, -0.5, 5, -0.5, 1.5, 5, 0, 0, -1);
+  paper.rotateFace(f, paper.axisForCreasePattern(f, [0.1, 0.9]), Math.PI, 0.1);
+  paper.splitOrthographic([1.5, -0.5, 5], [-0.5, 1.5, 5], [0, 0, -1]);
   f = paper.faceAt(0.9, 0.8);
-  paper.rotateFace(f, paper.axisForCreasePattern(f, 0.95, 0.9), Math.PI, 0.1);
+  paper.rotateFace(f, paper.axisForCreasePattern(f, [0.95, 0.9]), Math.PI, 0.1);
   creaseRandomly(paper, faces, seed);
   const bytes = paper.snapshot();
   const next = random(seed + 1);
@@ -194,7 +194,7 @@ function splitBenchmark(faces, seed) {
     const copy = Paper.fromSnapshot(bytes);
     const a = Math.PI * next(), x = 0.25 + 0.3 * next(), y = 0.25 + 0.3 * next();
     const t = performance.now();
-    split = copy.splitOrthographic(x - 3 * Math.cos(a), y - 3 * Math.sin(a), 5, x + 3 * Math.cos(a), y + 3 * Math.sin(a), 5, 0, 0, -1);
+    split = copy.splitOrthographic([x - 3 * Math.cos(a), y - 3 * Math.sin(a), 5], [x + 3 * Math.cos(a), y + 3 * Math.sin(a), 5], [0, 0, -1]);
     times.push(performance.now() - t);
     copy.free();
   }

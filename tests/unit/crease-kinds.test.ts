@@ -14,9 +14,9 @@ const PaperClass = loadSolver();
 /** The square creased at x = 0.5 with the right half turned by `degrees` (the solver's sense about the crease). */
 function halfFolded(degrees: number) {
   const paper = new PaperClass();
-  paper.splitOrthographic(0.5, -0.5, 1, 0.5, 1.5, 1, 0, 0, -1);
+  paper.splitOrthographic([0.5, -0.5, 1], [0.5, 1.5, 1], [0, 0, -1]);
   const right = paper.faceAt(0.75, 0.5);
-  if (degrees !== 0) paper.rotateFace(right, paper.axisFor(right, 0.9, 0.5, 0), (degrees * Math.PI) / 180, (5 * Math.PI) / 180);
+  if (degrees !== 0) paper.rotateFace(right, paper.axisFor(right, [0.9, 0.5, 0]), (degrees * Math.PI) / 180, (5 * Math.PI) / 180);
   relaxFully(paper);
   const model = readModelBuffers(paper);
   paper.free();

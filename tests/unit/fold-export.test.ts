@@ -8,8 +8,9 @@ import { describe, expect, it } from 'vitest';
 import { toFold, type FoldFile, type FoldFrame, type FoldStep } from '../../web/fold-export';
 import { openFoldFile } from '../../web/sequence/fold-import';
 import type { RecordedOperation } from '../../web/sequence/recorded-operation';
-import { replayAll, replayStep } from '../../web/sequence/replay';
+import { encodeLog } from '../../web/sequence/share-link';
 import { readModelBuffers } from '../../web/solver/model-buffers';
+import { LogReplay } from '../../web/solver/paper';
 import { loadSolver } from './support/real-wasm';
 
 const require = createRequire(import.meta.url);
@@ -48,14 +49,19 @@ const faceKey = (loop: readonly number[]) => {
 
 /** Replays a log from a fresh sheet as the worker does, with the model after every step. */
 function exportOf(operations: RecordedOperation[]): { file: FoldFile; steps: FoldStep[] } {
-  const paper = new Paper();
-  replayAll(paper, []);
-  const steps = operations.map((operation, step) => {
-    replayStep(paper, operation, step);
-    return { operation, model: readModelBuffers(paper) };
+  const replay = new LogReplay(encodeLog(operations));
+  const modelNow = () => {
+    const paper = Paper.fromSnapshot(replay.snapshot());
+    const model = readModelBuffers(paper);
+    paper.free();
+    return model;
+  };
+  const steps = operations.map((operation) => {
+    replay.step();
+    return { operation, model: modelNow() };
   });
-  const file = toFold(readModelBuffers(paper), steps, 'Test fold');
-  paper.free();
+  const file = toFold(modelNow(), steps, 'Test fold');
+  replay.free();
   return { file: JSON.parse(JSON.stringify(file)) as FoldFile, steps };
 }
 

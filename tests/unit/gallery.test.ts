@@ -5,12 +5,9 @@
 import { readFileSync } from 'node:fs';
 import { describe, expect, it } from 'vitest';
 import { galleryModels, parseGallerySequence } from '../../web/sequence/gallery';
-import { replayAll } from '../../web/sequence/replay';
-import type { Paper as PaperType } from '../../web/solver-wasm/solver.js';
+import type { Paper as PaperType } from '../../web/solver/paper';
 import { creaseKindsAt, faceGeometry, hullAreaXY, layersAt, maekawaFailures, worstFaceDefect } from './support/folded-geometry';
-import { loadSolver } from './support/real-wasm';
-
-const Paper = loadSolver();
+import { replayed } from './support/real-wasm';
 
 /** FNV-1a over the bits of every f64 coordinate. */
 function hash(values: Float64Array): string {
@@ -116,8 +113,7 @@ describe('the gallery', () => {
       const json: unknown = JSON.parse(readFileSync(new URL(`../../public/gallery/${name}.json`, import.meta.url), 'utf8'));
       const sequence = parseGallerySequence(json);
       expect(sequence.name).toBe(name);
-      const paper = new Paper();
-      replayAll(paper, sequence.steps.map((s) => s.operation));
+      const paper = replayed(sequence.steps.map((s) => s.operation));
       const positions = paper.positionsF64();
       expect(positions.every(Number.isFinite)).toBe(true);
       expect(paper.maxSpringError()).toBeLessThanOrEqual(1e-3);
@@ -133,11 +129,9 @@ describe('the gallery', () => {
     const json: unknown = JSON.parse(readFileSync(new URL('../../public/gallery/crane.json', import.meta.url), 'utf8'));
     const steps = parseGallerySequence(json).steps;
     const upTo = (caption: RegExp) => {
-      const paper = new Paper();
       const end = steps.findIndex((s) => caption.test(s.caption));
       expect(end).toBeGreaterThan(0);
-      replayAll(paper, steps.slice(0, end + 1).map((s) => s.operation));
-      return paper;
+      return replayed(steps.slice(0, end + 1).map((s) => s.operation));
     };
     const r = Math.SQRT1_2;
     // The square base: a quarter of the sheet, four layers, flat.

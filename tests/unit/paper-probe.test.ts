@@ -15,9 +15,9 @@ const PaperClass = loadSolver();
 /** The square folded along the diagonal (0,0)–(1,1): the corner (1,0) turned over onto (0,1), on top. */
 function diagonalFold() {
   const paper = new PaperClass();
-  paper.splitOrthographic(0, 0, 1, 1, 1, 1, 0, 0, -1);
+  paper.splitOrthographic([0, 0, 1], [1, 1, 1], [0, 0, -1]);
   const face = paper.faceAt(0.8, 0.2);
-  paper.rotateFace(face, paper.axisFor(face, 0.8, 0.2, 0), -Math.PI, (5 * Math.PI) / 180);
+  paper.rotateFace(face, paper.axisFor(face, [0.8, 0.2, 0]), -Math.PI, (5 * Math.PI) / 180);
   relaxFully(paper);
   const model = readModelBuffers(paper);
   paper.free();

@@ -5,6 +5,7 @@ import { describe, expect, it } from 'vitest';
 import { PaperSession } from '../../web/paper-session';
 import { SolverClient, type SolverClientCallbacks } from '../../web/solver/client';
 import type { ModelBuffers, SolverRequest } from '../../web/solver/protocol';
+import { operationBytes, readLog } from '../../web/sequence/share-link';
 import { FakeWorker } from './support/fake-worker';
 
 function squareModel(): ModelBuffers {
@@ -13,8 +14,10 @@ function squareModel(): ModelBuffers {
     creasePatternPositions: new Float32Array([0, 0, 1, 0, 1, 1, 0, 1]),
     triangles: new Uint32Array([0, 1, 2, 0, 0, 2, 3, 0]),
     edges: new Uint32Array([0, 1, 0, 1, 2, 0, 2, 3, 0, 3, 0, 0]),
+    edgeFaces: new Uint32Array([0, 0xffff_ffff, 0, 0xffff_ffff, 0, 0xffff_ffff, 0, 0xffff_ffff]),
     foldAngles: new Float32Array(4),
     faceVertices: new Uint32Array([4, 0, 1, 2, 3]),
+    faceNormals: new Float32Array([0, 0, 1]),
     faceLayers: new Int32Array(1),
     faceOrders: new Int32Array(0),
     faceCount: 1,
@@ -44,7 +47,7 @@ function scriptedSolver(worker: FakeWorker, log: SolverRequest[]) {
           break;
         case 'apply':
           state = new Uint8Array([...state, state.length]);
-          w.emit({ kind: 'apply', id: request.id, ok: true, facesSplit: 1, snapshot: state.slice(), recorded });
+          w.emit({ kind: 'apply', id: request.id, ok: true, facesSplit: 1, snapshot: state.slice(), recorded: operationBytes(recorded) });
           settle();
           break;
         case 'crashForTesting':
@@ -52,10 +55,11 @@ function scriptedSolver(worker: FakeWorker, log: SolverRequest[]) {
           break;
         case 'replay': {
           // The log is "replayable" up to its first squash; step i's state is [0, 1, …, i + 1].
-          const bad = request.operations.findIndex((op) => op.kind === 'squash');
-          const made = bad >= 0 ? request.operations.slice(0, bad) : request.operations;
+          const operations = readLog(request.log);
+          const bad = operations.findIndex((op) => op.kind === 'squash');
+          const made = bad >= 0 ? operations.slice(0, bad) : operations;
           const snapshots = made.map((_, i) => Uint8Array.from({ length: i + 2 }, (_, k) => k));
-          const failed = bad >= 0 ? { step: bad, message: `Step ${bad + 1} cannot be made` } : null;
+          const failed = bad >= 0 ? { step: bad, reason: 'not-there', message: `Step ${bad + 1} cannot be made` } : null;
           w.emit({ kind: 'replay', id: request.id, ok: true, initial: new Uint8Array([0]), snapshots, failed });
           break;
         }
@@ -63,7 +67,7 @@ function scriptedSolver(worker: FakeWorker, log: SolverRequest[]) {
           w.emit({ kind: 'modelsOf', id: request.id, ok: true, models: request.snapshots.map(() => squareModel()) });
           break;
         default:
-          w.emit({ kind: 'error', id: request.id, ok: false, message: 'not scripted' });
+          w.emit({ kind: 'error', id: request.id, ok: false, reason: 'error', message: 'not scripted' });
       }
     });
   };

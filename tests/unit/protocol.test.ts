@@ -10,8 +10,8 @@ describe('transferablesOf', () => {
     const paper = new Paper();
     const model = readModelBuffers(paper);
     const buffers = transferablesOf({ kind: 'model', model, status: { maxSpringError: 0, settled: true, iterations: 0 } });
-    expect(buffers).toHaveLength(8);
-    expect(new Set(buffers).size).toBe(8);
+    expect(buffers).toHaveLength(10);
+    expect(new Set(buffers).size).toBe(10);
     // The glue copies out of WASM memory: transferring these cannot detach the module's memory.
     for (const buffer of buffers) expect(buffer.byteLength).toBeLessThan(64 * 1024);
     const before = paper.positions();
@@ -33,8 +33,12 @@ describe('transferablesOf', () => {
     const [a, b] = [paper.snapshot(), paper.snapshot()];
     expect(transferablesOf({ kind: 'modelsOf', id: 3, snapshots: [a, b] })).toEqual([a.buffer, b.buffer]);
     const models = [readModelBuffers(paper), readModelBuffers(paper)];
-    expect(transferablesOf({ kind: 'modelsOf', id: 3, ok: true, models })).toHaveLength(16);
-    expect(transferablesOf({ kind: 'replay', id: 5, operations: [], maxFaces: 10 })).toEqual([]);
+    expect(transferablesOf({ kind: 'modelsOf', id: 3, ok: true, models })).toHaveLength(20);
+    const log = new Uint8Array([0]);
+    expect(transferablesOf({ kind: 'replay', id: 5, log })).toEqual([log.buffer]);
+    const fold = new Uint8Array([1, 1, 0, 0, 0, 0, 0]);
+    expect(transferablesOf({ kind: 'beginFold', id: 6, operation: fold })).toEqual([fold.buffer]);
+    expect(transferablesOf({ kind: 'beginFold', id: 6, ok: true, angleRadians: 1 })).toEqual([]);
     expect(transferablesOf({ kind: 'replay', id: 5, ok: true, initial: a, snapshots: [b], failed: null })).toEqual([a.buffer, b.buffer]);
     paper.free();
   });

@@ -1,96 +1,145 @@
 // Recorded operations refer to the paper by crease-pattern geometry on a
-// grid; applied to the state before the gesture they give what the gesture
-// gave, and their fold angles read as valley (+) and mountain (−).
+// grid; the solver records them from gestures and applies them (they cross
+// as bytes: a log of one in the share link's format). Applied to the state
+// before the gesture they give what the gesture gave, and their fold angles
+// read as valley (+) and mountain (−).
 
 import { describe, expect, it } from 'vitest';
-import { applyRecorded, GRID, recordCollapse, recordCrease, recordCreasePattern, recordFold, recordSquash } from '../../web/sequence/recorded-operation';
+import { GRID, recordCreasePattern, type RecordedOperation } from '../../web/sequence/recorded-operation';
+import { operationBytes, operationOf } from '../../web/sequence/share-link';
+import { PaperError, type Paper as PaperType } from '../../web/solver/paper';
 import { loadSolver } from './support/real-wasm';
 
 const Paper = loadSolver();
+const apply = (paper: PaperType, op: RecordedOperation) => paper.apply(operationBytes(op));
 
-const sortedCreasePattern = (paper: InstanceType<typeof Paper>) => {
+const sortedCreasePattern = (paper: PaperType) => {
   const cp = paper.creasePatternPositions();
   return Array.from({ length: paper.vertexCount() }, (_, v) => `${cp[2 * v]!.toFixed(6)},${cp[2 * v + 1]!.toFixed(6)}`).sort();
 };
+
+const grid = (x: number) => Math.round(x * GRID) / GRID;
 
 describe('recorded operations', () => {
   it('a crease pattern from a file lays on a fresh sheet exactly as the file opens, and only there', () => {
     // The waterbomb base: both diagonals and both midlines, as pieces from the centre.
     const pattern = [0.5, 0.5, 0, 0, 0.5, 0.5, 1, 0, 0.5, 0.5, 1, 1, 0.5, 0.5, 0, 1, 0.5, 0.5, 0.5, 0, 0.5, 0.5, 1, 0.5, 0.5, 0.5, 0.5, 1, 0.5, 0.5, 0, 0.5];
     const recorded = recordCreasePattern(pattern);
-    const opened = Paper.fromCreasePattern(Float64Array.from(pattern));
+    const opened = Paper.fromCreasePattern(pattern);
     const replayed = new Paper();
-    expect(applyRecorded(replayed, recorded)).toBe(8);
+    expect(apply(replayed, recorded)).toBe(8);
     expect(Array.from(replayed.snapshot())).toEqual(Array.from(opened.snapshot()));
     // Not over a fold already made: the paper is left as it was.
     const before = Array.from(replayed.snapshot());
-    expect(() => applyRecorded(replayed, recorded)).toThrow(/fresh sheet/);
+    expect(() => apply(replayed, recorded)).toThrow(/fresh sheet/);
+    try {
+      apply(replayed, recorded);
+    } catch (error) {
+      expect(error).toBeInstanceOf(PaperError);
+      expect((error as PaperError).reason).toBe('crease-pattern');
+    }
     expect(Array.from(replayed.snapshot())).toEqual(before);
     for (const p of [opened, replayed]) p.free();
   });
 
-  it('a fold line replays from its crease-pattern segments, through both layers', () => {
+  it('a fold line is recorded from the creases it made and replays from them, through both layers', () => {
     const live = new Paper();
-    live.splitOrthographic(-1, -1, 5, 2, 2, 5, 0, 0, -1);
+    live.splitOrthographic([-1, -1, 5], [2, 2, 5], [0, 0, -1]);
     const flap = live.faceAt(0.1, 0.9);
-    live.rotateFace(flap, live.axisForCreasePattern(flap, 0.1, 0.9), Math.PI, 0.1);
+    live.rotateFace(flap, live.axisForCreasePattern(flap, [0.1, 0.9]), Math.PI, 0.1);
     const before = live.snapshot();
-    expect(live.splitOrthographic(1, 0, 5, 0.5, 0.5, 5, 0, 0, -1)).toBe(2);
-    const recorded = recordCrease(live);
-    expect(recorded.kind).toBe('crease');
-    if (recorded.kind !== 'crease') return;
+    const commit = live.commitOrthographic([1, 0, 5], [0.5, 0.5, 5], [0, 0, -1]);
+    expect(commit.facesSplit).toBe(2);
+    const recorded = operationOf(commit.recorded!);
+    if (recorded.kind !== 'crease') throw new Error(`not a crease: ${recorded.kind}`);
     expect(recorded.segments).toHaveLength(8);
     for (const x of recorded.segments) expect(Number.isInteger(x * GRID)).toBe(true);
 
     const replay = Paper.fromSnapshot(before);
-    expect(applyRecorded(replay, recorded)).toBe(2);
+    expect(apply(replay, recorded)).toBe(2);
     expect(replay.faceCount()).toBe(live.faceCount());
     expect(sortedCreasePattern(replay)).toEqual(sortedCreasePattern(live));
+    expect(Array.from(replay.positionsF64())).toEqual(Array.from(live.positionsF64()));
+    // A line that cuts nothing records nothing and changes nothing (once settled: a gesture starts from rest).
+    live.settleFinish();
+    const snapshot = Array.from(live.snapshot());
+    expect(live.commitOrthographic([3, 3, 5], [4, 3, 5], [0, 0, -1])).toEqual({ facesSplit: 0, recorded: null });
+    expect(Array.from(live.snapshot())).toEqual(snapshot);
     for (const p of [live, replay]) p.free();
   });
 
   it('a fold replays bit-identically, and a positive angle is a valley fold', () => {
     const paper = new Paper();
-    paper.splitOrthographic(0.5, -1, 5, 0.5, 2, 5, 0, 0, -1);
+    paper.splitOrthographic([0.5, -1, 5], [0.5, 2, 5], [0, 0, -1]);
+    paper.settleFully();
     const before = paper.snapshot();
     const face = paper.faceAt(0.9, 0.5);
-    const edge = paper.axisForCreasePattern(face, 0.9, 0.5);
+    const edge = paper.axisForCreasePattern(face, [0.9, 0.5]);
     for (const angle of [Math.PI / 2, -Math.PI / 2]) {
-      const recorded = recordFold(Paper.fromSnapshot(before), face, edge, angle);
+      const recorded = operationOf(Paper.fromSnapshot(before).recordFold(face, edge, angle));
       if (recorded.kind !== 'fold') throw new Error('not a fold');
+      expect(Math.abs(recorded.angle)).toBe(9000);
       const direct = Paper.fromSnapshot(before);
       direct.rotateFace(face, edge, angle, (5 * Math.PI) / 180);
       const replay = Paper.fromSnapshot(before);
-      applyRecorded(replay, recorded);
+      apply(replay, recorded);
       expect(Array.from(replay.positionsF64())).toEqual(Array.from(direct.positionsF64()));
       const crease = Array.from(replay.foldAngles()).find((_, e) => replay.edges()[3 * e + 2]! >= 2)!;
       expect(Math.sign(crease)).toBe(Math.sign(recorded.angle));
       expect(Math.abs(crease)).toBeCloseTo(90, 0);
-      for (const p of [direct, replay]) p.free();
+      // The engine's commit of the same gesture is that replay.
+      const committed = Paper.fromSnapshot(before);
+      expect(operationOf(committed.commitRotate(face, edge, angle).recorded!)).toEqual(recorded);
+      expect(Array.from(committed.positionsF64())).toEqual(Array.from(replay.positionsF64()));
+      for (const p of [direct, replay, committed]) p.free();
     }
     paper.free();
   });
 
-  it('a fold that refers to paper that is not there fails with a message', () => {
+  it('a rotation gesture ends as the recorded fold a replay makes', () => {
     const paper = new Paper();
-    expect(() => applyRecorded(paper, { kind: 'fold', face: [0.5, 0.5], axis: [0.5, 0.5], angle: 9000 })).toThrow(/not there/);
+    paper.splitOrthographic([0.5, -1, 5], [0.5, 2, 5], [0, 0, -1]);
+    paper.settleFinish();
+    const before = paper.snapshot();
+    const face = paper.faceAt(0.9, 0.5);
+    const edge = paper.axisForCreasePattern(face, [0.9, 0.5]);
+    paper.beginRotation(face, edge);
+    expect(paper.gestureOpen).toBe(true);
+    paper.setRotation(1);
+    paper.setRotation(Math.PI);
+    expect(paper.rotationAxis()?.angle).toBe(Math.PI);
+    const recorded = operationOf(paper.endRotation());
+    expect(paper.gestureOpen).toBe(false);
+    expect(paper.rotationAxis()).toBeNull();
+    const replay = Paper.fromSnapshot(before);
+    apply(replay, recorded);
+    expect(Array.from(paper.positionsF64())).toEqual(Array.from(replay.positionsF64()));
+    for (const p of [paper, replay]) p.free();
+  });
+
+  it('a fold that refers to paper that is not there fails with a message and a reason', () => {
+    const paper = new Paper();
+    expect(() => apply(paper, { kind: 'fold', face: [0.5, 0.5], axis: [0.5, 0.5], angle: 9000 })).toThrow(/not there/);
+    expect(() => apply(paper, { kind: 'fold', face: [0.5, 0.5], axis: [0.5, 0.5], angle: 9000 })).toThrow(expect.objectContaining({ reason: 'not-there' }));
     paper.free();
   });
 
   it('squash parameters land on the grid and the factor is clamped', () => {
-    const op = recordSquash([0.1, 0.2, -1], [0.3, 0.4, 0.123456789], 1.7);
-    expect(op).toEqual({ kind: 'squash', direction: [Math.round(0.1 * GRID) / GRID, Math.round(0.2 * GRID) / GRID, -1], point: [Math.round(0.3 * GRID) / GRID, Math.round(0.4 * GRID) / GRID, Math.round(0.123456789 * GRID) / GRID], factor: 1000 });
+    const paper = new Paper();
+    const op = operationOf(paper.commitSquash([0.1, 0.2, -1], [0.3, 0.4, 0.123456789], 1.7).recorded!);
+    expect(op).toEqual({ kind: 'squash', direction: [grid(0.1), grid(0.2), -1], point: [grid(0.3), grid(0.4), grid(0.123456789)], factor: 1000 });
+    paper.free();
   });
 
   it('a collapse folds every crease on its segments together, the named face staying still', () => {
     const paper = new Paper();
     for (const [a, b, c, d] of [[0, 0, 1, 1], [1, 0, 0, 1], [0, 0.5, 1, 0.5], [0.5, 0, 0.5, 1]] as const) {
-      paper.splitOrthographic(a - (c - a), b - (d - b), 5, c + (c - a), d + (d - b), 5, 0, 0, -1);
+      paper.splitOrthographic([a - (c - a), b - (d - b), 5], [c + (c - a), d + (d - b), 5], [0, 0, -1]);
     }
     expect(paper.faceCount()).toBe(8);
-    const op = recordCollapse([0.35, 0.15], [0, 0, 1, 1, 1, 0, 0, 1, 0, 0.5, 1, 0.5], [-Math.PI, -Math.PI, Math.PI]);
-    expect(op).toEqual({ kind: 'collapse', face: [Math.round(0.35 * GRID) / GRID, Math.round(0.15 * GRID) / GRID], segments: [0, 0, 1, 1, 1, 0, 0, 1, 0, 0.5, 1, 0.5], angles: [-18000, -18000, 18000] });
-    applyRecorded(paper, op);
+    const { recorded } = paper.commitCollapse([0.35, 0.15], [0, 0, 1, 1, 1, 0, 0, 1, 0, 0.5, 1, 0.5], [-Math.PI, -Math.PI, Math.PI]);
+    const op = operationOf(recorded!);
+    expect(op).toEqual({ kind: 'collapse', face: [grid(0.35), grid(0.15)], segments: [0, 0, 1, 1, 1, 0, 0, 1, 0, 0.5, 1, 0.5], angles: [-18000, -18000, 18000] });
     expect(paper.maxSpringError()).toBeLessThan(1e-12);
     // The top corners land on the bottom ones; the bottom edge stays.
     const pos = paper.positionsF64();
@@ -108,11 +157,31 @@ describe('recorded operations', () => {
 
   it('a collapse that refers to paper that is not there fails with a message and changes nothing', () => {
     const paper = new Paper();
-    applyRecorded(paper, { kind: 'crease', segments: [0, 0, 1, 1] });
+    apply(paper, { kind: 'crease', segments: [0, 0, 1, 1] });
     const before = paper.positionsF64();
-    expect(() => applyRecorded(paper, { kind: 'collapse', face: [0.9, 0.1], segments: [0, 0, 1, 1, 0, 1, 1, 0], angles: [9000, 9000] })).toThrow(/not there.*segment 1/);
-    expect(() => applyRecorded(paper, { kind: 'collapse', face: [2, 2], segments: [0, 0, 1, 1], angles: [9000] })).toThrow(/not there/);
+    expect(() => apply(paper, { kind: 'collapse', face: [0.9, 0.1], segments: [0, 0, 1, 1, 0, 1, 1, 0], angles: [9000, 9000] })).toThrow(/not there.*segment 1/);
+    expect(() => apply(paper, { kind: 'collapse', face: [2, 2], segments: [0, 0, 1, 1], angles: [9000] })).toThrow(/not there/);
     expect(paper.positionsF64()).toEqual(before);
     paper.free();
   });
+
+  it('a replay names the step that cannot be made', () => {
+    const log: RecordedOperation[] = [
+      { kind: 'crease', segments: [0.5, 0, 0.5, 1] },
+      { kind: 'fold', face: [0.1, 0.1], axis: [0.9, 0.9], angle: 9000 },
+    ];
+    expect(() => Paper.replay(new Uint8Array(0))).toThrow(expect.objectContaining({ reason: 'corrupt' }));
+    try {
+      Paper.replay(operationBytesOfLog(log));
+      throw new Error('replayed');
+    } catch (error) {
+      expect(error).toBeInstanceOf(PaperError);
+      expect(error).toMatchObject({ reason: 'not-there', step: 1, message: 'Step 2 cannot be made: this fold refers to paper that is not there' });
+    }
+  });
 });
+
+function operationBytesOfLog(log: RecordedOperation[]): Uint8Array {
+  const parts = log.map((op) => operationBytes(op).subarray(1));
+  return Uint8Array.from([log.length, ...parts.flatMap((p) => Array.from(p))]);
+}

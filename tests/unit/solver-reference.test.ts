@@ -12,12 +12,12 @@ type PaperInstance = InstanceType<typeof Paper>;
 /** A sheet with three crossing creases and the corner face turned 20°, with the springs alone to follow. */
 function turnedCorner(): { paper: PaperInstance; face: number } {
   const paper = new Paper();
-  paper.splitOrthographic(0, 0.6, 5, 1, 0.4, 5, 0, 0, -1);
-  paper.splitOrthographic(0.3, 0, 5, 0.6, 1, 5, 0, 0, -1);
-  paper.splitOrthographic(0, 0.2, 5, 1, 0.9, 5, 0, 0, -1);
+  paper.splitOrthographic([0, 0.6, 5], [1, 0.4, 5], [0, 0, -1]);
+  paper.splitOrthographic([0.3, 0, 5], [0.6, 1, 5], [0, 0, -1]);
+  paper.splitOrthographic([0, 0.2, 5], [1, 0.9, 5], [0, 0, -1]);
   paper.setPredictFlap(false);
   const face = paper.faceAt(0.01, 0.01);
-  paper.beginRotation(face, paper.axisForCreasePattern(face, 0, 0));
+  paper.beginRotation(face, paper.axisForCreasePattern(face, [0, 0]));
   paper.setRotation((20 * Math.PI) / 180);
   return { paper, face };
 }
@@ -29,13 +29,13 @@ function turnedCorner(): { paper: PaperInstance; face: number } {
  */
 function turnedQuarter(): { paper: PaperInstance; face: number } {
   const paper = new Paper();
-  paper.splitOrthographic(0.5, -1, 5, 0.5, 2, 5, 0, 0, -1);
+  paper.splitOrthographic([0.5, -1, 5], [0.5, 2, 5], [0, 0, -1]);
   const right = paper.faceAt(0.9, 0.5);
-  paper.rotateFace(right, paper.axisForCreasePattern(right, 0.9, 0.5), Math.PI / 2, 0.1);
-  paper.splitOrthographic(-1, 0.5, 5, 2, 0.5, 5, 0, 0, -1);
+  paper.rotateFace(right, paper.axisForCreasePattern(right, [0.9, 0.5]), Math.PI / 2, 0.1);
+  paper.splitOrthographic([-1, 0.5, 5], [2, 0.5, 5], [0, 0, -1]);
   paper.setPredictFlap(false);
   const face = paper.faceAt(0.25, 0.9);
-  paper.beginRotation(face, paper.axisForCreasePattern(face, 0.25, 0.95));
+  paper.beginRotation(face, paper.axisForCreasePattern(face, [0.25, 0.95]));
   paper.setRotation((30 * Math.PI) / 180);
   return { paper, face };
 }
@@ -64,8 +64,8 @@ describe('reference integrator and production solver', () => {
     expect(maxRelativeError(model)).toBeLessThanOrEqual(1e-4);
 
     let result = paper.relax(50, 1e-4);
-    for (let calls = 0; result[2] !== 1 && calls < 200; calls++) result = paper.relax(50, 1e-4);
-    expect(result[2]).toBe(1);
+    for (let calls = 0; !result.settled && calls < 200; calls++) result = paper.relax(50, 1e-4);
+    expect(result.settled).toBe(true);
     expect(paper.maxSpringError()).toBeLessThanOrEqual(1e-4);
 
     const solved = paper.positionsF64();
@@ -83,7 +83,7 @@ describe('reference integrator and production solver', () => {
       const { paper } = turnedCorner();
       for (let k = 0; k < 20; k++) paper.relax(5, 1e-6);
       paper.endRotation();
-      paper.squash(0.1, 0.2, -1, 0, 0, 0, 0.5);
+      paper.commitSquash([0.1, 0.2, -1], [0, 0, 0], 0.5);
       for (let k = 0; k < 20; k++) paper.relax(5, 1e-6);
       const positions = paper.positionsF64();
       paper.free();

@@ -2,8 +2,10 @@
 // the worker makes, and what they give back.
 
 import { describe, expect, it } from 'vitest';
-import { readModelBuffers } from '../../web/solver/model-buffers';
+import { faceLoops, readModelBuffers } from '../../web/solver/model-buffers';
+import { solverLimits } from '../../web/solver/paper';
 import { EdgeKind } from '../../web/solver/protocol';
+import { operationOf } from '../../web/sequence/share-link';
 import { foldedInHalf, loadSolver, relaxFully } from './support/real-wasm';
 
 const Paper = loadSolver();
@@ -24,9 +26,7 @@ describe('the WASM Paper', () => {
 
   it('is already settled, and relax says so', () => {
     const paper = new Paper();
-    const [, maxError, settled] = paper.relax(25, 1e-5);
-    expect(settled).toBe(1);
-    expect(maxError).toBeLessThan(1e-5);
+    expect(paper.relax(25, 1e-5)).toEqual({ iterations: 0, maxError: 0, settled: true });
     paper.free();
   });
 
@@ -45,7 +45,7 @@ describe('the WASM Paper', () => {
 
   it('a split through the middle makes two faces and one flat crease', () => {
     const paper = new Paper();
-    expect(paper.splitOrthographic(0.5, -0.5, 1, 0.5, 1.5, 1, 0, 0, -1)).toBe(1);
+    expect(paper.splitOrthographic([0.5, -0.5, 1], [0.5, 1.5, 1], [0, 0, -1])).toBe(1);
     const model = readModelBuffers(paper);
     expect(model.faceCount).toBe(2);
     expect(model.creaseCount).toBe(1);
@@ -84,18 +84,44 @@ describe('the WASM Paper', () => {
     }
     expect(caught).toBeInstanceOf(Error);
     expect(caught).not.toBeInstanceOf(WebAssembly.RuntimeError);
+    expect(caught).toMatchObject({ reason: 'bad-snapshot' });
+  });
+
+  it('one model view: face loops, the faces of each edge and the front normals', () => {
+    const paper = new Paper();
+    paper.splitOrthographic([0.5, -0.5, 1], [0.5, 1.5, 1], [0, 0, -1]);
+    const model = readModelBuffers(paper);
+    const loops = [...faceLoops(model.faceVertices)].map((loop) => Array.from(loop));
+    expect(loops.map((loop) => loop.length)).toEqual([4, 4]);
+    expect(new Set(loops.flat()).size).toBe(model.vertexCount);
+    const { NO_FACE } = solverLimits();
+    const faces = Array.from({ length: model.edgeCount }, (_, e) => [model.edgeFaces[2 * e]!, model.edgeFaces[2 * e + 1]!]);
+    // Six boundary edges have one face, the crease has both.
+    expect(faces.filter(([, g]) => g === NO_FACE)).toHaveLength(6);
+    expect(faces.filter(([, g]) => g !== NO_FACE).map(([f, g]) => [f, g].sort())).toEqual([[0, 1]]);
+    expect(Array.from(model.faceNormals)).toEqual([0, 0, 1, 0, 0, 1]);
+    paper.free();
+  });
+
+  it('exports the constants the solver owns', () => {
+    expect(solverLimits()).toEqual({ NO_FACE: 0xffff_ffff, MAX_FACES: 20_001, MAX_PATTERN_SEGMENTS: 4_000, ANGLE_STEP_DEGREES: 0.01, SEGMENT_TOLERANCE: 1e-5 });
   });
 
   it('relaxation converges after a rotation is set live', () => {
     const paper = new Paper();
-    paper.splitOrthographic(0.5, -0.5, 1, 0.5, 1.5, 1, 0, 0, -1);
+    paper.splitOrthographic([0.5, -0.5, 1], [0.5, 1.5, 1], [0, 0, -1]);
     const right = paper.faceAt(0.75, 0.5);
-    paper.beginRotation(right, paper.axisFor(right, 0.9, 0.5, 0));
+    paper.beginRotation(right, paper.axisFor(right, [0.9, 0.5, 0]));
     paper.setRotation(Math.PI / 2);
-    const [, maxError, settled] = relaxFully(paper);
-    paper.endRotation();
-    expect(settled).toBe(1);
-    expect(maxError).toBeLessThan(1e-4);
+    const { maxError, settled } = relaxFully(paper);
+    expect(settled).toBe(true);
+    expect(maxError).toBeLessThan(1e-5);
+    expect(paper.rotationAxis()?.angle).toBe(Math.PI / 2);
+    // Ending the gesture commits it: the fold as recorded, about the crease's midpoint, by a quarter turn.
+    const recorded = operationOf(paper.endRotation());
+    expect(recorded).toMatchObject({ kind: 'fold', axis: [0.5, 0.5] });
+    if (recorded.kind !== 'fold') throw new Error('not a fold');
+    expect(Math.abs(recorded.angle)).toBe(9000);
     // The right half stands up: some vertex has left the table.
     const z = Array.from(paper.positions()).filter((_, i) => i % 3 === 2);
     expect(Math.max(...z.map(Math.abs))).toBeGreaterThan(0.4);

@@ -25,9 +25,9 @@ export interface OpenFoldDeps {
   beforeChange(): Promise<void>;
 }
 
-/** Why the solver refused, without the request name the client puts first. */
+/** Why the solver refused, in its own words. */
 function solverReason(error: unknown): string {
-  if (error instanceof SolverRequestError) return error.message.slice(error.requestKind.length + 2);
+  if (error instanceof SolverRequestError) return error.solverMessage;
   return error instanceof Error ? error.message : String(error);
 }
 

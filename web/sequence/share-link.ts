@@ -2,7 +2,9 @@
 //
 //   #v1.<base64url(deflate-raw(binary log))>
 //
-// The binary log (format 1) is a varint count of operations, then each
+// The binary log (format 1) is also how operations cross into the solver
+// (solver-rs/core/src/operation.rs reads and writes the same bytes). It is a
+// varint count of operations, then each
 // operation as a tag byte and its fields as zigzag varints of grid integers
 // (crease-pattern coordinates × 2²⁰, angles in hundredths of a degree,
 // squash factors in thousandths): see `writeOperation`. Tags 0–2 (crease,
@@ -267,12 +269,30 @@ export function encodeLog(ops: readonly RecordedOperation[]): Uint8Array {
   return w.done();
 }
 
-export function decodeLog(bytes: Uint8Array): RecordedOperation[] {
+/** The operations in the bytes, as written, without `validateLog`'s bounds: for logs the solver recorded itself. */
+export function readLog(bytes: Uint8Array): RecordedOperation[] {
   const r = new Reader(bytes);
   const n = r.count(MAX_OPERATIONS, 1);
   const ops = Array.from({ length: n }, () => readOperation(r));
   if (!r.finished) throw new ShareLinkError('corrupt', 'trailing bytes');
-  return validateLog(ops);
+  return ops as RecordedOperation[];
+}
+
+/** A log from untrusted bytes (a link's): read, then every field checked. */
+export function decodeLog(bytes: Uint8Array): RecordedOperation[] {
+  return validateLog(readLog(bytes));
+}
+
+/** One operation as the solver takes it: a log of one. */
+export function operationBytes(op: RecordedOperation): Uint8Array {
+  return encodeLog([op]);
+}
+
+/** The operation in a log of one, as the solver gives it. */
+export function operationOf(bytes: Uint8Array): RecordedOperation {
+  const [op, ...rest] = readLog(bytes);
+  if (!op || rest.length > 0) throw new ShareLinkError('corrupt', 'not one operation');
+  return op;
 }
 
 // ---------------------------------------------------------------- text

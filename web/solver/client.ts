@@ -46,9 +46,12 @@ export class SolverTerminatedError extends Error {
 export class SolverRequestError extends Error {
   constructor(
     readonly requestKind: SolverRequestKind,
-    message: string,
+    /** The solver's message alone, for people. */
+    readonly solverMessage: string,
+    /** The solver's stable code for why ('not-there', 'crease-pattern', …; 'error' when it gave none). */
+    readonly reason = 'error',
   ) {
-    super(`${requestKind}: ${message}`);
+    super(`${requestKind}: ${solverMessage}`);
     this.name = 'SolverRequestError';
   }
 }
@@ -128,7 +131,7 @@ export class SolverClient {
       if (!pending) return; // answered after a cancel; nothing waits for it
       this.pending.delete(message.id);
       if (message.ok) pending.resolve(message as never);
-      else pending.reject(new SolverRequestError(pending.kind, message.message));
+      else pending.reject(new SolverRequestError(pending.kind, message.message, message.reason));
       return;
     }
     if (message.kind === 'fatal') {

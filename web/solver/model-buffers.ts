@@ -1,8 +1,36 @@
-// Reads everything the page draws from a WASM `Paper`, in one place: the
-// worker uses it, and so do the tests that load the real WASM in Node.
+// The one model view: everything the page draws, read from a `Paper` in one
+// place (the worker uses it, and so do the tests that load the real WASM in
+// Node), and the one reader of its face loops.
 
-import type { Paper } from '../solver-wasm/solver.js';
-import type { ModelBuffers } from './protocol';
+import type { Paper } from './paper';
+
+/** Everything needed to draw the paper; sent after every change of topology. */
+export interface ModelBuffers {
+  /** xyz per vertex handle (stride 3), world units, the unfolded sheet is [0,1]² at z = 0. */
+  positions: Float32Array;
+  /** xy per vertex handle on the unfolded sheet (stride 2). */
+  creasePatternPositions: Float32Array;
+  /** a, b, c, face per triangle (stride 4); a fan of each convex face, CCW seen from the front. */
+  triangles: Uint32Array;
+  /** a, b, kind per edge (stride 3); kind is an `EdgeKind` (./protocol). */
+  edges: Uint32Array;
+  /** The two faces of each edge (stride 2); the solver's `NO_FACE` in the second slot of a boundary edge. */
+  edgeFaces: Uint32Array;
+  /** Per edge, degrees: + valley, − mountain, 0 for boundary and flat creases. */
+  foldAngles: Float32Array;
+  /** [n, v0 … v(n−1), n, …]: each face's vertex loop, CCW in the crease pattern; read it with `faceLoops`. */
+  faceVertices: Uint32Array;
+  /** Per face, its unit front normal when the model was read (stride 3). */
+  faceNormals: Float32Array;
+  /** Per face: stacking offset in layer units along the face's own front normal (higher: further out front). */
+  faceLayers: Int32Array;
+  /** FOLD faceOrders [f, g, s] for every pair of stacked faces (stride 3). */
+  faceOrders: Int32Array;
+  faceCount: number;
+  vertexCount: number;
+  edgeCount: number;
+  creaseCount: number;
+}
 
 export function readModelBuffers(paper: Paper): ModelBuffers {
   return {
@@ -10,8 +38,10 @@ export function readModelBuffers(paper: Paper): ModelBuffers {
     creasePatternPositions: paper.creasePatternPositions(),
     triangles: paper.triangles(),
     edges: paper.edges(),
+    edgeFaces: paper.edgeFaces(),
     foldAngles: paper.foldAngles(),
     faceVertices: paper.faceVertices(),
+    faceNormals: paper.faceNormals(),
     faceLayers: paper.faceLayers(),
     faceOrders: paper.faceOrders(),
     faceCount: paper.faceCount(),
@@ -19,4 +49,29 @@ export function readModelBuffers(paper: Paper): ModelBuffers {
     edgeCount: paper.edgeCount(),
     creaseCount: paper.creaseCount(),
   };
+}
+
+/** Each face's vertex loop from the [n, v0 … v(n−1), n, …] list, in face handle order (views, not copies). */
+export function* faceLoops(faceVertices: Uint32Array): Generator<Uint32Array, void, undefined> {
+  for (let at = 0; at < faceVertices.length; ) {
+    const n = faceVertices[at]!;
+    yield faceVertices.subarray(at + 1, at + 1 + n);
+    at += n + 1;
+  }
+}
+
+/** The buffers of a model, to transfer rather than copy. */
+export function modelBuffersOf(m: ModelBuffers): ArrayBufferLike[] {
+  return [
+    m.positions.buffer,
+    m.creasePatternPositions.buffer,
+    m.triangles.buffer,
+    m.edges.buffer,
+    m.edgeFaces.buffer,
+    m.foldAngles.buffer,
+    m.faceVertices.buffer,
+    m.faceNormals.buffer,
+    m.faceLayers.buffer,
+    m.faceOrders.buffer,
+  ];
 }

@@ -152,26 +152,32 @@ const vec3 = (p: ArrayLike<number>): Vec3 => [p[0]!, p[1]!, p[2]!];
  * when done.
  */
 export class Paper {
-  private constructor(private readonly raw: RawPaper) {}
+  private raw: RawPaper;
 
   /** The unit square [0,1]² at z = 0, front side facing +z. */
-  static create(): Paper {
-    return new Paper(new RawPaper());
+  constructor() {
+    this.raw = new RawPaper();
+  }
+
+  private static wrap(raw: RawPaper): Paper {
+    const paper = Object.create(Paper.prototype) as Paper;
+    paper.raw = raw;
+    return paper;
   }
 
   /** Exactly the state of `snapshot()` bytes. */
   static fromSnapshot(bytes: Uint8Array): Paper {
-    return new Paper(call(() => RawPaper.fromSnapshot(bytes)));
+    return Paper.wrap(call(() => RawPaper.fromSnapshot(bytes)));
   }
 
   /** The unit square creased along a crease pattern (stride 4: x0, y0, x1, y1), unfolded. */
   static fromCreasePattern(segments: ArrayLike<number>): Paper {
-    return new Paper(call(() => RawPaper.fromCreasePattern(f64(segments))));
+    return Paper.wrap(call(() => RawPaper.fromCreasePattern(f64(segments))));
   }
 
   /** A whole log (its bytes) replayed from a fresh sheet; throws a `PaperError` with the failed `step`. */
   static replay(log: Uint8Array, maxFaces?: number): Paper {
-    return new Paper(call(() => RawPaper.replay(log, maxFaces)));
+    return Paper.wrap(call(() => RawPaper.replay(log, maxFaces)));
   }
 
   free(): void {

@@ -8,34 +8,15 @@
 //
 // Bulk data travels as flat typed arrays, transferred rather than copied; the
 // strides are those of the WASM `Paper` and are written next to each field.
+// Recorded operations travel as bytes, a log in the share link's binary
+// format (one operation, or the whole log for a replay): web/sequence
+// encodes and decodes them; the worker hands them to the solver as they are.
 
-import type { RecordedOperation } from '../sequence/recorded-operation';
+import { modelBuffersOf, type ModelBuffers } from './model-buffers';
 
 // ------------------------------------------------------------------ model data
 
-/** Everything needed to draw the paper; sent after every change of topology. */
-export interface ModelBuffers {
-  /** xyz per vertex handle (stride 3), world units, the unfolded sheet is [0,1]² at z = 0. */
-  positions: Float32Array;
-  /** xy per vertex handle on the unfolded sheet (stride 2). */
-  creasePatternPositions: Float32Array;
-  /** a, b, c, face per triangle (stride 4); a fan of each convex face, CCW seen from the front. */
-  triangles: Uint32Array;
-  /** a, b, kind per edge (stride 3); kind is an {@link EdgeKind}. */
-  edges: Uint32Array;
-  /** Per edge, degrees: + valley, − mountain, 0 for boundary and flat creases. */
-  foldAngles: Float32Array;
-  /** [n, v0 … v(n−1), n, …]: each face's vertex loop, CCW in the crease pattern. */
-  faceVertices: Uint32Array;
-  /** Per face: stacking offset in layer units along the face's own front normal (higher: further out front). */
-  faceLayers: Int32Array;
-  /** FOLD faceOrders [f, g, s] for every pair of stacked faces (stride 3). */
-  faceOrders: Int32Array;
-  faceCount: number;
-  vertexCount: number;
-  edgeCount: number;
-  creaseCount: number;
-}
+export type { ModelBuffers } from './model-buffers';
 
 /** The edge kinds of `ModelBuffers.edges`, as the solver numbers them. */
 export const EdgeKind = {
@@ -117,22 +98,20 @@ export type SolverRequest =
   | {
       kind: 'replay';
       id: number;
-      /** A whole log, replayed from a fresh sheet on a temporary Paper as a replay does (the live paper is untouched); progress comes as `replayProgress` events. */
-      operations: RecordedOperation[];
-      /** A replay that would make more faces than this stops with an error. */
-      maxFaces: number;
+      /** A whole log's bytes, replayed from a fresh sheet on a temporary Paper (the live paper is untouched), with the solver's face limit; progress comes as `replayProgress` events. */
+      log: Uint8Array;
     }
   | {
       kind: 'beginFold';
       id: number;
-      /** Opens a rotation gesture for a recorded fold (to animate it with `setRotation`); answers the solver-sense angle it reaches. */
-      operation: Extract<RecordedOperation, { kind: 'fold' }>;
+      /** Opens a rotation gesture for a recorded fold (a log of one fold's bytes), to animate it with `setRotation`; answers the solver-sense angle it reaches. */
+      operation: Uint8Array;
     }
   | {
       kind: 'collapseFrame';
       id: number;
-      /** Shows (as a `positions` event) the paper `t` (0–1) of the way through this collapse, without making it. */
-      operation: Extract<RecordedOperation, { kind: 'collapse' }>;
+      /** Shows (as a `positions` event) the paper `t` (0–1) of the way through this collapse (a log of one collapse's bytes), without making it. */
+      operation: Uint8Array;
       t: number;
     }
   | {
@@ -159,13 +138,13 @@ export interface ResponsePayloads {
     /** Faces split by a split operation, 0 otherwise. */
     facesSplit: number;
     snapshot: Uint8Array;
-    /** What the operation log records (null: nothing changed). */
-    recorded: RecordedOperation | null;
+    /** What the operation log records, a log of one operation's bytes (null: nothing changed). */
+    recorded: Uint8Array | null;
   };
   axisFor: { /** A crease edge handle, or −1 when the face has no crease to rotate about. */ edge: number };
   beginRotation: Record<string, never>;
   setRotation: Record<string, never>;
-  endRotation: { snapshot: Uint8Array; /** The fold, as the operation log records it. */ recorded: RecordedOperation };
+  endRotation: { snapshot: Uint8Array; /** The fold, as the operation log records it (a log of one operation's bytes). */ recorded: Uint8Array };
   cancelRotation: Record<string, never>;
   previewSplit: {
     /** x0, y0, x1, y1 per face the line would cut (stride 4), crease-pattern coordinates, every layer. */
@@ -176,8 +155,8 @@ export interface ResponsePayloads {
     initial: Uint8Array;
     /** The settled state after each operation, in order. */
     snapshots: Uint8Array[];
-    /** Set when a step failed: its index and the reason; `snapshots` then holds the steps before it. */
-    failed: { step: number; message: string } | null;
+    /** Set when a step failed: its index, the solver's reason code and the message; `snapshots` then holds the steps before it. */
+    failed: { step: number; reason: string; message: string } | null;
   };
   beginFold: { angleRadians: number };
   collapseFrame: Record<string, never>;
@@ -198,6 +177,8 @@ export interface SolverErrorResponse {
   kind: 'error';
   id: number;
   ok: false;
+  /** The solver's stable code for what went wrong ('not-there', 'bad-snapshot', …; 'error' when it has none). */
+  reason: string;
   message: string;
 }
 
@@ -246,13 +227,17 @@ export function transferablesOf(message: SolverRequest | WorkerMessage): ArrayBu
     case 'apply':
     case 'endRotation':
       if ('snapshot' in message && message.snapshot) buffers.push(message.snapshot.buffer);
+      if ('recorded' in message && message.recorded) buffers.push(message.recorded.buffer);
       break;
     case 'replay':
       if ('snapshots' in message) buffers.push(message.initial.buffer, ...message.snapshots.map((snapshot) => snapshot.buffer));
+      else buffers.push(message.log.buffer);
       break;
-    case 'hello':
     case 'beginFold':
     case 'collapseFrame':
+      if ('operation' in message) buffers.push(message.operation.buffer);
+      break;
+    case 'hello':
     case 'replayProgress':
     case 'axisFor':
     case 'beginRotation':
@@ -269,19 +254,6 @@ export function transferablesOf(message: SolverRequest | WorkerMessage): ArrayBu
   // transferred (it would detach the module's memory): only plain, distinct
   // ArrayBuffers qualify.
   return [...new Set(buffers)].filter((b): b is ArrayBuffer => b instanceof ArrayBuffer);
-}
-
-function modelBuffersOf(m: ModelBuffers): ArrayBufferLike[] {
-  return [
-    m.positions.buffer,
-    m.creasePatternPositions.buffer,
-    m.triangles.buffer,
-    m.edges.buffer,
-    m.foldAngles.buffer,
-    m.faceVertices.buffer,
-    m.faceLayers.buffer,
-    m.faceOrders.buffer,
-  ];
 }
 
 export function assertNever(value: never): never {

@@ -5,19 +5,9 @@
 // yielding to the event loop so requests get in between. Once settled it posts
 // `settled` and schedules nothing: an idle worker costs no CPU.
 
-import init, { Paper } from '../solver-wasm/solver.js';
 import wasmUrl from '../solver-wasm/solver_bg.wasm?url';
 import { readModelBuffers } from './model-buffers';
-import {
-  applyRecorded,
-  locateCollapse,
-  locateFold,
-  recordCrease,
-  recordFold,
-  recordSquash,
-  type RecordedOperation,
-} from '../sequence/recorded-operation';
-import { replayStep, ReplayError, settleDef, settleFully } from '../sequence/replay';
+import { LogReplay, loadSolver, Paper, PaperError, type Commit, type SettleReport } from './paper';
 import {
   assertNever,
   transferablesOf,
@@ -31,18 +21,17 @@ import {
 } from './protocol';
 
 /**
- * Spring relaxation settings. The calls into WASM are exactly those of a
- * replay (`settleDef`: iterations per call, tolerance, and the budget of calls
- * after which a paper that will not converge is left as it is), so what the
- * page shows after a gesture is what a replay of the log gives; only the
- * slicing in time is the worker's own, and it does not change the result.
+ * The worker's own timing. How the paper settles (the calls into the
+ * solver, their tolerance, the budget after which a paper that will not
+ * converge is left as it is) is the solver's (`settleStep`), the same calls
+ * a replay makes, so what the page shows after a gesture is what a replay
+ * of the log gives; slicing them in time does not change the result.
  */
-const relaxDef = {
-  ...settleDef,
+const timing = {
   /** CPU time per slice before positions are posted and the event loop gets a turn (ms). */
   sliceBudgetMs: 12,
-  /** Largest angle step when a whole rotation is applied at once (radians, 5°). */
-  replayStepRadians: (5 * Math.PI) / 180,
+  /** How often a replay posts its progress (ms). */
+  replayProgressMs: 50,
 } as const;
 
 /** The worker's global scope, typed here because the page's tsconfig uses the DOM library. */
@@ -53,17 +42,11 @@ interface WorkerScope {
 const scope = self as unknown as WorkerScope;
 
 let paper: Paper | null = null;
-/** The state before the open rotation gesture, to return to on cancel. */
-let beforeRotation: Uint8Array | null = null;
-/** The face and crease of the open rotation gesture. */
-let rotation: { face: number; edge: number } | null = null;
 let relaxTimer: ReturnType<typeof setTimeout> | null = null;
-/** Calls into `relax` since the last change (the budget is `relaxDef.maxCalls`). */
-let relaxCalls = 0;
 let status: RelaxStatus = { maxSpringError: 0, settled: true, iterations: 0 };
 let dead = false;
 
-const wasmReady = init({ module_or_path: wasmUrl });
+const wasmReady = loadSolver(wasmUrl);
 
 function post(message: WorkerMessage): void {
   scope.postMessage(message, transferablesOf(message));
@@ -81,40 +64,31 @@ function postModel(): void {
 
 // ------------------------------------------------------------------ relaxation
 
+/** After a change: settle in slices (the solver counts its calls from the change). */
 function startRelaxing(): void {
   status = { maxSpringError: paper?.maxSpringError() ?? 0, settled: false, iterations: 0 };
-  relaxCalls = 0;
   if (relaxTimer === null) relaxTimer = setTimeout(relaxSlice, 0);
 }
 
-/** One call into the solver; true when the paper is at rest (converged, or out of budget). */
-function relaxOnce(p: Paper): boolean {
-  const [iterations = 0, maxSpringError = 0, settledFlag = 0] = p.relax(relaxDef.iterationsPerCall, relaxDef.tolerance);
-  relaxCalls++;
-  status.iterations += iterations;
-  status.maxSpringError = maxSpringError;
-  const converged = settledFlag === 1;
-  status.stuck = !converged && relaxCalls >= relaxDef.maxCalls;
-  return converged || status.stuck;
+function statusOf(report: SettleReport): RelaxStatus {
+  return { maxSpringError: report.maxError, settled: report.atRest, iterations: report.iterations, stuck: report.stuck };
 }
 
-function postAtRest(p: Paper): void {
-  status.settled = true;
+function postAtRest(p: Paper, report: SettleReport): void {
+  status = statusOf(report);
   post({ kind: 'positions', positions: p.positions(), status: { ...status } });
   // Mid-gesture states are not restore points: only a closed gesture is committed.
-  post({ kind: 'settled', status: { ...status }, snapshot: beforeRotation ? null : p.snapshot() });
+  post({ kind: 'settled', status: { ...status }, snapshot: p.gestureOpen ? null : p.snapshot() });
 }
 
 /**
- * Settles what is still relaxing, at once, before a gesture starts from it:
- * the state a gesture is recorded from is the settled state a replay starts
- * from, however fast the user was.
+ * Settles what is still relaxing, at once, before a gesture starts from it
+ * (the solver would too; this posts the state it comes to rest in).
  */
 function finishRelaxing(): void {
   if (relaxTimer === null || !paper) return;
   stopRelaxing();
-  while (!relaxOnce(paper));
-  postAtRest(paper);
+  postAtRest(paper, paper.settleFinish());
 }
 
 function stopRelaxing(): void {
@@ -127,12 +101,12 @@ function relaxSlice(): void {
   if (dead || !paper) return;
   try {
     const start = performance.now();
-    let atRest = false;
-    do atRest = relaxOnce(paper);
-    while (!atRest && performance.now() - start < relaxDef.sliceBudgetMs);
-    if (atRest) {
-      postAtRest(paper);
+    let report = paper.settleStep();
+    while (!report.atRest && performance.now() - start < timing.sliceBudgetMs) report = paper.settleStep();
+    if (report.atRest) {
+      postAtRest(paper, report);
     } else {
+      status = statusOf(report);
       post({ kind: 'positions', positions: paper.positions(), status: { ...status } });
       relaxTimer = setTimeout(relaxSlice, 0);
     }
@@ -143,40 +117,28 @@ function relaxSlice(): void {
 
 // ------------------------------------------------------------------ requests
 
-/**
- * Turns a gesture's operation into the recorded one (crease-pattern
- * geometry on a grid; see ../sequence/recorded-operation.ts). A fold line is
- * made live to learn which creases it makes; `p` is left changed.
- */
-function recordOperation(p: Paper, operation: PaperOperation): RecordedOperation | null {
+/** Commits a gesture in the solver: recorded, the paper back to before it, the record applied. */
+function commitOperation(p: Paper, operation: PaperOperation): Commit {
   switch (operation.kind) {
-    case 'splitPerspective': {
-      const [e, a, b] = [operation.eye, operation.rayA, operation.rayB];
-      return p.splitPerspective(e[0], e[1], e[2], a[0], a[1], a[2], b[0], b[1], b[2]) > 0 ? recordCrease(p) : null;
-    }
-    case 'splitOrthographic': {
-      const [a, b, d] = [operation.pointA, operation.pointB, operation.viewDirection];
-      return p.splitOrthographic(a[0], a[1], a[2], b[0], b[1], b[2], d[0], d[1], d[2]) > 0 ? recordCrease(p) : null;
-    }
+    case 'splitPerspective':
+      return p.commitPerspective(operation.eye, operation.rayA, operation.rayB);
+    case 'splitOrthographic':
+      return p.commitOrthographic(operation.pointA, operation.pointB, operation.viewDirection);
     case 'rotate':
-      return recordFold(p, operation.face, operation.edge, operation.angleRadians);
+      return p.commitRotate(operation.face, operation.edge, operation.angleRadians);
     case 'squash':
-      return recordSquash(operation.direction, operation.point, operation.factor);
+      return p.commitSquash(operation.direction, operation.point, operation.factor);
     default:
       return assertNever(operation);
   }
 }
 
-/**
- * Commits a recorded operation onto the state `before` (snapshot bytes): the
- * paper becomes exactly what a replay of the log gives.
- */
-function commitRecorded(before: Uint8Array, recorded: RecordedOperation): { p: Paper; facesSplit: number } {
+/** Replaces the live paper. */
+function setPaper(next: Paper): Paper {
   stopRelaxing();
   paper?.free();
-  paper = Paper.fromSnapshot(before);
-  const facesSplit = applyRecorded(paper, recorded);
-  return { p: paper, facesSplit };
+  paper = next;
+  return next;
 }
 
 type Payload<K extends SolverRequestKind> = ResponsePayloads[K];
@@ -200,41 +162,30 @@ function handle(request: SolverRequest): Payload<SolverRequestKind> {
       return { wasmVertexCount } satisfies Payload<'hello'>;
     }
     case 'load': {
-      stopRelaxing();
-      paper?.free();
-      paper = request.snapshot ? Paper.fromSnapshot(request.snapshot) : new Paper();
-      beforeRotation = null;
-      rotation = null;
+      const p = setPaper(request.snapshot ? Paper.fromSnapshot(request.snapshot) : new Paper());
       startRelaxing();
       postModel();
-      return { snapshot: paper.snapshot() } satisfies Payload<'load'>;
+      return { snapshot: p.snapshot() } satisfies Payload<'load'>;
     }
     case 'snapshot':
       finishRelaxing();
       return { snapshot: requirePaper().snapshot() } satisfies Payload<'snapshot'>;
     case 'apply': {
       finishRelaxing();
-      const before = requirePaper().snapshot();
-      const recorded = recordOperation(requirePaper(), request.operation);
-      if (recorded === null) {
-        // A fold line that cut nothing: nothing changed, nothing to record.
-        return { facesSplit: 0, snapshot: before, recorded: null } satisfies Payload<'apply'>;
-      }
-      const { p, facesSplit } = commitRecorded(before, recorded);
+      const p = requirePaper();
+      const { facesSplit, recorded } = commitOperation(p, request.operation);
+      // A fold line that cut nothing: nothing changed, nothing recorded.
+      if (recorded === null) return { facesSplit: 0, snapshot: p.snapshot(), recorded: null } satisfies Payload<'apply'>;
       startRelaxing();
       postModel();
       return { facesSplit, snapshot: p.snapshot(), recorded } satisfies Payload<'apply'>;
     }
     case 'axisFor': {
-      const [x, y, z] = request.point;
-      return { edge: requirePaper().axisFor(request.face, x, y, z) } satisfies Payload<'axisFor'>;
+      return { edge: requirePaper().axisFor(request.face, request.point) } satisfies Payload<'axisFor'>;
     }
     case 'beginRotation': {
       finishRelaxing();
-      const p = requirePaper();
-      beforeRotation = p.snapshot();
-      p.beginRotation(request.face, request.edge);
-      rotation = { face: request.face, edge: request.edge };
+      requirePaper().beginRotation(request.face, request.edge);
       postModel();
       return {} satisfies Payload<'beginRotation'>;
     }
@@ -243,27 +194,15 @@ function handle(request: SolverRequest): Payload<SolverRequestKind> {
       startRelaxing();
       return {} satisfies Payload<'setRotation'>;
     case 'endRotation': {
-      const live = requirePaper();
-      const before = beforeRotation;
-      const [face, edge] = [rotation?.face ?? -1, rotation?.edge ?? -1];
-      const angle = live.rotationAxis()[6] ?? 0;
-      live.endRotation();
-      beforeRotation = null;
-      rotation = null;
-      if (!before || face < 0) throw new Error('no rotation to end');
-      const recorded = recordFold(live, face, edge, angle);
-      const { p } = commitRecorded(before, recorded);
+      const p = requirePaper();
+      const recorded = p.endRotation();
       startRelaxing();
       postModel();
       return { snapshot: p.snapshot(), recorded } satisfies Payload<'endRotation'>;
     }
     case 'cancelRotation': {
-      if (beforeRotation) {
-        stopRelaxing();
-        paper?.free();
-        paper = Paper.fromSnapshot(beforeRotation);
-        beforeRotation = null;
-        rotation = null;
+      const p = requirePaper();
+      if (p.cancelRotation()) {
         startRelaxing();
         postModel();
       }
@@ -272,30 +211,22 @@ function handle(request: SolverRequest): Payload<SolverRequestKind> {
     case 'previewSplit': {
       const op = request.operation;
       const p = requirePaper();
-      if (op.kind === 'splitPerspective') {
-        const [e, a, b] = [op.eye, op.rayA, op.rayB];
-        return { segments: p.previewPerspective(e[0], e[1], e[2], a[0], a[1], a[2], b[0], b[1], b[2]) } satisfies Payload<'previewSplit'>;
-      }
-      const [a, b, d] = [op.pointA, op.pointB, op.viewDirection];
-      return { segments: p.previewOrthographic(a[0], a[1], a[2], b[0], b[1], b[2], d[0], d[1], d[2]) } satisfies Payload<'previewSplit'>;
+      const segments =
+        op.kind === 'splitPerspective' ? p.previewPerspective(op.eye, op.rayA, op.rayB) : p.previewOrthographic(op.pointA, op.pointB, op.viewDirection);
+      return { segments } satisfies Payload<'previewSplit'>;
     }
     case 'replay':
-      return replay(request.operations, request.maxFaces);
+      return replay(request.log);
     case 'collapseFrame': {
       finishRelaxing();
-      const p = requirePaper();
-      const { face, radians } = locateCollapse(p, request.operation);
-      const positions = p.collapsePositions(face, Float64Array.from(request.operation.segments), radians, request.t);
+      const positions = requirePaper().collapseFrame(request.operation, request.t);
       post({ kind: 'positions', positions, status: { ...status } });
       return {} satisfies Payload<'collapseFrame'>;
     }
     case 'beginFold': {
       finishRelaxing();
       const p = requirePaper();
-      const { face, edge, angleRadians } = locateFold(p, request.operation);
-      beforeRotation = p.snapshot();
-      p.beginRotation(face, edge);
-      rotation = { face, edge };
+      const angleRadians = p.beginFold(request.operation);
       postModel();
       return { angleRadians } satisfies Payload<'beginFold'>;
     }
@@ -317,37 +248,35 @@ function handle(request: SolverRequest): Payload<SolverRequestKind> {
 }
 
 /**
- * A log replayed from a fresh sheet on a temporary Paper, exactly as
- * ../sequence/replay.ts does (so the states are those a replay anywhere
- * gives), with the state after every step and progress events on the way.
- * The live paper is untouched: the page loads the step it wants to show.
+ * A log replayed from a fresh sheet by the solver, one step at a time, with
+ * the state after every step and progress events on the way. The live
+ * paper is untouched: the page loads the step it wants to show.
  */
-function replay(operations: readonly RecordedOperation[], maxFaces: number): Payload<'replay'> {
-  const temporary = new Paper();
+function replay(log: Uint8Array): Payload<'replay'> {
+  const replaying = new LogReplay(log);
   try {
-    settleFully(temporary);
-    const initial = temporary.snapshot();
+    const initial = replaying.snapshot();
     const snapshots: Uint8Array[] = [];
     let failed: Payload<'replay'>['failed'] = null;
     let lastProgress = performance.now();
-    for (const [step, op] of operations.entries()) {
+    for (;;) {
       try {
-        replayStep(temporary, op, step, { maxFaces });
+        if (!replaying.step()) break;
       } catch (error) {
-        if (!(error instanceof ReplayError)) throw error;
-        failed = { step, message: error.message };
+        if (!(error instanceof PaperError) || error.step === null) throw error;
+        failed = { step: error.step, reason: error.reason, message: error.message };
         break;
       }
-      snapshots.push(temporary.snapshot());
-      if (performance.now() - lastProgress > 50) {
-        post({ kind: 'replayProgress', done: step + 1, total: operations.length });
+      snapshots.push(replaying.snapshot());
+      if (performance.now() - lastProgress > timing.replayProgressMs) {
+        post({ kind: 'replayProgress', done: replaying.done, total: replaying.total });
         lastProgress = performance.now();
       }
     }
-    post({ kind: 'replayProgress', done: snapshots.length, total: operations.length });
+    post({ kind: 'replayProgress', done: snapshots.length, total: replaying.total });
     return { initial, snapshots, failed };
   } finally {
-    temporary.free();
+    replaying.free();
   }
 }
 
@@ -377,7 +306,8 @@ scope.onmessage = (event) => {
     } catch (error) {
       if (isWasmPanic(error)) return die(error);
       const message = error instanceof Error ? error.message : String(error);
-      post({ kind: 'error', id: request.id, ok: false, message });
+      const reason = error instanceof PaperError ? error.reason : 'error';
+      post({ kind: 'error', id: request.id, ok: false, reason, message });
     }
   });
 };

@@ -10,15 +10,12 @@ import { openTsuru, tsuruReady } from '../support/app';
 import { drawLine, foldOver, settle } from '../support/folding';
 import { readFileSync } from 'node:fs';
 import { galleryModels, parseGallerySequence } from '../../../web/sequence/gallery';
-import { replayAll } from '../../../web/sequence/replay';
-import { loadSolver } from '../../unit/support/real-wasm';
+import { replayed } from '../../unit/support/real-wasm';
 
 /** A gallery model replayed in Node with the same WASM (where tests/unit/gallery.test.ts pins its hash). */
 function replayedInNode(name: string): number[] {
-  const Paper = loadSolver();
   const json: unknown = JSON.parse(readFileSync(new URL(`../../../public/gallery/${name}.json`, import.meta.url), 'utf8'));
-  const paper = new Paper();
-  replayAll(paper, parseGallerySequence(json).steps.map((s) => s.operation));
+  const paper = replayed(parseGallerySequence(json).steps.map((s) => s.operation));
   const positions = Array.from(paper.positions());
   paper.free();
   return positions;

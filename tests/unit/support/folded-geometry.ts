@@ -3,7 +3,7 @@
 // vertex. For tests that check what a model looks like, not just its hash.
 
 import { convexHullArea } from './hull';
-import type { Paper } from '../../../web/solver-wasm/solver.js';
+import type { Paper } from '../../../web/solver/paper';
 
 export interface FaceGeometry {
   face: number;

@@ -1,15 +1,17 @@
 // The tools driving the real solver (WASM, in Node) through a ToolContext
 // like the page's: a diagonal crease drawn with both ends snapped to corners,
 // the triangle folded over by 180° with the fold tool, then undo and redo
-// through the history, bit for bit. The context commits as the worker does:
-// the gesture is turned into a recorded operation, the paper is put back as it
-// was before the gesture and the recorded operation is applied to it.
+// through the history, bit for bit. The context commits as the worker does,
+// by the solver's own commit: the gesture is turned into a recorded
+// operation, the paper is put back as it was before the gesture and the
+// recorded operation is applied to it.
 
 import { describe, expect, it } from 'vitest';
 import { History } from '../../../web/history/history';
-import type { Paper } from '../../../web/solver-wasm/solver.js';
+import type { Paper } from '../../../web/solver/paper';
 import type { PaperOperation } from '../../../web/solver/protocol';
-import { applyRecorded, recordCrease, recordFold, type RecordedOperation } from '../../../web/sequence/recorded-operation';
+import type { RecordedOperation } from '../../../web/sequence/recorded-operation';
+import { operationOf } from '../../../web/sequence/share-link';
 import type { Ray, ViewTilt } from '../../../web/tools/rotation-angle';
 import type { ScreenGeometry, ScreenPoint } from '../../../web/tools/snapping';
 import type { CommittedGesture, CreaseGuides, PickHit, RotationDiscView, ToolContext, ToolId } from '../../../web/tools/tool';
@@ -28,8 +30,6 @@ class RealContext implements ToolContext {
   readonly isPerspective = false;
   readonly messages: string[] = [];
   readonly discs: (RotationDiscView | null)[] = [];
-  private rotationStart: Uint8Array | null = null;
-  private rotation: { face: number; edge: number } | null = null;
 
   constructor(
     public paper: Paper,
@@ -72,8 +72,8 @@ class RealContext implements ToolContext {
     }
     if (!best) return null;
     const world = add(origin, scale(direction, best.t));
-    const cp = this.paper.creasePatternPointOf(best.face, world[0], world[1], world[2]);
-    return { face: best.face, world, creasePattern: [cp[0]!, cp[1]!] };
+    const cp = this.paper.creasePatternPointOf(best.face, world)!;
+    return { face: best.face, world, creasePattern: cp };
   }
   visibleGeometry(): ScreenGeometry {
     const cp = this.paper.creasePatternPositions();
@@ -97,42 +97,25 @@ class RealContext implements ToolContext {
     return edge < this.paper.edgeCount() ? [this.position(edges[edge * 3]!), this.position(edges[edge * 3 + 1]!)] : null;
   }
   async axisFor(face: number, w: Vec3): Promise<number> {
-    return this.paper.axisFor(face, w[0], w[1], w[2]);
+    return this.paper.axisFor(face, w);
   }
   async beginRotation(face: number, edge: number): Promise<void> {
-    this.rotationStart = this.paper.snapshot();
-    this.rotation = { face, edge };
     this.paper.beginRotation(face, edge);
   }
   async setRotation(angle: number): Promise<void> {
     this.paper.setRotation(angle);
   }
   async endRotation(): Promise<CommittedGesture> {
-    const angle = this.paper.rotationAxis()[6]!;
-    this.paper.endRotation();
-    const { face, edge } = this.rotation!;
-    const recorded = recordFold(this.paper, face, edge, angle);
-    this.replayOnto(this.rotationStart!, recorded);
+    const recorded = operationOf(this.paper.endRotation());
     return { snapshot: this.paper.snapshot(), recorded };
   }
   async cancelRotation(): Promise<void> {
-    if (this.rotationStart) this.load(this.rotationStart);
+    this.paper.cancelRotation();
   }
   async apply(operation: PaperOperation): Promise<{ facesSplit: number; snapshot: Uint8Array; recorded: RecordedOperation | null }> {
     if (operation.kind !== 'splitOrthographic') throw new Error(`not used here: ${operation.kind}`);
-    const before = this.paper.snapshot();
-    const { pointA: p, pointB: q, viewDirection: d } = operation;
-    if (this.paper.splitOrthographic(p[0], p[1], p[2], q[0], q[1], q[2], d[0], d[1], d[2]) === 0) {
-      return { facesSplit: 0, snapshot: before, recorded: null };
-    }
-    const recorded = recordCrease(this.paper);
-    const facesSplit = this.replayOnto(before, recorded);
-    return { facesSplit, snapshot: this.paper.snapshot(), recorded };
-  }
-  /** As the worker commits: the recorded operation applied to the state before the gesture. */
-  private replayOnto(before: Uint8Array, recorded: RecordedOperation): number {
-    this.load(before);
-    return applyRecorded(this.paper, recorded);
+    const { facesSplit, recorded } = this.paper.commitOrthographic(operation.pointA, operation.pointB, operation.viewDirection);
+    return { facesSplit, snapshot: this.paper.snapshot(), recorded: recorded && operationOf(recorded) };
   }
   load(snapshot: Uint8Array): void {
     this.paper.free();
@@ -231,7 +214,7 @@ describe('the tools on the real solver', () => {
     const ctx = new RealContext(new PaperClass(), () => {
       throw new Error('nothing should be committed');
     });
-    expect(ctx.paper.splitOrthographic(0, 0, 10, 1, 1, 10, 0, 0, -1)).toBe(1);
+    expect(ctx.paper.splitOrthographic([0, 0, 10], [1, 1, 10], [0, 0, -1])).toBe(1);
     const before = ctx.paper.positionsF64().slice();
     const manager = new ToolManager(ctx, { initialTool: 'fold' });
     manager.pointerDown(ctx.project([0.8, 0.2, 0]));
