@@ -5,27 +5,28 @@
 // geometry only, like every other.
 //
 // The model lies in a plane z = const, seen from +z. A fold line is a world
-// line in that plane, already creased through the layers it folds.
-
-const NO_FACE = 0xffffffff;
+// line in that plane, already creased through the layers it folds. The
+// signs of fold angles are the solver's (`halfTurnTowards`, `edgeInLoop`);
+// `t` is what ./fold.mjs `loadTsuru` loads.
 
 /** Faces and creases of the paper as plain objects. */
-export function readModel(paper) {
-  const fv = paper.faceVertices();
+export function readModel(t, paper) {
+  const { NO_FACE } = t.solverLimits();
   const cp = paper.creasePatternPositionsF64();
   const pos = paper.positionsF64();
   const layers = paper.faceLayers();
   const faces = [];
-  for (let at = 0, f = 0; at < fv.length; f++) {
-    const n = fv[at];
-    const loop = Array.from(fv.subarray(at + 1, at + 1 + n));
-    at += n + 1;
+  let f = 0;
+  for (const view of t.faceLoops(paper.faceVertices())) {
+    const loop = Array.from(view);
+    const n = loop.length;
     const world = loop.map((v) => [pos[3 * v], pos[3 * v + 1], pos[3 * v + 2]]);
     let nz = 0;
     for (let k = 0; k < n; k++) nz += (world[k][0] - world[(k + 1) % n][0]) * (world[k][1] + world[(k + 1) % n][1]);
     const centre = world.reduce((s, p) => [s[0] + p[0] / n, s[1] + p[1] / n, s[2] + p[2] / n], [0, 0, 0]);
     const cpCentre = loop.reduce((s, v) => [s[0] + cp[2 * v] / n, s[1] + cp[2 * v + 1] / n], [0, 0]);
     faces.push({ face: f, loop, world, centre, cpCentre, up: Math.sign(nz), height: layers[f] * Math.sign(nz) });
+    f++;
   }
   const e = paper.edges();
   const ef = paper.edgeFaces();
@@ -54,17 +55,13 @@ const side = ([a, b], p) => (b[0] - a[0]) * (p[1] - a[1]) - (b[1] - a[1]) * (p[0
  * crease-pattern segments of the crease that made it (for which creases
  * lie on it — exact, where world positions carry spring noise).
  */
-export function foldLine(world, creaseOp) {
+export function foldLine(t, world, creaseOp) {
   const segments = [];
   for (let k = 0; k < creaseOp.segments.length; k += 4) segments.push(creaseOp.segments.slice(k, k + 4));
-  const near = ([x0, y0, x1, y1], [u, v]) => {
-    const [dx, dy] = [x1 - x0, y1 - y0];
-    const t = Math.max(0, Math.min(1, ((u - x0) * dx + (v - y0) * dy) / (dx * dx + dy * dy)));
-    return Math.hypot(x0 + t * dx - u, y0 + t * dy - v) < 1e-5;
-  };
+  const on = (s, point) => t.Paper.onSegment(point, s);
   return {
     world,
-    holds: (e) => segments.some((s) => near(s, e.cp.slice(0, 2)) && near(s, e.cp.slice(2, 4))),
+    holds: (e) => segments.some((s) => on(s, e.cp.slice(0, 2)) && on(s, e.cp.slice(2, 4))),
   };
 }
 
@@ -120,33 +117,13 @@ export function flapOf(model, line, seeds) {
 }
 
 /**
- * The fold angle that turns face `moving` about crease `e` by a half turn
- * so that it first rises towards +z (`towards` = 1) or sinks (−1).
- */
-function halfTurn(model, e, moving, towards) {
-  const still = e.faces[0] === moving ? e.faces[1] : e.faces[0];
-  const g = model.faces[still];
-  // The crease as it runs in the still face's loop.
-  const k = g.loop.indexOf(e.a);
-  const forward = g.loop[(k + 1) % g.loop.length] === e.b;
-  const [from, to] = forward ? e.world : [e.world[1], e.world[0]];
-  const axis = [to[0] - from[0], to[1] - from[1], to[2] - from[2]];
-  const c = model.faces[moving].centre;
-  const r = [c[0] - from[0], c[1] - from[1]];
-  // z of axis × r: the way a positive turn about the axis moves the face.
-  const lift = axis[0] * r[1] - axis[1] * r[0];
-  // The solver turns the face across a crease by −angle about the axis.
-  return -towards * Math.sign(lift) * Math.PI;
-}
-
-/**
  * Targets for folding the flap `moving` over `line`: each crease on the
  * line between the flap and the rest turns by a half turn (folds, or
  * unfolds if it was folded). `towards(e)` gives +1 (rise first) or −1 per
  * crease; for an inside reverse fold `reverse` lists the flap's own creases
  * that turn inside out (their angle flips sign).
  */
-export function foldTargets(model, line, moving, towards, reverse = []) {
+export function foldTargets(paper, model, line, moving, towards, reverse = []) {
   const targets = [];
   for (const e of model.edges) {
     if (!e.crease) continue;
@@ -154,7 +131,7 @@ export function foldTargets(model, line, moving, towards, reverse = []) {
     if (m0 === m1) continue;
     if (!line.holds(e)) throw new Error(`crease ${e.edge} joins the flap off the line`);
     const folded = Math.abs(e.angle) > Math.PI / 2;
-    targets.push({ e, angle: folded ? 0 : halfTurn(model, e, m0 ? e.faces[0] : e.faces[1], towards(e)) });
+    targets.push({ e, angle: folded ? 0 : paper.halfTurnTowards(e.edge, m0 ? e.faces[0] : e.faces[1], [0, 0, towards(e)]) });
   }
   for (const e of reverse) targets.push({ e, angle: -Math.sign(e.angle) * Math.PI });
   return targets;
@@ -165,15 +142,14 @@ export function foldTargets(model, line, moving, towards, reverse = []) {
  * a world angle: `degrees` towards unfolding (each crease on the line moves
  * that far back towards flat), e.g. 90 to open a flap folded flat halfway.
  */
-export function openTargets(model, line, moving, degrees) {
+export function openTargets(paper, model, line, moving, degrees) {
   const [a, b] = line.world;
   const along = [b[0] - a[0], b[1] - a[1]];
   const boundary = model.edges.filter((e) => e.crease && moving.has(e.faces[0]) !== moving.has(e.faces[1]));
   // σ: +1 when the crease runs along the line in its still face's loop.
   const sigma = (e) => {
     const still = moving.has(e.faces[0]) ? e.faces[1] : e.faces[0];
-    const loop = model.faces[still].loop;
-    const forward = loop[(loop.indexOf(e.a) + 1) % loop.length] === e.b;
+    const forward = paper.edgeInLoop(still, e.edge)?.[0] === e.a;
     const [p, q] = forward ? e.world : [e.world[1], e.world[0]];
     return Math.sign((q[0] - p[0]) * along[0] + (q[1] - p[1]) * along[1]);
   };

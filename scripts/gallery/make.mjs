@@ -5,15 +5,11 @@
 
 import { writeFileSync } from 'node:fs';
 import { join } from 'node:path';
-import { runnerImport } from 'vite';
 import { covers } from './flaps.mjs';
 import { Folder, loadTsuru } from './fold.mjs';
 
 const t = await loadTsuru();
 const root = join(import.meta.dirname, '..', '..');
-const { encodeShareFragment } = (
-  await runnerImport(join(root, 'web/sequence/share-link.ts'), { logLevel: 'silent', configFile: false })
-).module;
 const out = join(root, 'public', 'gallery');
 const tan = Math.tan(Math.PI / 8);
 
@@ -188,9 +184,8 @@ function worldOfCorner(paper, u, v) {
 for (const [name, make] of Object.entries(models)) {
   const sequence = make();
   writeFileSync(join(out, `${name}.json`), `${JSON.stringify(sequence, null, 1)}\n`);
-  const link = encodeShareFragment(sequence.steps.map((s) => s.operation));
-  const p = new t.Paper();
-  t.replayAll(p, sequence.steps.map((s) => s.operation));
+  const link = t.encodeShareFragment(sequence.steps.map((s) => s.operation));
+  const p = t.Paper.replay(t.encodeLog(sequence.steps.map((s) => s.operation)));
   console.log(
     `${name}: ${sequence.steps.length} steps, ${p.faceCount()} faces, max spring error ${p.maxSpringError().toExponential(2)}, share link ${link.length} characters`,
   );

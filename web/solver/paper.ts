@@ -175,6 +175,11 @@ export class Paper {
     return Paper.wrap(call(() => RawPaper.fromCreasePattern(f64(segments))));
   }
 
+  /** Whether a crease-pattern point lies on a segment [x0, y0, x1, y1] (the solver's one tolerance). */
+  static onSegment(point: Point2, segment: ArrayLike<number>): boolean {
+    return RawPaper.onSegment(f64(point), f64(segment));
+  }
+
   /** A whole log (its bytes) replayed from a fresh sheet; throws a `PaperError` with the failed `step`. */
   static replay(log: Uint8Array, maxFaces?: number): Paper {
     return Paper.wrap(call(() => RawPaper.replay(log, maxFaces)));
@@ -339,6 +344,19 @@ export class Paper {
   /** A whole fold at once, live and not recorded, in increments of at most `maxStep` radians. */
   rotateFace(face: number, edge: number, angle: number, maxStep: number): SolveReport {
     return solveReport(call(() => this.raw.rotateFace(face, edge, angle, maxStep)));
+  }
+  /** +1 when a positive `setRotation` of `face` about `edge` first moves its crease-pattern point `at` towards `towards`, −1 otherwise. */
+  turnSense(face: number, edge: number, at: Point2, towards: Vec3): number {
+    return call(() => this.raw.turnSense(face, edge, f64(at), f64(towards)));
+  }
+  /** The fold angle (±π) turning `moving` across its crease `edge` by a half turn, first towards `towards`; null if no crease of it. */
+  halfTurnTowards(edge: number, moving: number, towards: Vec3): number | null {
+    return call(() => this.raw.halfTurnTowards(edge, moving, f64(towards))) ?? null;
+  }
+  /** `edge` as it runs in `face`'s counter-clockwise loop, [from, to] (the face on its left); null if not an edge of it. */
+  edgeInLoop(face: number, edge: number): readonly [number, number] | null {
+    const ends = this.raw.edgeInLoop(face, edge);
+    return ends.length === 2 ? [ends[0]!, ends[1]!] : null;
   }
   /** Relaxes within a budget to a tolerance. */
   relax(maxIterations: number, tolerance: number): SolveReport {

@@ -42,6 +42,25 @@ pub fn creases_on_segment(paper: &Paper, a: DVec2, b: DVec2) -> Vec<EdgeId> {
         .collect()
 }
 
+/// The fold angle, ±π, that turns face `moving` across crease `e` by a
+/// half turn (a collapse's target for that crease, see [`face_motions`])
+/// so that the face first moves towards `towards` (its centre's velocity
+/// at the start of the turn, seen along that direction). None when `e` is
+/// not a crease of `moving`.
+pub fn half_turn_towards(paper: &Paper, e: EdgeId, moving: FaceId, towards: DVec3) -> Option<f64> {
+    let edge = paper.edges.get(e as usize)?;
+    if !edge.is_crease() || !edge.faces.contains(&moving) {
+        return None;
+    }
+    let still = if edge.faces[0] == moving { edge.faces[1] } else { edge.faces[0] };
+    let (from, to) = paper.edge_in_loop(still, e)?;
+    let (from, to) = (paper.pos[from as usize], paper.pos[to as usize]);
+    // The face across turns by −angle about from → to: a turn +φ moves its
+    // centre along (to − from) × r.
+    let lift = (to - from).cross(paper.face_centroid(moving) - from).dot(towards);
+    Some(if lift == 0.0 { 0.0 } else { -lift.signum() * std::f64::consts::PI })
+}
+
 /// The motion of every face (a rigid motion of the world) when each
 /// crease e turns by `change(e)` radians from where it is now (positive
 /// towards valley), face `fixed` staying still: walking breadth-first from

@@ -215,6 +215,21 @@ impl Sheet {
             .map(|(_, k)| face.edges[k])
     }
 
+    /// +1 when a turn of face `f` about its edge `e` by a positive angle
+    /// (right-handed about the edge's a → b, the rotation gesture's sense)
+    /// first moves the face's crease-pattern point `at` towards `towards`,
+    /// −1 otherwise: how a script asks for a fold that lifts a flap
+    /// towards the viewer.
+    pub fn turn_sense(&self, f: FaceId, e: EdgeId, at: DVec2, towards: DVec3) -> Result<f64, SheetError> {
+        if f as usize >= self.paper.faces.len() {
+            return Err(SheetError::NoSuchFace);
+        }
+        let edge = self.paper.edges.get(e as usize).ok_or(SheetError::NoSuchEdge)?;
+        let (a, b) = (self.paper.pos[edge.a as usize], self.paper.pos[edge.b as usize]);
+        let velocity = (b - a).cross(self.paper.world_of_cp(f, at) - a);
+        Ok(if velocity.dot(towards) > 0.0 { 1.0 } else { -1.0 })
+    }
+
     /// Starts rotating face `f` about its crease `e`: the face becomes
     /// kinematic (its vertices follow the rotation exactly), the rest of the
     /// sheet follows through the springs.

@@ -145,6 +145,18 @@ impl PaperHandle {
         self.folding.sheet.paper.checked_world_of_cp(face, glam::DVec2::new(u, v)).map_or_else(Vec::new, |p| vec![p.x, p.y, p.z])
     }
 
+    /// Whether the crease-pattern point [u, v] lies on the segment
+    /// [x0, y0, x1, y1]: the one such predicate, with the solver's tolerance.
+    #[wasm_bindgen(js_name = onSegment)]
+    pub fn on_segment(point: &[f64], segment: &[f64]) -> bool {
+        match (point, segment) {
+            (&[u, v], &[x0, y0, x1, y1]) => {
+                tsuru_core::model::on_segment(glam::DVec2::new(u, v), glam::DVec2::new(x0, y0), glam::DVec2::new(x1, y1))
+            }
+            _ => false,
+        }
+    }
+
     /// Panics inside the WASM module, for tests of the worker's crash
     /// recovery: with panic = "abort" this traps, as a real bug would.
     #[doc(hidden)]

@@ -112,6 +112,31 @@ impl PaperHandle {
         Ok(self.folding.sheet.rotate_face(face, edge, angle, max_step).map_err(|e| operation_error(e.into()))?.into())
     }
 
+    /// +1 when a positive `setRotation` angle of `face` about `edge` first
+    /// moves its crease-pattern point `at` ([u, v]) towards `towards`
+    /// ([x, y, z]), −1 otherwise.
+    #[wasm_bindgen(js_name = turnSense)]
+    pub fn turn_sense(&self, face: u32, edge: u32, at: &[f64], towards: &[f64]) -> Result<f64, JsValue> {
+        let [u, v] = *at else { return Err(crate::fail("not-a-point", "a crease-pattern point is two numbers")) };
+        self.folding.sheet.turn_sense(face, edge, glam::DVec2::new(u, v), crate::vec3(towards)?).map_err(|e| operation_error(e.into()))
+    }
+
+    /// The fold angle (±π) that turns `moving` across its crease `edge` by a
+    /// half turn so that it first moves towards `towards` ([x, y, z]): a
+    /// collapse's target; undefined when `edge` is no crease of `moving`.
+    #[wasm_bindgen(js_name = halfTurnTowards)]
+    pub fn half_turn_towards(&self, edge: u32, moving: u32, towards: &[f64]) -> Result<Option<f64>, JsValue> {
+        Ok(tsuru_core::kinematics::half_turn_towards(&self.folding.sheet.paper, edge, moving, crate::vec3(towards)?))
+    }
+
+    /// [from, to]: `edge` as it runs in `face`'s counter-clockwise loop (the
+    /// face on its left), the rule every fold-angle sign follows; empty when
+    /// it is not an edge of the face.
+    #[wasm_bindgen(js_name = edgeInLoop)]
+    pub fn edge_in_loop(&self, face: u32, edge: u32) -> Vec<u32> {
+        self.folding.sheet.paper.edge_in_loop(face, edge).map_or_else(Vec::new, |(from, to)| vec![from, to])
+    }
+
     /// Relaxes within a budget of iterations to a tolerance (both required).
     pub fn relax(&mut self, max_iterations: u32, tolerance: f64) -> SolveReport {
         self.folding.sheet.relax(max_iterations, tolerance).into()
