@@ -19,10 +19,11 @@ import { readFileSync } from 'node:fs';
 import { join } from 'node:path';
 import { runnerImport } from 'vite';
 
-const wasmDir = process.env.TSURU_WASM_DIR ?? join(process.cwd(), 'web', 'solver-wasm');
-const glue = await import(join(wasmDir, 'solver.js'));
-glue.initSync({ module: readFileSync(join(wasmDir, 'solver_bg.wasm')) });
-const { Paper } = glue;
+const load = async (path) => (await runnerImport(join(process.cwd(), path), { logLevel: 'silent', configFile: false })).module;
+const { Paper, loadSolverSync } = await load('web/solver/paper.ts');
+const { faceLoops } = await load('web/solver/model-buffers.ts');
+// The module scripts/bench.mjs built (its glue is web/solver-wasm/solver.js, which paper.ts imports).
+loadSolverSync(readFileSync(join(process.env.TSURU_WASM_DIR ?? join(process.cwd(), 'web', 'solver-wasm'), 'solver_bg.wasm')));
 const { module: reference } = await runnerImport(join(process.cwd(), 'tests', 'bench', 'reference-integrator.ts'), {
   logLevel: 'silent',
   configFile: false,
@@ -63,25 +64,21 @@ function cornerFold(paper) {
 }
 
 function faceVertexList(paper, face) {
-  const loops = paper.faceVertices();
-  for (let at = 0, f = 0; at < loops.length; f++) {
-    const n = loops[at];
-    if (f === face) return Array.from(loops.subarray(at + 1, at + 1 + n));
-    at += n + 1;
-  }
-  throw new Error(`no face ${face}`);
+  const loop = [...faceLoops(paper.faceVertices())][face];
+  if (!loop) throw new Error(`no face ${face}`);
+  return Array.from(loop);
 }
 
 /** Relaxes in calls of one iteration until settled or out of time. */
 function settle(paper, tolerance, budgetMs) {
   const start = performance.now();
   let result = paper.relax(1, tolerance);
-  let iterations = result[0];
-  while (result[2] !== 1 && performance.now() - start < budgetMs) {
+  let iterations = result.iterations;
+  while (!result.settled && performance.now() - start < budgetMs) {
     result = paper.relax(1, tolerance);
-    iterations += result[0];
+    iterations += result.iterations;
   }
-  return { ms: performance.now() - start, iterations, error: result[1], settled: result[2] === 1 };
+  return { ms: performance.now() - start, iterations, error: result.maxError, settled: result.settled };
 }
 
 const round = (x, digits = 3) => Number(x.toPrecision(digits));
@@ -156,8 +153,8 @@ function trackingBenchmark(faces, seed, predict) {
     paper.setRotation((k * 1.5 * Math.PI) / 180);
     const result = paper.relax(50, 1e-3);
     const ms = performance.now() - t;
-    total += ms; worst = Math.max(worst, ms); iterations += result[0];
-    held &&= result[2] === 1;
+    total += ms; worst = Math.max(worst, ms); iterations += result.iterations;
+    held &&= result.settled;
   }
   const springs = paper.springCount();
   paper.free();

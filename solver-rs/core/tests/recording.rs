@@ -1,0 +1,134 @@
+//! Recording and committing: a gesture committed gives what a replay of its
+//! record gives, fold signs read the same in the gesture and the record,
+//! and settling counts its calls from the last change.
+
+use std::f64::consts::PI;
+
+use glam::{DVec2, DVec3};
+use tsuru_core::operation::{Operation, FOLD_STEP};
+use tsuru_core::recording::{apply, record_fold, Folding, Gesture};
+use tsuru_core::settle::{replay, settle_fully, Replay, SETTLE};
+use tsuru_core::split::Wedge;
+use tsuru_core::{snapshot, Sheet};
+
+fn centre_line() -> Gesture {
+    Gesture::Crease(Wedge::Orthographic { a: DVec3::new(0.5, -1.0, 5.0), b: DVec3::new(0.5, 2.0, 5.0), view: DVec3::NEG_Z })
+}
+
+/// The square creased down the middle, settled: the right half's face and the crease.
+fn creased() -> (Folding, u32, u32) {
+    let mut folding = Folding::default();
+    folding.commit(&centre_line()).unwrap();
+    folding.settle_finish();
+    let face = folding.sheet.paper.face_at_cp(DVec2::new(0.9, 0.5)).unwrap();
+    let edge = folding.sheet.axis_for_cp(face, DVec2::new(0.9, 0.5)).unwrap();
+    (folding, face, edge)
+}
+
+#[test]
+fn a_recorded_fold_applied_gives_the_gesture_whichever_way_it_turns() {
+    for angle in [PI / 2.0, -PI / 2.0, PI, -2.0] {
+        let (folding, face, edge) = creased();
+        let before = snapshot::encode(&folding.sheet.paper);
+        let op = record_fold(&folding.sheet.paper, face, edge, angle).unwrap();
+        let Operation::Fold { angle: steps, .. } = op else { panic!("not a fold") };
+        // The record's angle is about the crease as it runs in the face's loop.
+        let sign = folding.sheet.paper.loop_sign(face, edge);
+        assert_eq!(steps, (sign * angle.to_degrees() * 100.0).round() as i64);
+        let mut direct = Sheet::new(snapshot::decode(&before).unwrap());
+        direct.rotate_face(face, edge, tsuru_core::operation::angle_radians(steps) * sign, FOLD_STEP).unwrap();
+        let mut replayed = Sheet::new(snapshot::decode(&before).unwrap());
+        apply(&mut replayed, &op).unwrap();
+        assert_eq!(replayed.paper.pos, direct.paper.pos);
+        // A positive recorded angle is a valley.
+        let crease = replayed.paper.edges.iter().find(|e| e.is_crease()).unwrap();
+        assert_eq!(crease.fold_angle.signum(), (steps as f64).signum());
+    }
+}
+
+#[test]
+fn a_committed_rotation_gesture_is_its_replay() {
+    let (mut folding, face, edge) = creased();
+    let before = snapshot::encode(&folding.sheet.paper);
+    folding.begin_rotation(face, edge).unwrap();
+    assert!(folding.gesture_open());
+    folding.set_rotation(0.7).unwrap();
+    for _ in 0..5 {
+        folding.settle_step();
+    }
+    folding.set_rotation(PI).unwrap();
+    let op = folding.end_rotation().unwrap();
+    assert!(!folding.gesture_open());
+    folding.settle_finish();
+    let mut replayed = Sheet::new(snapshot::decode(&before).unwrap());
+    apply(&mut replayed, &op).unwrap();
+    settle_fully(&mut replayed, &SETTLE);
+    assert_eq!(folding.sheet.paper.pos, replayed.paper.pos);
+}
+
+#[test]
+fn a_cancelled_gesture_leaves_the_paper_as_it_was() {
+    let (mut folding, face, edge) = creased();
+    let before = snapshot::encode(&folding.sheet.paper);
+    folding.begin_rotation(face, edge).unwrap();
+    folding.set_rotation(1.0).unwrap();
+    folding.settle_step();
+    assert!(folding.cancel_rotation().unwrap());
+    assert_eq!(snapshot::encode(&folding.sheet.paper), before);
+    assert!(!folding.cancel_rotation().unwrap());
+}
+
+#[test]
+fn committed_gestures_replay_bit_for_bit() {
+    let mut folding = Folding::default();
+    let mut log = Vec::new();
+    for gesture in [
+        centre_line(),
+        Gesture::Crease(Wedge::Orthographic { a: DVec3::new(-1.0, 0.5, 5.0), b: DVec3::new(2.0, 0.5, 5.0), view: DVec3::NEG_Z }),
+    ] {
+        log.push(folding.commit(&gesture).unwrap().recorded.unwrap());
+        folding.settle_finish();
+    }
+    let face = folding.sheet.paper.face_at_cp(DVec2::new(0.9, 0.9)).unwrap();
+    let edge = folding.sheet.axis_for_cp(face, DVec2::new(0.9, 0.9)).unwrap();
+    log.push(folding.commit(&Gesture::Rotate { face, edge, angle: PI }).unwrap().recorded.unwrap());
+    folding.settle_finish();
+    log.push(folding.commit(&Gesture::Squash { direction: DVec3::NEG_Z, point: DVec3::ZERO, factor: 1.0 }).unwrap().recorded.unwrap());
+    folding.settle_finish();
+    let replayed = replay(log.clone(), 100).unwrap();
+    assert_eq!(replayed.paper.pos, folding.sheet.paper.pos);
+    // A fold line that cuts nothing records nothing.
+    let miss = Gesture::Crease(Wedge::Orthographic { a: DVec3::new(3.0, 3.0, 5.0), b: DVec3::new(4.0, 3.0, 5.0), view: DVec3::NEG_Z });
+    assert_eq!(folding.commit(&miss).unwrap().recorded, None);
+    // Too many faces for the limit: the step that makes them is named.
+    let error = replay(log, 2).unwrap_err();
+    assert_eq!((error.step, error.reason), (1, "too-many-faces"));
+    assert_eq!(error.message, "Step 2 makes more than 2 faces");
+}
+
+#[test]
+fn a_replay_names_the_step_that_is_not_there() {
+    let ops = vec![Operation::Fold { face: [1 << 19, 1 << 19], axis: [1 << 19, 1 << 19], angle: 9000 }];
+    let mut steps = Replay::new(ops, 10);
+    let error = steps.step().unwrap_err();
+    assert_eq!((error.step, error.reason), (0, "not-there"));
+    assert_eq!(error.message, "Step 1 cannot be made: this fold refers to paper that is not there");
+}
+
+#[test]
+fn settling_counts_calls_from_the_last_change_and_stops_at_rest() {
+    let (mut folding, face, edge) = creased();
+    assert!(folding.settle_report().at_rest());
+    folding.begin_rotation(face, edge).unwrap();
+    folding.set_rotation(1.0).unwrap();
+    let first = folding.settle_step();
+    assert!(!first.stuck);
+    let rest = folding.settle_finish();
+    assert!(rest.settled && rest.max_error <= SETTLE.tolerance);
+    assert!(rest.iterations >= first.iterations);
+    // At rest, a step makes no call: the report stays as it is.
+    assert_eq!(folding.settle_step(), rest);
+    folding.set_rotation(1.1).unwrap();
+    assert_eq!(folding.settle_report().iterations, 0);
+    assert!(!folding.settle_report().at_rest());
+}
