@@ -64,7 +64,7 @@ function cornerFold(paper) {
 }
 
 function faceVertexList(paper, face) {
-  const loop = [...faceLoops(paper.faceVertices())][face];
+  const loop = faceLoops(paper.faceVertices())[face];
   if (!loop) throw new Error(`no face ${face}`);
   return Array.from(loop);
 }

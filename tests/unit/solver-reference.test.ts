@@ -5,6 +5,7 @@
 import { describe, expect, it } from 'vitest';
 import { maxRelativeError, referenceDefaults, referenceRelax } from '../bench/reference-integrator';
 import { loadSolver } from './support/real-wasm';
+import { faceLoops } from '../../web/solver/model-buffers';
 
 const Paper = loadSolver();
 type PaperInstance = InstanceType<typeof Paper>;
@@ -41,13 +42,7 @@ function turnedQuarter(): { paper: PaperInstance; face: number } {
 }
 
 function faceVertices(paper: PaperInstance, face: number): number[] {
-  const loops = paper.faceVertices();
-  for (let at = 0, f = 0; at < loops.length; f++) {
-    const n = loops[at]!;
-    if (f === face) return Array.from(loops.subarray(at + 1, at + 1 + n));
-    at += n + 1;
-  }
-  throw new Error('no such face');
+  return Array.from(faceLoops(paper.faceVertices())[face]!);
 }
 
 describe('reference integrator and production solver', () => {

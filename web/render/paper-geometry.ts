@@ -2,7 +2,10 @@
 // crease lines are drawn from, and where a crease-pattern point is now.
 // No three.js here, so all of it runs headless in unit tests.
 
+import { faceLoops } from '../solver/model-buffers';
 import type { ModelBuffers } from '../solver/protocol';
+
+export { faceLoops };
 
 /**
  * Gap between stacked layers, in sheet units (the sheet is 1 wide). Faces that
@@ -11,17 +14,6 @@ import type { ModelBuffers } from '../solver/protocol';
  * at the camera's near plane; small enough to look like paper thickness.
  */
 export const layerGap = 4e-4;
-
-/** The faces around each vertex loop: face index → its vertex handles. */
-export function faceLoops(faceVertices: Uint32Array): Uint32Array[] {
-  const loops: Uint32Array[] = [];
-  for (let i = 0; i < faceVertices.length; ) {
-    const n = faceVertices[i]!;
-    loops.push(faceVertices.subarray(i + 1, i + 1 + n));
-    i += n + 1;
-  }
-  return loops;
-}
 
 /** Per face: the unit normal of its front side, from its first triangle. */
 export function faceNormals(model: Pick<ModelBuffers, 'triangles' | 'faceCount'>, positions: Float32Array): Float32Array {
@@ -102,24 +94,17 @@ export function sheetTriangles(
   return { position, normal };
 }
 
-/** Per edge: the faces on either side (−1 where there is none), from the face loops. */
-export function edgeFaces(model: Pick<ModelBuffers, 'edges' | 'faceVertices' | 'vertexCount'>): Int32Array {
-  const byVertexPair = new Map<number, number[]>();
-  const key = (a: number, b: number) => Math.min(a, b) * (model.vertexCount + 1) + Math.max(a, b);
-  faceLoops(model.faceVertices).forEach((loop, face) => {
-    for (let i = 0; i < loop.length; i++) {
-      const k = key(loop[i]!, loop[(i + 1) % loop.length]!);
-      const faces = byVertexPair.get(k);
-      if (faces) faces.push(face);
-      else byVertexPair.set(k, [face]);
-    }
-  });
-  const edgeCount = model.edges.length / 3;
-  const result = new Int32Array(edgeCount * 2).fill(-1);
-  for (let e = 0; e < edgeCount; e++) {
-    const faces = byVertexPair.get(key(model.edges[e * 3]!, model.edges[e * 3 + 1]!)) ?? [];
-    result[e * 2] = faces[0] ?? -1;
-    result[e * 2 + 1] = faces[1] ?? -1;
+/**
+ * Per edge: the faces on either side, the lower handle first, −1 where there
+ * is none: the solver's `edgeFaces`, whose `NO_FACE` (2³² − 1) reads −1 as a
+ * signed index.
+ */
+export function edgeFaces(model: Pick<ModelBuffers, 'edgeFaces'>): Int32Array {
+  const faces = new Int32Array(model.edgeFaces.buffer, model.edgeFaces.byteOffset, model.edgeFaces.length);
+  const result = new Int32Array(faces.length);
+  for (let e = 0; e < faces.length; e += 2) {
+    const [f, g] = [faces[e]!, faces[e + 1]!];
+    [result[e], result[e + 1]] = g < 0 || f < g ? [f, g] : [g, f];
   }
   return result;
 }

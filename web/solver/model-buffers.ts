@@ -51,13 +51,15 @@ export function readModelBuffers(paper: Paper): ModelBuffers {
   };
 }
 
-/** Each face's vertex loop from the [n, v0 … v(n−1), n, …] list, in face handle order (views, not copies). */
-export function* faceLoops(faceVertices: Uint32Array): Generator<Uint32Array, void, undefined> {
+/** Each face's vertex loop from the [n, v0 … v(n−1), n, …] list, indexed by face handle (views, not copies). */
+export function faceLoops(faceVertices: Uint32Array): Uint32Array[] {
+  const loops: Uint32Array[] = [];
   for (let at = 0; at < faceVertices.length; ) {
     const n = faceVertices[at]!;
-    yield faceVertices.subarray(at + 1, at + 1 + n);
+    loops.push(faceVertices.subarray(at + 1, at + 1 + n));
     at += n + 1;
   }
+  return loops;
 }
 
 /** The buffers of a model, to transfer rather than copy. */

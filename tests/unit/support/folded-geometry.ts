@@ -3,7 +3,8 @@
 // vertex. For tests that check what a model looks like, not just its hash.
 
 import { convexHullArea } from './hull';
-import type { Paper } from '../../../web/solver/paper';
+import { faceLoops } from '../../../web/solver/model-buffers';
+import { solverLimits, type Paper } from '../../../web/solver/paper';
 
 export interface FaceGeometry {
   face: number;
@@ -14,13 +15,11 @@ export interface FaceGeometry {
 }
 
 export function faceGeometry(paper: Paper): FaceGeometry[] {
-  const fv = paper.faceVertices();
   const pos = paper.positionsF64();
   const out: FaceGeometry[] = [];
-  for (let at = 0, face = 0; at < fv.length; face++) {
-    const n = fv[at]!;
-    const vertices = Array.from(fv.subarray(at + 1, at + 1 + n));
-    at += n + 1;
+  for (const [face, loop] of faceLoops(paper.faceVertices()).entries()) {
+    const vertices = Array.from(loop);
+    const n = vertices.length;
     const world = vertices.map((v) => [pos[3 * v]!, pos[3 * v + 1]!, pos[3 * v + 2]!] as [number, number, number]);
     const normal: [number, number, number] = [0, 0, 0];
     for (let k = 0; k < n; k++) {
@@ -126,7 +125,7 @@ export function maekawaFailures(paper: Paper): [number, number][] {
       if (edges[3 * e + 2] === 2) c[0]++;
       if (edges[3 * e + 2] === 3) c[1]++;
       counts.set(v, c);
-      if (faces[2 * e + 1] === 0xffffffff) border.add(v);
+      if (faces[2 * e + 1] === solverLimits().NO_FACE) border.add(v);
     }
   }
   return [...counts]
