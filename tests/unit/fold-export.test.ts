@@ -133,13 +133,13 @@ describe('toFold: a valley fold in half, then a squash', () => {
     expect(folded.faceOrders).toEqual(
       Array.from({ length: finalModel.faceOrders.length / 3 }, (_, i) => Array.from(finalModel.faceOrders.subarray(i * 3, i * 3 + 3))),
     );
-    expect(folded.faceOrders!.length).toBeGreaterThan(0);
+    expect(folded.faceOrders).toHaveLength(1);
     // The face that stayed put is the root of the library's reflections.
     const cp = file.vertices_coords!;
     const root = file.faces_vertices!.findIndex((loop) =>
       loop.every((v) => Math.hypot(folded.vertices_coords![v]![0]! - cp[v]![0]!, folded.vertices_coords![v]![1]! - cp[v]![1]!) < 1e-3),
     );
-    expect(root).toBeGreaterThanOrEqual(0);
+    expect(root).toBe(1); // the left half, the face the valley fold left in place
     const copy: FoldObject = structuredClone({
       vertices_coords: cp,
       edges_vertices: file.edges_vertices!,

@@ -75,7 +75,8 @@ const looks: Partial<Record<string, (paper: PaperType) => void>> = {
     // Everything else — body, neck, tail, head — lies flat in one plane.
     const inPlane = all.filter((p) => Math.abs(p.z) < 1e-6);
     const outOfPlane = all.filter((p) => Math.abs(p.z) >= 1e-6);
-    expect(outOfPlane.length).toBeGreaterThan(0);
+    // Only the wings leave the plane: six vertices.
+    expect(outOfPlane).toHaveLength(6);
     for (const p of outOfPlane) expect(p.s).toBeGreaterThan(0.58 - 1e-5);
     for (const f of faceGeometry(paper)) {
       const lifted = f.world.some((p) => Math.abs(p[2]) >= 1e-6);

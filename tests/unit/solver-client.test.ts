@@ -86,8 +86,11 @@ describe('SolverClient', () => {
 
   it('ignores responses nobody waits for', () => {
     const worker = new FakeWorker();
-    const client = new SolverClient(worker);
-    expect(() => worker.emit({ kind: 'hello', id: 999, ok: true, wasmVertexCount: 4 })).not.toThrow();
+    const events: unknown[] = [];
+    const client = new SolverClient(worker, { onEvent: (event) => events.push(event) });
+    worker.emit({ kind: 'hello', id: 999, ok: true, wasmVertexCount: 4 });
     expect(client.pendingCount).toBe(0);
+    expect(events).toEqual([]);
+    expect(client.isAlive).toBe(true);
   });
 });
