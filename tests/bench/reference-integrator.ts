@@ -9,7 +9,7 @@
 // d attenuates the whole velocity: read literally (d scaling only the force,
 // explicit Euler) the equations diverge, and semi-implicit Euler without
 // attenuation oscillates for thousands of steps. This is the same reading as
-// `reference_relax` in solver-rs/src/springs.rs.
+// `reference_relax` in solver-rs/core/src/springs.rs.
 
 export interface SpringModel {
   /** Stride 3: x, y, z per vertex; updated in place. */
