@@ -81,13 +81,9 @@ pub fn record_crease(paper: &Paper, creases: &[EdgeId]) -> Operation {
 pub fn record_fold(paper: &Paper, f: FaceId, e: EdgeId, angle: f64) -> Result<Operation, OperationError> {
     let face = paper.faces.get(f as usize).ok_or_else(|| OperationError::new("not-there", format!("no face {f}")))?;
     let edge = paper.edges.get(e as usize).ok_or_else(|| OperationError::new("not-there", format!("no edge {e}")))?;
-    // The points are read as f32 crease-pattern positions: the recorded logs
-    // (share links, the gallery) were first recorded from the f32 copy the
-    // page held, and reading f64 moves some points by a grid step.
-    let cp = |v: u32| {
-        let p = paper.cp[v as usize];
-        DVec2::new(f64::from(p.x as f32), f64::from(p.y as f32))
-    };
+    // Exact (f64) crease-pattern positions. Recording once read the f32 copy
+    // the page held; reading f64 records the same gallery and test logs.
+    let cp = |v: u32| paper.cp[v as usize];
     let n = face.vertices.len() as f64;
     let centre = face.vertices.iter().fold(DVec2::ZERO, |c, &v| DVec2::new(c.x + cp(v).x / n, c.y + cp(v).y / n));
     let (a, b) = (cp(edge.a), cp(edge.b));
