@@ -48,9 +48,11 @@ export type Vec3 = readonly [number, number, number];
 // ------------------------------------------------------------------ operations
 
 /**
- * A change to the paper, as data: the operation log, undo and share links are
- * all made of these. Rotations are recorded whole (face, edge, final angle)
- * even though a drag previews them live with the `rotation*` requests.
+ * A gesture, as data, in the solver's handles and the camera's geometry; the
+ * solver records it as a recorded operation (crease-pattern geometry on a
+ * grid: what the log, undo and share links are made of). Rotations are
+ * committed whole (face, edge, final angle) even though a drag previews them
+ * live with the `rotation*` requests.
  */
 export type PaperOperation =
   | {

@@ -21,7 +21,7 @@ use crate::model::{on_segment, EdgeId, FaceId, Paper};
 /// the step recorded operations keep angles in): a settled model's angles
 /// carry spring noise (~1e-5 rad), and a collapse must not build on it. A
 /// face folded flat reads exactly ±π, one folded by 90° exactly π/2.
-pub const ANGLE_STEP: f64 = std::f64::consts::PI / 18_000.0;
+pub const ANGLE_STEP: f64 = std::f64::consts::PI / (180.0 * crate::operation::ANGLE_STEPS_PER_DEGREE);
 
 /// The angle with spring noise removed: the nearest hundredth of a degree.
 pub fn snapped(angle: f64) -> f64 {

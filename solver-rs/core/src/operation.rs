@@ -167,7 +167,7 @@ impl Reader<'_> {
     fn signed(&mut self) -> Result<i64, DecodeError> {
         let n = self.varint()?;
         // n < 2⁵⁶: both branches fit.
-        Ok(if n % 2 == 0 { (n / 2) as i64 } else { -(((n + 1) / 2) as i64) })
+        Ok(if n % 2 == 0 { (n / 2) as i64 } else { -(n.div_ceil(2) as i64) })
     }
     /// A count that the remaining bytes could hold, `each` bytes at least per item.
     fn count(&mut self, max: usize, each: usize) -> Result<usize, DecodeError> {

@@ -64,7 +64,7 @@ fn the_bounds_are_the_share_links() {
     assert!(!ok(Operation::Squash { direction: [0, 0, -ONE], point: [0, 0, 0], factor: 1001 }));
     assert!(ok(Operation::Squash { direction: [0, 0, -ONE], point: [0, 0, -1000 * ONE], factor: 1000 }));
     let pattern = Operation::CreasePattern { segments: vec![[0, 0, ONE, ONE]] };
-    assert!(validate_log(&[pattern.clone()]).is_ok());
+    assert!(validate_log(std::slice::from_ref(&pattern)).is_ok());
     assert!(validate_log(&[Operation::Crease { segments: vec![[0, 0, ONE, ONE]] }, pattern]).is_err());
 }
 

@@ -28,14 +28,9 @@ pub use settle::SettleReport;
 pub use sheet::{RotationAxis, SolveReport};
 
 #[wasm_bindgen(js_name = Paper)]
+#[derive(Default)]
 pub struct PaperHandle {
     folding: Folding,
-}
-
-impl Default for PaperHandle {
-    fn default() -> Self {
-        PaperHandle { folding: Folding::default() }
-    }
 }
 
 #[wasm_bindgen]
