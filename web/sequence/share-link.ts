@@ -69,22 +69,22 @@ const finite = v.pipe(v.number(), v.finite(), v.minValue(-1e3), v.maxValue(1e3))
 const point2 = v.tuple([unit, unit]);
 const point3 = v.tuple([finite, finite, finite]);
 
+/** x0, y0, x1, y1 per segment, on the sheet; at least one. */
+const segments = v.pipe(
+  v.array(unit),
+  v.check((s) => s.length > 0 && s.length % 4 === 0, 'segments come in fours'),
+);
+
 const angle = v.pipe(v.number(), v.integer(), v.minValue(-180 * ANGLE_STEPS_PER_DEGREE), v.maxValue(180 * ANGLE_STEPS_PER_DEGREE));
 
 const operationSchema = v.variant('kind', [
   v.object({
     kind: v.literal('creasePattern'),
-    segments: v.pipe(
-      v.array(unit),
-      v.check((s) => s.length > 0 && s.length % 4 === 0, 'segments come in fours'),
-    ),
+    segments,
   }),
   v.object({
     kind: v.literal('crease'),
-    segments: v.pipe(
-      v.array(unit),
-      v.check((s) => s.length > 0 && s.length % 4 === 0, 'segments come in fours'),
-    ),
+    segments,
   }),
   v.object({
     kind: v.literal('fold'),
@@ -102,10 +102,7 @@ const operationSchema = v.variant('kind', [
     v.object({
       kind: v.literal('collapse'),
       face: point2,
-      segments: v.pipe(
-        v.array(unit),
-        v.check((s) => s.length > 0 && s.length % 4 === 0, 'segments come in fours'),
-      ),
+      segments,
       angles: v.array(angle),
     }),
     v.check((op) => op.angles.length * 4 === op.segments.length, 'one angle per segment'),

@@ -19,11 +19,6 @@ impl SettleReport {
     pub fn iterations(&self) -> u32 {
         self.report.iterations
     }
-    /// The largest relative spring error now.
-    #[wasm_bindgen(getter, js_name = maxError)]
-    pub fn max_error(&self) -> f64 {
-        self.report.max_error
-    }
     /// Converged.
     #[wasm_bindgen(getter)]
     pub fn settled(&self) -> bool {
@@ -38,6 +33,11 @@ impl SettleReport {
     #[wasm_bindgen(getter, js_name = atRest)]
     pub fn at_rest(&self) -> bool {
         self.report.at_rest()
+    }
+    /// The largest relative spring error now.
+    #[wasm_bindgen(getter, js_name = maxError)]
+    pub fn max_error(&self) -> f64 {
+        self.report.max_error
     }
 }
 
