@@ -39,9 +39,10 @@ describe('SolverClient', () => {
     const worker = new FakeWorker();
     const client = new SolverClient(worker);
     const pending = client.request({ kind: 'beginRotation', face: 0, edge: 9 });
-    worker.emit({ kind: 'error', id: worker.posted[0]!.message.id, ok: false, message: 'not a crease' });
+    worker.emit({ kind: 'error', id: worker.posted[0]!.message.id, ok: false, reason: 'not-an-axis', message: 'not a crease' });
     await expect(pending).rejects.toThrow(SolverRequestError);
     await expect(pending).rejects.toThrow('beginRotation: not a crease');
+    await expect(pending).rejects.toMatchObject({ reason: 'not-an-axis', solverMessage: 'not a crease' });
     expect(client.isAlive).toBe(true);
   });
 
@@ -85,8 +86,11 @@ describe('SolverClient', () => {
 
   it('ignores responses nobody waits for', () => {
     const worker = new FakeWorker();
-    const client = new SolverClient(worker);
-    expect(() => worker.emit({ kind: 'hello', id: 999, ok: true, wasmVertexCount: 4 })).not.toThrow();
+    const events: unknown[] = [];
+    const client = new SolverClient(worker, { onEvent: (event) => events.push(event) });
+    worker.emit({ kind: 'hello', id: 999, ok: true, wasmVertexCount: 4 });
     expect(client.pendingCount).toBe(0);
+    expect(events).toEqual([]);
+    expect(client.isAlive).toBe(true);
   });
 });

@@ -2,7 +2,9 @@
 //
 //   #v1.<base64url(deflate-raw(binary log))>
 //
-// The binary log (format 1) is a varint count of operations, then each
+// The binary log (format 1) is also how operations cross into the solver
+// (solver-rs/core/src/operation.rs reads and writes the same bytes). It is a
+// varint count of operations, then each
 // operation as a tag byte and its fields as zigzag varints of grid integers
 // (crease-pattern coordinates × 2²⁰, angles in hundredths of a degree,
 // squash factors in thousandths): see `writeOperation`. Tags 0–2 (crease,
@@ -67,22 +69,22 @@ const finite = v.pipe(v.number(), v.finite(), v.minValue(-1e3), v.maxValue(1e3))
 const point2 = v.tuple([unit, unit]);
 const point3 = v.tuple([finite, finite, finite]);
 
+/** x0, y0, x1, y1 per segment, on the sheet; at least one. */
+const segments = v.pipe(
+  v.array(unit),
+  v.check((s) => s.length > 0 && s.length % 4 === 0, 'segments come in fours'),
+);
+
 const angle = v.pipe(v.number(), v.integer(), v.minValue(-180 * ANGLE_STEPS_PER_DEGREE), v.maxValue(180 * ANGLE_STEPS_PER_DEGREE));
 
 const operationSchema = v.variant('kind', [
   v.object({
     kind: v.literal('creasePattern'),
-    segments: v.pipe(
-      v.array(unit),
-      v.check((s) => s.length > 0 && s.length % 4 === 0, 'segments come in fours'),
-    ),
+    segments,
   }),
   v.object({
     kind: v.literal('crease'),
-    segments: v.pipe(
-      v.array(unit),
-      v.check((s) => s.length > 0 && s.length % 4 === 0, 'segments come in fours'),
-    ),
+    segments,
   }),
   v.object({
     kind: v.literal('fold'),
@@ -100,10 +102,7 @@ const operationSchema = v.variant('kind', [
     v.object({
       kind: v.literal('collapse'),
       face: point2,
-      segments: v.pipe(
-        v.array(unit),
-        v.check((s) => s.length > 0 && s.length % 4 === 0, 'segments come in fours'),
-      ),
+      segments,
       angles: v.array(angle),
     }),
     v.check((op) => op.angles.length * 4 === op.segments.length, 'one angle per segment'),
@@ -267,12 +266,30 @@ export function encodeLog(ops: readonly RecordedOperation[]): Uint8Array {
   return w.done();
 }
 
-export function decodeLog(bytes: Uint8Array): RecordedOperation[] {
+/** The operations in the bytes, as written, without `validateLog`'s bounds: for logs the solver recorded itself. */
+export function readLog(bytes: Uint8Array): RecordedOperation[] {
   const r = new Reader(bytes);
   const n = r.count(MAX_OPERATIONS, 1);
   const ops = Array.from({ length: n }, () => readOperation(r));
   if (!r.finished) throw new ShareLinkError('corrupt', 'trailing bytes');
-  return validateLog(ops);
+  return ops as RecordedOperation[];
+}
+
+/** A log from untrusted bytes (a link's): read, then every field checked. */
+export function decodeLog(bytes: Uint8Array): RecordedOperation[] {
+  return validateLog(readLog(bytes));
+}
+
+/** One operation as the solver takes it: a log of one. */
+export function operationBytes(op: RecordedOperation): Uint8Array {
+  return encodeLog([op]);
+}
+
+/** The operation in a log of one, as the solver gives it. */
+export function operationOf(bytes: Uint8Array): RecordedOperation {
+  const [op, ...rest] = readLog(bytes);
+  if (!op || rest.length > 0) throw new ShareLinkError('corrupt', 'not one operation');
+  return op;
 }
 
 // ---------------------------------------------------------------- text

@@ -15,13 +15,13 @@
 
 use glam::{DAffine3, DVec2, DVec3};
 
-use crate::model::{EdgeId, FaceId, Paper};
+use crate::model::{on_segment, EdgeId, FaceId, Paper};
 
 /// Fold angles are read to this step (radians, a hundredth of a degree —
 /// the step recorded operations keep angles in): a settled model's angles
 /// carry spring noise (~1e-5 rad), and a collapse must not build on it. A
 /// face folded flat reads exactly ±π, one folded by 90° exactly π/2.
-pub const ANGLE_STEP: f64 = std::f64::consts::PI / 18_000.0;
+pub const ANGLE_STEP: f64 = std::f64::consts::PI / (180.0 * crate::operation::ANGLE_STEPS_PER_DEGREE);
 
 /// The angle with spring noise removed: the nearest hundredth of a degree.
 pub fn snapped(angle: f64) -> f64 {
@@ -29,28 +29,36 @@ pub fn snapped(angle: f64) -> f64 {
     ((angle / ANGLE_STEP).round() * ANGLE_STEP).clamp(-pi, pi)
 }
 
-/// How far a crease's crease-pattern ends may lie from a segment that
-/// selects it (recorded segments are quantised to 2⁻²⁰).
-pub const SEGMENT_TOLERANCE: f64 = 1e-5;
+pub use crate::model::SEGMENT_TOLERANCE;
 
 /// The creases whose crease-pattern segment lies on the segment a–b (both
-/// ends within [`SEGMENT_TOLERANCE`] of it), in handle order.
+/// ends [`on_segment`]), in handle order.
 pub fn creases_on_segment(paper: &Paper, a: DVec2, b: DVec2) -> Vec<EdgeId> {
-    let near = |p: DVec2| {
-        let d = b - a;
-        let t = if d.length_squared() > 0.0 {
-            ((p - a).dot(d) / d.length_squared()).clamp(0.0, 1.0)
-        } else {
-            0.0
-        };
-        p.distance(a + d * t) <= SEGMENT_TOLERANCE
-    };
     (0..paper.edges.len() as EdgeId)
         .filter(|&e| {
             let edge = &paper.edges[e as usize];
-            edge.is_crease() && near(paper.cp[edge.a as usize]) && near(paper.cp[edge.b as usize])
+            edge.is_crease() && on_segment(paper.cp[edge.a as usize], a, b) && on_segment(paper.cp[edge.b as usize], a, b)
         })
         .collect()
+}
+
+/// The fold angle, ±π, that turns face `moving` across crease `e` by a
+/// half turn (a collapse's target for that crease, see [`face_motions`])
+/// so that the face first moves towards `towards` (its centre's velocity
+/// at the start of the turn, seen along that direction). None when `e` is
+/// not a crease of `moving`.
+pub fn half_turn_towards(paper: &Paper, e: EdgeId, moving: FaceId, towards: DVec3) -> Option<f64> {
+    let edge = paper.edges.get(e as usize)?;
+    if !edge.is_crease() || !edge.faces.contains(&moving) {
+        return None;
+    }
+    let still = if edge.faces[0] == moving { edge.faces[1] } else { edge.faces[0] };
+    let (from, to) = paper.edge_in_loop(still, e)?;
+    let (from, to) = (paper.pos[from as usize], paper.pos[to as usize]);
+    // The face across turns by −angle about from → to: a turn +φ moves its
+    // centre along (to − from) × r.
+    let lift = (to - from).cross(paper.face_centroid(moving) - from).dot(towards);
+    Some(if lift == 0.0 { 0.0 } else { -lift.signum() * std::f64::consts::PI })
 }
 
 /// The motion of every face (a rigid motion of the world) when each
@@ -93,8 +101,9 @@ pub fn face_motions(
                 // so g lies on its left and h on its right; a valley lifts h
                 // towards g's front: a turn of −angle about from → to.
                 let shift = lift(g, h);
-                let from = paper.pos[face.vertices[k] as usize] + shift;
-                let to = paper.pos[face.vertices[(k + 1) % n] as usize] + shift;
+                let (from, to) = paper.edge_in_loop(g, e).expect("a face's own edge");
+                let from = paper.pos[from as usize] + shift;
+                let to = paper.pos[to as usize] + shift;
                 let axis = (to - from).normalize_or_zero();
                 if axis == DVec3::ZERO {
                     motion
