@@ -4,12 +4,20 @@
 import { takeMainThreadWork, type MainThreadWork } from './main-thread-meter';
 import type { FoldFile } from './fold-export';
 import type { FileActions } from './files/file-menu';
-import type { TsuruKioskApi } from './kiosk/kiosk';
+import type { CommandQueue } from './interaction/command-queue';
+import type { FoldingContext } from './interaction/folding-context';
+import type { PaperProbe } from './interaction/paper-probe';
+import type { TsuruKioskApi } from './kiosk/kiosk-api';
 import type { PaperSession } from './paper-session';
-import type { RecordedOperation } from './sequence/recorded-operation';
-import type { PaperOperation } from './solver/protocol';
 import { faceLoops, faceNormals, locateOnSheet } from './render/paper-geometry';
+import type { PaperScene } from './render/paper-scene';
+import type { SequencePlayer } from './sequence/player';
+import type { RecordedOperation } from './sequence/recorded-operation';
+import type { Sequences } from './sequence/sequences';
+import type { PaperOperation } from './solver/protocol';
+import type { ToolManager } from './tools/tool-manager';
 import type { PickHit, RotationDiscView, ToolId } from './tools/tool';
+import type { CreasePatternView } from './ui/crease-pattern-view';
 
 /** The folding tools as `tsuru.tool()` reports them. */
 export interface TsuruToolState {
@@ -134,36 +142,31 @@ declare global {
   }
 }
 
-export interface AutomationDeps {
+/** The parts of the page that window.tsuru reads and drives (app.ts puts them together). */
+export interface AutomationParts {
   session: PaperSession;
-  loadSequence(linkOrFragment: string, play: boolean): Promise<boolean>;
-  shareLink(): string;
-  gotoStep(n: number): Promise<void>;
-  steps(): { position: number; length: number; playing: boolean };
-  worldToCss(point: readonly [number, number, number]): [number, number];
-  /** Larger for points nearer the camera. */
-  nearness(point: readonly [number, number, number]): number;
-  frontColor(): string;
-  /** Resolves when no tool, command or camera animation is pending. */
-  whenIdle(): Promise<void>;
-  undo(): Promise<void>;
-  redo(): Promise<void>;
-  squash(): Promise<void>;
-  tool(): TsuruToolState;
-  setTool(tool: ToolId): void;
-  pickAt(x: number, y: number): PickHit | null;
-  previewCount(): number;
-  positionFramesDrawn(): number;
-  renderRate(ms: number): Promise<number>;
-  renderInfo(): { geometries: number; textures: number; programs: number; calls: number; triangles: number };
+  scene: PaperScene;
+  probe: PaperProbe;
+  canvas: HTMLCanvasElement;
+  manager: ToolManager;
+  folding: FoldingContext;
+  creasePattern: CreasePatternView;
+  player: SequencePlayer;
+  sequences: Sequences;
+  commands: CommandQueue;
   files: FileActions;
+  frontColor(): string;
+  /** Resolves when no open, commit, command, tool or camera animation is pending. */
+  whenIdle(): Promise<void>;
 }
 
-export function createAutomationApi(deps: AutomationDeps): TsuruApi {
-  const { session, worldToCss, nearness, frontColor } = deps;
+export function createAutomationApi(app: AutomationParts): TsuruApi {
+  const { session, scene, manager, player } = app;
+  const nearness = (point: readonly [number, number, number]) => scene.nearness(point);
+  const worldToCss = (point: readonly [number, number, number]) => scene.worldToCss(point);
   return {
     async ready() {
-      await deps.whenIdle();
+      await app.whenIdle();
       await session.ready();
     },
     state() {
@@ -185,21 +188,26 @@ export function createAutomationApi(deps: AutomationDeps): TsuruApi {
       const located = locateOnSheet(model, model.positions, point, nearness);
       return located ? worldToCss(located.point) : null;
     },
-    exportFold: () => deps.files.exportFold(),
-    exportSvg: () => deps.files.exportSvg(),
-    exportPng: () => deps.files.exportPng(),
-    recordVideo: () => deps.files.recordVideo(),
-    openFold: (text, fileName = 'file.fold') => deps.files.openText(text, fileName),
+    exportFold: () => app.files.exportFold(),
+    exportSvg: () => app.files.exportSvg(),
+    exportPng: () => app.files.exportPng(),
+    recordVideo: () => app.files.recordVideo(),
+    openFold: (text, fileName = 'file.fold') => app.files.openText(text, fileName),
     ops: () => structuredClone(session.operations),
-    loadSequence: (linkOrFragment, options) => deps.loadSequence(linkOrFragment, options?.play ?? false),
-    shareLink: () => deps.shareLink(),
-    gotoStep: (n) => deps.gotoStep(n),
-    steps: () => deps.steps(),
-    undo: () => deps.undo(),
-    redo: () => deps.redo(),
-    squash: () => deps.squash(),
-    tool: () => deps.tool(),
-    setTool: (tool) => deps.setTool(tool),
+    loadSequence: (linkOrFragment, options) => app.sequences.openLink(linkOrFragment, { ask: false, play: options?.play ?? false }),
+    shareLink: () => app.sequences.shareLink(),
+    gotoStep: (n) => player.goto(n),
+    steps: () => ({ position: player.position, length: player.length, playing: player.playing }),
+    undo: () => app.commands.run('undo').then(() => undefined),
+    redo: () => app.commands.run('redo').then(() => undefined),
+    squash: () => app.commands.run('squash').then(() => undefined),
+    tool: () => ({
+      active: manager.activeTool,
+      state: manager.state,
+      disc: app.folding.currentDisc,
+      viewAnimating: scene.viewAnimating,
+    }),
+    setTool: (tool) => manager.setTool(tool),
     faces() {
       const model = session.model;
       if (!model) return [];
@@ -219,12 +227,15 @@ export function createAutomationApi(deps: AutomationDeps): TsuruApi {
       });
     },
     positions: () => Array.from(session.model?.positions ?? []),
-    pickAt: (x, y) => deps.pickAt(x, y),
+    pickAt: (x, y) => {
+      const box = app.canvas.getBoundingClientRect();
+      return app.probe.pick({ x: x - box.left, y: y - box.top });
+    },
     debug: {
       crashSolver: async (how) => {
         await session.crashForTesting(how);
       },
-      frontColor,
+      frontColor: () => app.frontColor(),
       solverEventCount: () => session.eventCount,
       apply: (operation) => session.apply(operation),
       faceAt(point) {
@@ -232,11 +243,11 @@ export function createAutomationApi(deps: AutomationDeps): TsuruApi {
         return model ? (locateOnSheet(model, model.positions, point, nearness)?.face ?? null) : null;
       },
       worldToScreen: (point) => worldToCss(point),
-      previewCount: () => deps.previewCount(),
-      positionFramesDrawn: () => deps.positionFramesDrawn(),
+      previewCount: () => app.creasePattern.previewCount,
+      positionFramesDrawn: () => scene.positionFramesDrawn,
       mainThreadWork: () => takeMainThreadWork(),
-      renderRate: (ms) => deps.renderRate(ms),
-      renderInfo: () => deps.renderInfo(),
+      renderRate: (ms) => scene.renderRate(ms),
+      renderInfo: () => scene.renderInfo(),
     },
   };
 }

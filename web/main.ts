@@ -15,6 +15,6 @@ const { startApp } = await import('./app');
 const app = startApp(session, { kiosk });
 if (kiosk) {
   const { startKiosk, registerOfflineCache } = await import('./kiosk/kiosk');
-  startKiosk(app, window.location.search);
+  window.tsuru.kiosk = startKiosk(app, window.location.search).api;
   registerOfflineCache();
 }

@@ -1,7 +1,8 @@
 // The page's view of the paper: the latest model from the solver, the
 // history (the operation log, with a snapshot before and after every entry),
-// and the last committed snapshot. It survives the solver: when the worker
-// crashes, it respawns one and restores the last committed state.
+// and the last committed snapshot. It survives the solver: its connection
+// (session/solver-connection.ts) respawns a crashed worker and restores the
+// last committed state.
 //
 // Two ways to change the paper: `apply` sends an operation and commits what
 // the solver recorded (the automation API, squash); the tools instead call
@@ -11,17 +12,13 @@
 import { defaultReplayLimits } from './sequence/replay';
 import { History } from './history/history';
 import type { RecordedOperation } from './sequence/recorded-operation';
-import { SolverClient, SolverCrashedError, type SolverClientCallbacks, type SolverCrash } from './solver/client';
+import type { HistoryState } from './sequence/sequences';
+import { noOpenGesture, uncommittedGesture, type OpenGesture } from './session/open-gesture';
+import { SolverConnection, type SpawnSolver } from './session/solver-connection';
+import { SolverCrashedError, type SolverCrash } from './solver/client';
 import type { ModelBuffers, PaperOperation, RelaxStatus, ResponsePayloads, SolverEvent, Vec3 } from './solver/protocol';
 
-/** A whole history, as data: what `loadSequence` replaced, to bring it back. */
-export interface HistoryState {
-  initial: Uint8Array;
-  steps: { operation: RecordedOperation; after: Uint8Array }[];
-  position: number;
-}
-
-export type SpawnSolver = (callbacks: SolverClientCallbacks) => SolverClient;
+export type { HistoryState, SpawnSolver };
 
 export interface PaperSessionListener {
   /** New topology (or the first model). */
@@ -49,43 +46,48 @@ export class SequenceError extends Error {
   }
 }
 
-
 type SplitOperation = Extract<PaperOperation, { kind: 'splitPerspective' | 'splitOrthographic' }>;
-
-/** After this many crashes in a row without the paper settling, stop respawning. */
-const maxConsecutiveCrashes = 3;
 
 export class PaperSession {
   model: ModelBuffers | null = null;
   status: RelaxStatus = { maxSpringError: 0, settled: false, iterations: 0 };
   /** Undo and redo; null until the first sheet is loaded. */
   history: History | null = null;
-  /** Number of worker crashes recovered from. */
-  crashCount = 0;
   /** Solver events received (models, positions, settles): lets tests see that an idle solver stays quiet. */
   eventCount = 0;
-  /** Why the session gave up, when the solver kept crashing. */
-  failure: string | null = null;
 
-  private client: SolverClient;
+  private readonly connection: SolverConnection;
   /** The bytes of the last committed state; kept here so a crash cannot lose them. */
   private committedSnapshot: Uint8Array | null = null;
-  private consecutiveCrashes = 0;
   /** Undo/redo loads in flight: a `settled` posted before one of them is about the state it replaces. */
   private restoring = 0;
-  private loading: Promise<void>;
   private readonly settledWaiters: (() => void)[] = [];
-  /** A gesture has been made but not committed yet (the commit may wait for a question to be answered). */
-  private gestureUncommitted = false;
-  /** The solver settled after such a gesture, before its commit: the state its entry should end at. */
-  private settledBeforeCommit: Uint8Array | null = null;
+  private gesture: OpenGesture = noOpenGesture;
 
   constructor(
-    private readonly spawn: SpawnSolver,
+    spawn: SpawnSolver,
     private listener: PaperSessionListener = {},
   ) {
-    this.client = this.spawnClient();
-    this.loading = this.load(null).catch((error: unknown) => this.loadFailed(error));
+    this.connection = new SolverConnection(spawn, {
+      onEvent: (event) => this.onEvent(event),
+      onLoaded: (snapshot) => this.loaded(snapshot),
+      restorePoint: () => this.committedSnapshot,
+      onWorkerLost: () => {
+        this.status = { ...this.status, settled: false };
+      },
+      onCrash: (crash, restored) => this.listener.onCrash?.(crash, restored),
+      onFailure: () => this.wakeSettledWaiters(),
+    });
+  }
+
+  /** Number of worker crashes recovered from. */
+  get crashCount(): number {
+    return this.connection.crashCount;
+  }
+
+  /** Why the session gave up, when the solver kept crashing. */
+  get failure(): string | null {
+    return this.connection.failure;
   }
 
   /** Replaces the listener (the renderer subscribes once it has loaded; `model` holds what came before). */
@@ -95,16 +97,16 @@ export class PaperSession {
 
   /** The WASM module's answer to `hello`: proof that the worker and the solver run. */
   async hello(): Promise<number> {
-    const response = await this.client.request({ kind: 'hello' });
+    const response = await this.connection.request({ kind: 'hello' });
     return response.wasmVertexCount;
   }
 
   /** Resolves once the paper has been loaded and the solver has settled. */
   async ready(): Promise<void> {
-    const loading = this.loading;
+    const loading = this.connection.loaded;
     await loading;
     if (this.failure) throw new Error(this.failure);
-    if (loading !== this.loading) return this.ready(); // a crash replaced the worker meanwhile
+    if (loading !== this.connection.loaded) return this.ready(); // a crash replaced the worker meanwhile
     if (this.status.settled) return;
     await new Promise<void>((resolve) => this.settledWaiters.push(resolve));
     return this.ready();
@@ -124,20 +126,15 @@ export class PaperSession {
 
   /** Applies a gesture's operation without committing it: the caller commits (the tools do). */
   async applyGesture(operation: PaperOperation): Promise<ResponsePayloads['apply']> {
-    await this.loading;
-    const response = await this.client.request({ kind: 'apply', operation });
+    await this.connection.loaded;
+    const response = await this.connection.request({ kind: 'apply', operation });
     // The worker relaxes after every change and posts `settled` when done; until then
     // the paper is moving, even before the first positions arrive.
     if (response.recorded) {
       this.markUnsettled();
-      this.gestureMade();
+      this.gesture = uncommittedGesture;
     }
     return response;
-  }
-
-  private gestureMade(): void {
-    this.gestureUncommitted = true;
-    this.settledBeforeCommit = null;
   }
 
   /** One history entry: the recorded operation and the solver's state right after it. */
@@ -145,13 +142,12 @@ export class PaperSession {
     this.committedSnapshot = snapshot.slice();
     const history = this.requireHistory();
     history.commit(operation, snapshot);
-    const settled = this.settledBeforeCommit;
-    this.gestureUncommitted = false;
-    this.settledBeforeCommit = null;
-    if (settled) {
+    const gesture = this.gesture;
+    this.gesture = noOpenGesture;
+    if (gesture.phase === 'settled') {
       // The paper came to rest while the commit waited: no `settled` will follow.
-      history.settle(settled);
-      this.committedSnapshot = settled.slice();
+      history.settle(gesture.snapshot);
+      this.committedSnapshot = gesture.snapshot.slice();
     } else {
       this.markUnsettled();
     }
@@ -159,31 +155,31 @@ export class PaperSession {
 
   // The rotation gesture, request by request (see the tools' ToolContext).
   async axisFor(face: number, point: Vec3): Promise<number> {
-    await this.loading;
-    return (await this.client.request({ kind: 'axisFor', face, point })).edge;
+    await this.connection.loaded;
+    return (await this.connection.request({ kind: 'axisFor', face, point })).edge;
   }
   async beginRotation(face: number, edge: number): Promise<void> {
-    await this.loading;
-    await this.client.request({ kind: 'beginRotation', face, edge });
+    await this.connection.loaded;
+    await this.connection.request({ kind: 'beginRotation', face, edge });
   }
   async setRotation(angleRadians: number): Promise<void> {
-    await this.client.request({ kind: 'setRotation', angleRadians });
+    await this.connection.request({ kind: 'setRotation', angleRadians });
     this.markUnsettled();
   }
   async endRotation(): Promise<ResponsePayloads['endRotation']> {
-    const response = await this.client.request({ kind: 'endRotation' });
+    const response = await this.connection.request({ kind: 'endRotation' });
     this.markUnsettled();
-    this.gestureMade();
+    this.gesture = uncommittedGesture;
     return response;
   }
   async cancelRotation(): Promise<void> {
-    await this.client.request({ kind: 'cancelRotation' });
+    await this.connection.request({ kind: 'cancelRotation' });
   }
 
   /** The crease-pattern segments a split would make, on every layer, without making them. */
   async previewSplit(operation: SplitOperation): Promise<Float32Array> {
-    await this.loading;
-    return (await this.client.request({ kind: 'previewSplit', operation })).segments;
+    await this.connection.loaded;
+    return (await this.connection.request({ kind: 'previewSplit', operation })).segments;
   }
 
   /**
@@ -194,9 +190,9 @@ export class PaperSession {
    * Returns the history replaced, so the caller can offer to bring it back.
    */
   async loadSequence(operations: readonly RecordedOperation[], position = operations.length): Promise<HistoryState> {
-    await this.loading;
+    await this.connection.loaded;
     const previous = this.historyState();
-    const response = await this.client.request({
+    const response = await this.connection.request({
       kind: 'replay',
       operations: structuredClone([...operations]),
       // A hostile link cannot make the solver build more faces than a replay allows.
@@ -218,7 +214,7 @@ export class PaperSession {
 
   /** Shows step `n` of the whole sequence (0: the sheet before the first step), bit for bit. */
   async gotoStep(n: number): Promise<void> {
-    await this.loading;
+    await this.connection.loaded;
     await this.restore(this.requireHistory().goto(n));
   }
 
@@ -230,7 +226,7 @@ export class PaperSession {
 
   /** Brings back a history that `loadSequence` or `newSheet` replaced (one undo of "New sheet" or of opening a link). */
   async restoreHistory(state: HistoryState): Promise<void> {
-    await this.loading;
+    await this.connection.loaded;
     const history = this.requireHistory();
     history.replaceWith(state.initial, state.steps, state.position);
     await this.restore(history.current);
@@ -238,27 +234,26 @@ export class PaperSession {
 
   /** Shows the paper `t` (0–1) of the way through a recorded collapse, without making it (an animation frame). */
   async collapseFrame(operation: Extract<RecordedOperation, { kind: 'collapse' }>, t: number): Promise<void> {
-    await this.loading;
-    await this.client.request({ kind: 'collapseFrame', operation, t });
+    await this.connection.loaded;
+    await this.connection.request({ kind: 'collapseFrame', operation, t });
   }
 
   /** Opens a recorded fold as a rotation gesture, to animate it with `setRotation`; resolves to the angle it turns by. */
   async beginFold(operation: Extract<RecordedOperation, { kind: 'fold' }>): Promise<number> {
-    await this.loading;
-    return (await this.client.request({ kind: 'beginFold', operation })).angleRadians;
+    await this.connection.loaded;
+    return (await this.connection.request({ kind: 'beginFold', operation })).angleRadians;
   }
 
   /** A gesture that will not be committed after all (its result is on screen): back to the history's current state. */
   async discardGesture(): Promise<void> {
-    this.gestureUncommitted = false;
-    this.settledBeforeCommit = null;
-    await this.loading;
+    this.gesture = noOpenGesture;
+    await this.connection.loaded;
     await this.restore(this.requireHistory().current);
   }
 
   /** Undoes the latest entry: its `before` snapshot is loaded, bit for bit. False when there is nothing to undo. */
   async undo(): Promise<boolean> {
-    await this.loading;
+    await this.connection.loaded;
     const snapshot = this.history?.undo() ?? null;
     if (!snapshot) return false;
     await this.restore(snapshot);
@@ -267,7 +262,7 @@ export class PaperSession {
 
   /** Redoes the latest undone entry. False when there is nothing to redo. */
   async redo(): Promise<boolean> {
-    await this.loading;
+    await this.connection.loaded;
     const snapshot = this.history?.redo() ?? null;
     if (!snapshot) return false;
     await this.restore(snapshot);
@@ -280,10 +275,10 @@ export class PaperSession {
    * are those of the current state, oldest first.
    */
   async entryModels(): Promise<{ operation: RecordedOperation; model: ModelBuffers }[]> {
-    await this.loading;
+    await this.connection.loaded;
     const entries = this.history?.entries ?? [];
     if (entries.length === 0) return [];
-    const { models } = await this.client.request({ kind: 'modelsOf', snapshots: entries.map((e) => e.after.slice()) });
+    const { models } = await this.connection.request({ kind: 'modelsOf', snapshots: entries.map((e) => e.after.slice()) });
     return entries.map((entry, i) => ({ operation: entry.operation, model: models[i]! }));
   }
 
@@ -294,28 +289,20 @@ export class PaperSession {
 
   /** Asks the worker to fail, to exercise crash recovery (tests and the automation API). */
   crashForTesting(how: 'panic' | 'uncaught'): Promise<unknown> {
-    return this.client.request({ kind: 'crashForTesting', how }).catch((error: unknown) => {
+    return this.connection.request({ kind: 'crashForTesting', how }).catch((error: unknown) => {
       if (!(error instanceof SolverCrashedError)) throw error;
     });
   }
 
   dispose(): void {
-    this.client.terminate();
+    this.connection.terminate();
   }
 
-  private spawnClient(): SolverClient {
-    return this.spawn({
-      onEvent: (event) => this.onEvent(event),
-      onCrash: (crash) => this.onCrash(crash),
-    });
-  }
-
-  private async load(snapshot: Uint8Array | null): Promise<void> {
-    // The worker takes ownership of what it is sent: send a copy.
-    const response = await this.client.request({ kind: 'load', snapshot: snapshot ? snapshot.slice() : null });
-    this.committedSnapshot = response.snapshot;
+  /** The worker holds `snapshot` now. */
+  private loaded(snapshot: Uint8Array): void {
+    this.committedSnapshot = snapshot;
     if (!this.history) {
-      this.history = new History(response.snapshot, (history) => this.listener.onHistory?.(history));
+      this.history = new History(snapshot, (history) => this.listener.onHistory?.(history));
     }
     this.markUnsettled();
   }
@@ -325,9 +312,7 @@ export class PaperSession {
     this.committedSnapshot = snapshot.slice();
     this.markUnsettled();
     this.restoring++;
-    const loading = this.load(snapshot).finally(() => this.restoring--);
-    this.loading = loading.catch((error: unknown) => this.loadFailed(error));
-    await loading;
+    await this.connection.load(snapshot).finally(() => this.restoring--);
   }
 
   private requireHistory(): History {
@@ -357,15 +342,15 @@ export class PaperSession {
         break;
       case 'settled':
         if (event.snapshot && this.restoring === 0) {
-          if (this.gestureUncommitted) {
-            this.settledBeforeCommit = event.snapshot;
+          if (this.gesture.phase !== 'none') {
+            this.gesture = { phase: 'settled', snapshot: event.snapshot };
           } else {
             this.committedSnapshot = event.snapshot;
             // Redo lands where the paper came to rest, not mid-relaxation.
             this.history?.settle(event.snapshot);
           }
         }
-        this.consecutiveCrashes = 0;
+        this.connection.settled();
         this.setStatus(event.status);
         this.wakeSettledWaiters();
         break;
@@ -379,31 +364,6 @@ export class PaperSession {
   private setStatus(status: RelaxStatus): void {
     this.status = status;
     this.listener.onStatus?.(status);
-  }
-
-  private onCrash(crash: SolverCrash): void {
-    this.crashCount++;
-    this.consecutiveCrashes++;
-    this.status = { ...this.status, settled: false };
-    if (this.consecutiveCrashes > maxConsecutiveCrashes) {
-      this.failure = `The solver crashed ${this.consecutiveCrashes} times in a row (${crash.message}); reload the page.`;
-      this.listener.onCrash?.(crash, false);
-      this.wakeSettledWaiters();
-      return;
-    }
-    const snapshot = this.committedSnapshot;
-    this.client = this.spawnClient();
-    this.loading = this.load(snapshot).then(
-      () => this.listener.onCrash?.(crash, true),
-      (error: unknown) => this.loadFailed(error),
-    );
-  }
-
-  /** A crash during a load is taken care of by onCrash (which respawns); anything else is final. */
-  private loadFailed(error: unknown): void {
-    if (error instanceof SolverCrashedError) return;
-    this.failure = `The solver could not load the paper: ${error instanceof Error ? error.message : String(error)}`;
-    this.wakeSettledWaiters();
   }
 
   private wakeSettledWaiters(): void {

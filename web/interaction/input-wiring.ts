@@ -7,8 +7,7 @@
 // them, except for touch: there the controls must see every finger to orbit
 // and pinch with two, and they ignore a single finger.
 
-import { isMacPlatform } from '../history/history';
-import { shortcutFor, type Shortcut } from '../tools/shortcuts';
+import { isMacPlatform, shortcutFor, type Shortcut } from '../tools/shortcuts';
 import type { ToolPointerInput } from '../tools/tool';
 import type { ToolManager } from '../tools/tool-manager';
 

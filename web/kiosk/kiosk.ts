@@ -6,22 +6,22 @@
 // timeout a countdown ("still folding?") and then back to the attract loop:
 // the visitor's fold is saved apart (visitor-folds.ts) and leaves the screen.
 //
-// It drives the app through the small AppHandle and the PaperSession; it
+// It drives the app through the AppHandle the app gives it (app-handle.ts):
+// Sequences for the gallery and share links, the player for the steps; it
 // recovers by itself, back into the attract loop, from a crash of the solver
 // worker (PaperSession respawns it) and from a lost WebGL context.
 
 import './kiosk.css';
-import type { AppHandle } from '../app';
-import { parseGallerySequence, type GallerySequence } from '../sequence/gallery';
+import { captionsOf, operationsOf, type GallerySequence } from '../sequence/gallery';
 import { localStorageStore } from '../sequence/autosave';
-import { encodeShareFragment } from '../sequence/share-link';
-import type { ToolId } from '../tools/tool';
+import type { AppHandle } from './app-handle';
 import { browserClock, IdleTimer, type Clock } from './idle-timer';
+import type { TsuruKioskApi } from './kiosk-api';
 import { KioskView, type KioskPhase } from './kiosk-view';
 import { lockDown, type LockdownHandle } from './lockdown';
 import { commandForKey, keyName, parseKioskOptions, type KioskCommand, type KioskOptions, type ParsedOptions } from './options';
 import { chooseLanguage, galleryText, kioskStrings, type Language } from './strings';
-import { VisitorFolds, type VisitorFold } from './visitor-folds';
+import { VisitorFolds } from './visitor-folds';
 import { keepScreenAwake, type WakeLockHandle } from './wake-lock';
 
 export const kioskTiming = {
@@ -36,33 +36,6 @@ export const kioskTiming = {
   /** A visitor's fold is saved this long after the last activity (ms). */
   saveDebounceMs: 1000,
 } as const;
-
-export interface TsuruKioskApi {
-  state(): {
-    phase: KioskPhase;
-    language: Language;
-    /** The gallery model on screen (null: a visitor's own sheet). */
-    model: string | null;
-    step: number;
-    steps: number;
-    caption: string | null;
-    /** Seconds left in the "still folding?" countdown (0 outside it). */
-    countdown: number;
-    tool: ToolId;
-    qrShown: boolean;
-    /** Attract-loop models started so far. */
-    modelsShown: number;
-    visitorSessions: number;
-    wakeLock: boolean;
-  };
-  options(): KioskOptions;
-  /** Default actions the lockdown prevented, by kind. */
-  blocked(): Record<string, number>;
-  /** The link in the QR code shown (the panel or the countdown), or null. */
-  qrText(): string | null;
-  /** The visitors' folds kept on this machine. */
-  visitorFolds(): VisitorFold[];
-}
 
 interface Shown {
   name: string;
@@ -90,7 +63,6 @@ export class KioskController {
   private readonly view: KioskView;
   private readonly idle: IdleTimer;
   private readonly folds: VisitorFolds;
-  private readonly gallery = new Map<string, GallerySequence>();
   private lockdown: LockdownHandle | null = null;
   private wakeLock: WakeLockHandle | null = null;
   /** Aborts the attract loop, or the demo of a model a visitor asked for. */
@@ -236,7 +208,7 @@ export class KioskController {
       const name = this.options.models[this.modelIndex % this.options.models.length]!;
       this.modelIndex = (this.modelIndex + 1) % this.options.models.length;
       try {
-        const sequence = await this.loadModel(name);
+        const sequence = await this.app.sequences.galleryModel(name);
         if (signal.aborted) return;
         this.modelsShown++;
         await this.playModel(sequence, signal);
@@ -248,26 +220,14 @@ export class KioskController {
     }
   }
 
-  private async loadModel(name: string): Promise<GallerySequence> {
-    const cached = this.gallery.get(name);
-    if (cached) return cached;
-    const response = await fetch(`gallery/${name}.json`);
-    if (!response.ok) throw new Error(`HTTP ${response.status}`);
-    const sequence = parseGallerySequence(await response.json());
-    this.gallery.set(name, sequence);
-    return sequence;
-  }
-
   /** Loads a model at its first step and plays it through, one animated step after another, each with its caption. */
   private async playModel(sequence: GallerySequence, signal: AbortSignal): Promise<void> {
-    const { session, player } = this.app;
-    player.pause();
-    await player.whenIdle();
-    await session.loadSequence(sequence.steps.map((s) => s.operation), 0);
+    const { sequences, player } = this.app;
+    await sequences.present(operationsOf(sequence), 0);
     this.shown = {
       name: sequence.name,
       title: galleryText(sequence.title, this.language),
-      captions: sequence.steps.map((s) => galleryText(s.caption, this.language)),
+      captions: captionsOf(sequence).map((caption) => galleryText(caption, this.language)),
     };
     this.showStep();
     for (let n = 1; n <= sequence.steps.length && !signal.aborted; n++) {
@@ -294,13 +254,12 @@ export class KioskController {
     this.setPhase('starting');
     void this.queue(async () => {
       await this.stopPlaying();
-      const { session, player } = this.app;
+      const { session, player, sequences } = this.app;
       if (along && this.shown && player.position > 0) {
         // From the step shown; the steps after it are not part of the visitor's fold.
-        const steps = session.operations.slice(0, player.position);
-        await session.loadSequence(steps, steps.length);
+        await sequences.present(session.operations.slice(0, player.position));
       } else {
-        await session.newSheet();
+        await sequences.present([]);
         this.shown = null;
       }
       this.showStep();
@@ -393,7 +352,7 @@ export class KioskController {
         this.saveVisitorFold();
         void this.queue(async () => {
           await this.stopPlaying();
-          await this.app.session.newSheet();
+          await this.app.sequences.present([]);
           this.shown = null;
           this.showStep();
           this.beginVisitor();
@@ -403,7 +362,7 @@ export class KioskController {
         void this.queue(async () => {
           await this.stopPlaying();
           const name = this.nextModelName();
-          const sequence = await this.loadModel(name);
+          const sequence = await this.app.sequences.galleryModel(name);
           this.play(async (signal) => {
             await this.playModel(sequence, signal);
             if (this.playing?.signal === signal) this.playing = null;
@@ -422,8 +381,7 @@ export class KioskController {
 
   /** The visitor's fold as a link: the public address of Tsuru (`share=`) or this page without its kiosk options. */
   private shareLink(): string {
-    const base = this.options.shareBase ?? `${this.win.location.origin}${this.win.location.pathname}`;
-    return `${base}${encodeShareFragment(this.app.session.operations)}`;
+    return this.app.sequences.shareLink(this.options.shareBase ?? `${this.win.location.origin}${this.win.location.pathname}`);
   }
 
   // ------------------------------------------------------------ recovery
@@ -451,7 +409,7 @@ export class KioskController {
   private onContextRestored(): void {
     if (this.contextTimer !== null) this.clock.clearTimeout(this.contextTimer);
     this.contextTimer = null;
-    this.app.scene.requestRender();
+    this.app.requestRender();
     this.enterAttract();
   }
 }
@@ -462,7 +420,6 @@ export function startKiosk(app: AppHandle, search: string): KioskController {
   for (const warning of parsed.warnings) console.warn(`kiosk option ${warning}`);
   const controller = new KioskController(app, parsed.options);
   controller.start();
-  if (window.tsuru) window.tsuru.kiosk = controller.api;
   return controller;
 }
 

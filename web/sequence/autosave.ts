@@ -173,3 +173,24 @@ export function indexedDbStore(databaseName = 'tsuru', storeName = 'autosave'): 
     },
   };
 }
+
+/**
+ * The page's autosave: IndexedDB, with localStorage for the write made as
+ * the page closes, flushed whenever the page is hidden or left. Null when
+ * the browser keeps no storage (private mode, disabled): nothing is saved.
+ */
+export function startPageAutosave(win: Window): Autosave | null {
+  let autosave: Autosave;
+  try {
+    if (typeof indexedDB === 'undefined') return null;
+    autosave = new Autosave(indexedDbStore(), undefined, undefined, localStorageStore(win.localStorage));
+  } catch {
+    return null; // storage disabled: the session is not kept
+  }
+  const flush = () => void autosave.flush({ closing: true }).catch((error: unknown) => console.warn('autosave failed', error));
+  win.document.addEventListener('visibilitychange', () => {
+    if (win.document.visibilityState === 'hidden') flush();
+  });
+  win.addEventListener('pagehide', flush);
+  return autosave;
+}

@@ -35,3 +35,13 @@ export function parseGallerySequence(json: unknown): GallerySequence {
     steps: file.steps.map((s, k) => ({ caption: s.caption, operation: operations[k]! })),
   };
 }
+
+/** The model's operation log, step by step. */
+export function operationsOf(sequence: GallerySequence): RecordedOperation[] {
+  return sequence.steps.map((step) => step.operation);
+}
+
+/** The caption of every step, in step order (English; the kiosk translates them). */
+export function captionsOf(sequence: GallerySequence): string[] {
+  return sequence.steps.map((step) => step.caption);
+}

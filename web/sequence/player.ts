@@ -4,12 +4,20 @@
 // snapshot, so what is shown at a step is exactly that step's state,
 // whatever the animation did on the way.
 
-import type { History } from '../history/history';
 import type { RecordedOperation } from './recorded-operation';
+
+/** The part of the history the player reads: where the paper is in its sequence, and every step's operation. */
+export interface PlayerHistory {
+  /** Steps shown (0: the sheet before the first step). */
+  readonly undoCount: number;
+  /** Steps in all, undone ones included. */
+  readonly stepCount: number;
+  readonly allEntries: readonly { readonly operation: RecordedOperation }[];
+}
 
 /** The part of the PaperSession the player uses. */
 export interface PlayerSession {
-  readonly history: History | null;
+  readonly history: PlayerHistory | null;
   gotoStep(n: number): Promise<void>;
   beginFold(operation: Extract<RecordedOperation, { kind: 'fold' }>): Promise<number>;
   setRotation(angleRadians: number): Promise<void>;

@@ -1,17 +1,53 @@
 // The keyboard: which command a key press means. The page listens for keys and
 // dispatches the command; the tools get Escape and the modifiers themselves.
 
-import { historyCommandFor, type HistoryCommand, type KeyLike } from '../history/history';
+export type HistoryCommand = 'undo' | 'redo';
 
-export type Shortcut = HistoryCommand | 'tool.crease' | 'tool.fold' | 'squash' | 'help' | 'share';
+export interface KeyLike {
+  key: string;
+  code?: string;
+  ctrlKey?: boolean;
+  metaKey?: boolean;
+  shiftKey?: boolean;
+  altKey?: boolean;
+}
 
-/** Single keys, without Ctrl/Cmd/Alt. */
+/**
+ * The history command of a key press: Ctrl+Z undo, Ctrl+Shift+Z and Ctrl+Y
+ * redo; on macOS Cmd instead of Ctrl (and Cmd+Shift+Z only, as Mac apps do).
+ * Layouts whose Z key types another letter are recognised by `code`.
+ */
+export function historyCommandFor(event: KeyLike, isMac: boolean): HistoryCommand | null {
+  const command = isMac ? event.metaKey && !event.ctrlKey : event.ctrlKey && !event.metaKey;
+  if (!command || event.altKey) return null;
+  const letter = latinLetter(event);
+  if (letter === 'z') return event.shiftKey ? 'redo' : 'undo';
+  if (letter === 'y' && !isMac && !event.shiftKey) return 'redo';
+  return null;
+}
+
+function latinLetter(event: KeyLike): string | null {
+  const key = event.key.toLowerCase();
+  if (/^[a-z]$/.test(key)) return key;
+  const code = event.code ? /^Key([A-Z])$/.exec(event.code) : null;
+  return code ? code[1]!.toLowerCase() : null;
+}
+
+/** Whether the platform uses Cmd for shortcuts (pass `navigator`). */
+export function isMacPlatform(navigatorLike: { platform?: string; userAgent?: string }): boolean {
+  return /Mac|iPhone|iPad|iPod/.test(navigatorLike.platform || navigatorLike.userAgent || '');
+}
+
+export type Shortcut = HistoryCommand | 'tool.crease' | 'tool.fold' | 'squash' | 'help' | 'share' | 'reset-view';
+
+/** Single keys, without Ctrl/Cmd/Alt (by `key`, lower case). */
 const plainKeys: Record<string, Shortcut> = {
   c: 'tool.crease',
   f: 'tool.fold',
   s: 'squash',
   l: 'share',
   '?': 'help',
+  home: 'reset-view',
 };
 
 /** The command of a key press, or null. Escape is not here: it goes to the active tool. */

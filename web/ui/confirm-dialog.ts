@@ -1,12 +1,9 @@
 // A question before something replaces the person's work: a modal <dialog>
 // with two buttons. Escape, or the cancel button, answers no.
 
-export interface Question {
-  title: string;
-  message: string;
-  confirm: string;
-  cancel: string;
-}
+import type { Question } from '../sequence/sequences-view';
+
+export type { Question };
 
 export class ConfirmDialog {
   private readonly heading = document.createElement('h2');

@@ -3,7 +3,7 @@
 // the idle timer), and the exhibit's state read from window.tsuru.kiosk.
 
 import { expect, type Page } from '@playwright/test';
-import type { TsuruKioskApi } from '../../../web/kiosk/kiosk';
+import type { TsuruKioskApi } from '../../../web/kiosk/kiosk-api';
 import type { ConsoleLog } from './app';
 
 export type KioskState = ReturnType<TsuruKioskApi['state']>;

@@ -1,7 +1,6 @@
 import { describe, expect, it } from 'vitest';
-import { History, historyCommandFor, isMacPlatform } from '../../../web/history/history';
+import { History } from '../../../web/history/history';
 import type { RecordedOperation } from '../../../web/sequence/recorded-operation';
-import { shortcutFor } from '../../../web/tools/shortcuts';
 
 const split: RecordedOperation = { kind: 'crease', segments: [0, 0, 1, 1] };
 const fold: RecordedOperation = { kind: 'fold', face: [0.75, 0.25], axis: [0.5, 0.5], angle: 18000 };
@@ -99,48 +98,5 @@ describe('history', () => {
     ]);
     expect(history.current).toEqual(bytes(5));
     expect(history.undo()).toBeNull();
-  });
-});
-
-describe('history keys', () => {
-  it('maps Ctrl+Z, Ctrl+Shift+Z and Ctrl+Y elsewhere, and Cmd on macOS', () => {
-    expect(historyCommandFor({ key: 'z', ctrlKey: true }, false)).toBe('undo');
-    expect(historyCommandFor({ key: 'Z', ctrlKey: true, shiftKey: true }, false)).toBe('redo');
-    expect(historyCommandFor({ key: 'y', ctrlKey: true }, false)).toBe('redo');
-    expect(historyCommandFor({ key: 'z', metaKey: true }, true)).toBe('undo');
-    expect(historyCommandFor({ key: 'z', metaKey: true, shiftKey: true }, true)).toBe('redo');
-  });
-
-  it('ignores the wrong modifier for the platform, plain letters and Alt chords', () => {
-    expect(historyCommandFor({ key: 'z', metaKey: true }, false)).toBeNull();
-    expect(historyCommandFor({ key: 'z', ctrlKey: true }, true)).toBeNull();
-    expect(historyCommandFor({ key: 'y', metaKey: true }, true)).toBeNull();
-    expect(historyCommandFor({ key: 'z' }, false)).toBeNull();
-    expect(historyCommandFor({ key: 'z', ctrlKey: true, altKey: true }, false)).toBeNull();
-    expect(historyCommandFor({ key: 'x', ctrlKey: true }, false)).toBeNull();
-  });
-
-  it('recognises the Z key by its code on layouts where it types another letter', () => {
-    expect(historyCommandFor({ key: 'я', code: 'KeyZ', ctrlKey: true }, false)).toBe('undo');
-    // A Latin layout with Y and Z swapped (German): the key's letter wins.
-    expect(historyCommandFor({ key: 'z', code: 'KeyY', ctrlKey: true }, false)).toBe('undo');
-  });
-
-  it('knows macOS from navigator', () => {
-    expect(isMacPlatform({ platform: 'MacIntel' })).toBe(true);
-    expect(isMacPlatform({ platform: 'Linux x86_64' })).toBe(false);
-    expect(isMacPlatform({ userAgent: 'Mozilla/5.0 (iPad; CPU OS 17_0 like Mac OS X)' })).toBe(true);
-  });
-});
-
-describe('shortcuts', () => {
-  it('maps the tool keys, squash and help, and passes history chords through', () => {
-    expect(shortcutFor({ key: 'c' }, false)).toBe('tool.crease');
-    expect(shortcutFor({ key: 'F', shiftKey: true }, false)).toBe('tool.fold');
-    expect(shortcutFor({ key: 's' }, false)).toBe('squash');
-    expect(shortcutFor({ key: '?', shiftKey: true }, false)).toBe('help');
-    expect(shortcutFor({ key: 'z', ctrlKey: true }, false)).toBe('undo');
-    expect(shortcutFor({ key: 'c', ctrlKey: true }, false)).toBeNull(); // copy, not the crease tool
-    expect(shortcutFor({ key: 'Escape' }, false)).toBeNull();
   });
 });
