@@ -9,7 +9,8 @@ import { playSequenceForVideo } from './files/step-playback';
 import { CommandQueue } from './interaction/command-queue';
 import { FoldingContext } from './interaction/folding-context';
 import { wireInput } from './interaction/input-wiring';
-import { PaperProbe } from './interaction/paper-probe';
+import { runPageCommand, type PageCommand } from './interaction/page-commands';
+import { PaperProbe, probeSourceOf } from './interaction/paper-probe';
 import { squashAlongView } from './interaction/squash';
 import type { AppHandle } from './kiosk/app-handle';
 import { element, fileMenuElements, stepListElements, toolbarElements } from './page-elements';
@@ -17,40 +18,35 @@ import type { PaperSession } from './paper-session';
 import { PaperScene } from './render/paper-scene';
 import { RotationDisc } from './render/rotation-disc';
 import { startPageAutosave } from './sequence/autosave';
-import { galleryModels } from './sequence/gallery';
+import { fetchJson, galleryModels } from './sequence/gallery';
 import { SequencePlayer } from './sequence/player';
 import { Sequences } from './sequence/sequences';
-import { isMacPlatform, type Shortcut } from './tools/shortcuts';
+import { isMacPlatform } from './tools/shortcuts';
 import { ToolManager } from './tools/tool-manager';
 import { ConfirmDialog } from './ui/confirm-dialog';
+import { CreasePatternToggle } from './ui/crease-pattern-toggle';
 import { CreasePatternView } from './ui/crease-pattern-view';
 import { mountFrontColor } from './ui/front-color';
 import { mountGalleryMenu } from './ui/gallery-menu';
 import { GuidesOverlay } from './ui/guides-overlay';
+import { displayPaper } from './ui/paper-display';
 import { HelpOverlay } from './ui/help-overlay';
 import { Notice } from './ui/notice';
+import { sequencesViewOf } from './ui/sequence-widgets';
 import { reportSolverCrash, reportSolverStart } from './ui/solver-notices';
 import { StatusLine } from './ui/status-line';
 import { StepList } from './ui/step-list';
-import { Toolbar, type ToolbarCommand } from './ui/toolbar';
+import { Toolbar } from './ui/toolbar';
 
 export interface AppOptions {
-  /**
-   * Kiosk mode: the kiosk drives what is on screen. No autosave (the kiosk
-   * keeps visitors' folds apart), nothing opened from the address at start,
-   * and no question before a fold drops later steps.
-   */
+  /** Kiosk mode: the kiosk drives the screen; no autosave, nothing opened from the address, no question before a fold drops later steps. */
   kiosk?: boolean;
 }
-
-/** Below this width the crease pattern starts hidden (it would cover the paper); the toggle shows it. */
-const sideBySideMinWidth = 760;
 
 export function startApp(session: PaperSession, { kiosk = false }: AppOptions = {}): AppHandle {
   const listeners = { crash: new Set<() => void>(), tool: new Set<() => void>() };
   const emit = (event: keyof typeof listeners) => listeners[event].forEach((listener) => listener());
   const canvas = element<HTMLCanvasElement>('paper');
-  const stage = element<HTMLElement>('stage');
   const notice = new Notice(element('notice'));
   const status = new StatusLine(element('status'));
 
@@ -67,14 +63,7 @@ export function startApp(session: PaperSession, { kiosk = false }: AppOptions = 
 
   // ---------------------------------------------------------------- the tools
   const creasePattern = new CreasePatternView(element<SVGSVGElement>('crease-pattern'));
-  const probe = new PaperProbe({
-    camera: scene.camera,
-    sheetMeshes: scene.sheetMeshes,
-    get current() { return scene.current; },
-    get viewVersion() { return scene.viewVersion; },
-    get sheetVersion() { return scene.sheetVersion; },
-    viewSize: () => ({ width: canvas.clientWidth, height: canvas.clientHeight }),
-  });
+  const probe = new PaperProbe(probeSourceOf(scene, canvas));
   const confirm = new ConfirmDialog(element<HTMLDialogElement>('confirm-dialog'));
   const guides = new GuidesOverlay(element<SVGSVGElement>('guides'));
   const folding = new FoldingContext(probe, session, { scene, guides, disc, creasePattern, notice }, {
@@ -101,44 +90,36 @@ export function startApp(session: PaperSession, { kiosk = false }: AppOptions = 
   const player = new SequencePlayer(session, { beforeMove: cancelGesture, onChange: () => stepList.update() });
   const stepList = new StepList(stepListElements(), player, () => session.history?.allEntries.map((entry) => entry.operation) ?? []);
   const address = pageAddress(window);
-  const autosave = kiosk ? null : startPageAutosave(window);
   const sequences = new Sequences({
     session,
     player,
-    view: { showReplayProgress: (done, total) => stepList.showReplayProgress(done, total), setCaptions: (captions) => stepList.setCaptions(captions), notify: (message, options) => notice.show(message, options), ask: (question) => confirm.ask(question) },
-    autosave,
+    view: sequencesViewOf(stepList, notice, confirm),
+    autosave: kiosk ? null : startPageAutosave(window),
     pageAddress: address.href,
-    fetchJson: async (path) => {
-      const response = await fetch(path);
-      if (!response.ok) throw new Error(`HTTP ${response.status}`);
-      return (await response.json()) as unknown;
-    },
+    fetchJson,
     copyText: (text) => navigator.clipboard.writeText(text),
     onReplacedChange: () => historyChanged(),
   });
   const commands = new CommandQueue({
-    manager, player, session, sequences,
+    manager,
+    player,
+    session,
+    sequences,
     squash: () => (scene.current ? squashAlongView(scene.current.positions, probe.viewDirection()) : null),
     notify: (message) => notice.show(message),
     reportError: (error) => folding.reportError(error),
   });
 
-  function runCommand(command: ToolbarCommand | Shortcut): Promise<unknown> {
-    switch (command) {
-      case 'tool.crease': case 'tool.fold': manager.setTool(command === 'tool.crease' ? 'crease' : 'fold'); break;
-      case 'help': help.toggle(); break;
-      case 'toggle-crease-pattern': showCreasePattern(stage.dataset['creasePattern'] === 'hidden'); break;
-      case 'reset-view': scene.resetView(); break;
-      case 'share': return sequences.share();
-      default: return commands.run(command);
-    }
-    return commands.whenIdle();
-  }
-  function showCreasePattern(shown: boolean): void {
-    stage.dataset['creasePattern'] = shown ? 'shown' : 'hidden';
-    toolbar.showCreasePattern(shown);
-  }
-  showCreasePattern(window.innerWidth >= sideBySideMinWidth);
+  const creasePatternPanel = new CreasePatternToggle(element('stage'), toolbar, window.innerWidth);
+  const runCommand = (command: PageCommand) =>
+    runPageCommand(command, {
+      setTool: (tool) => manager.setTool(tool),
+      toggleHelp: () => help.toggle(),
+      toggleCreasePattern: () => creasePatternPanel.toggle(),
+      resetView: () => scene.resetView(),
+      share: () => sequences.share(),
+      queue: commands,
+    });
   wireInput({
     container: element('view'),
     canvas,
@@ -150,17 +131,8 @@ export function startApp(session: PaperSession, { kiosk = false }: AppOptions = 
 
   // ---------------------------------------------------------------- the session
   scene.warmUp();
-  const showModel = (model: NonNullable<PaperSession['model']>) => {
-    scene.setModel(model);
-    creasePattern.setModel(model);
-  };
   session.listen({
-    onModel: showModel,
-    onPositions: (positions) => {
-      scene.setPositions(positions);
-      creasePattern.setPositions(positions);
-    },
-    onStatus: () => status.show(session.model, session.status),
+    ...displayPaper(session, { scene, creasePattern, status }),
     onHistory: () => historyChanged(),
     onReplayProgress: (done, total) => stepList.showReplayProgress(done, total),
     onCrash: (crash, restored) => {
@@ -169,8 +141,6 @@ export function startApp(session: PaperSession, { kiosk = false }: AppOptions = 
       emit('crash');
     },
   });
-  if (session.model) showModel(session.model); // whatever the solver sent before this chunk loaded
-  status.show(session.model, session.status);
   function historyChanged(): void {
     const h = session.history;
     toolbar.showHistory(Boolean(h?.canUndo) || sequences.canUndoReplace, Boolean(h?.canRedo));
@@ -184,7 +154,10 @@ export function startApp(session: PaperSession, { kiosk = false }: AppOptions = 
 
   // ---------------------------------------------------------------- files and automation
   const files = mountFileMenu(fileMenuElements(), {
-    session, canvas, confirm, sequences,
+    session,
+    canvas,
+    confirm,
+    sequences,
     renderImage: (type) => scene.toImage(type),
     requestFrame: () => scene.requestRender(),
     play: playSequenceForVideo(player),
@@ -195,20 +168,16 @@ export function startApp(session: PaperSession, { kiosk = false }: AppOptions = 
     },
   });
   window.tsuru = createAutomationApi({
-    session, scene, probe, canvas, manager, folding, creasePattern, player, sequences, commands, files,
+    ...{ session, scene, probe, canvas, manager, folding, creasePattern, player, sequences, commands, files },
     frontColor: () => frontColor().hex,
-    whenIdle: async () => {
-      await sequences.whenIdle();
-      await folding.pendingCommit;
-      await commands.whenIdle();
-      await manager.whenIdle();
-      await scene.viewSettled();
-    },
   });
   reportSolverStart(session.hello(), notice);
 
   return {
-    session, player, sequences, canvas,
+    session,
+    player,
+    sequences,
+    canvas,
     requestRender: () => scene.requestRender(),
     activeTool: () => manager.activeTool,
     setTool: (tool) => manager.setTool(tool),

@@ -156,17 +156,23 @@ export interface AutomationParts {
   commands: CommandQueue;
   files: FileActions;
   frontColor(): string;
-  /** Resolves when no open, commit, command, tool or camera animation is pending. */
-  whenIdle(): Promise<void>;
 }
 
 export function createAutomationApi(app: AutomationParts): TsuruApi {
   const { session, scene, manager, player } = app;
+  /** Resolves when no open, commit, command, tool or camera animation is pending. */
+  const whenIdle = async () => {
+    await app.sequences.whenIdle();
+    await app.folding.pendingCommit;
+    await app.commands.whenIdle();
+    await manager.whenIdle();
+    await scene.viewSettled();
+  };
   const nearness = (point: readonly [number, number, number]) => scene.nearness(point);
   const worldToCss = (point: readonly [number, number, number]) => scene.worldToCss(point);
   return {
     async ready() {
-      await app.whenIdle();
+      await whenIdle();
       await session.ready();
     },
     state() {

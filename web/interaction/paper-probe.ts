@@ -37,6 +37,24 @@ export interface ProbeSource {
   viewSize(): { width: number; height: number };
 }
 
+/** The probe's source in the page: the scene (PaperScene) as drawn now, on `canvas`. */
+export function probeSourceOf(scene: Omit<ProbeSource, 'viewSize'>, canvas: HTMLElement): ProbeSource {
+  return {
+    camera: scene.camera,
+    sheetMeshes: scene.sheetMeshes,
+    get current() {
+      return scene.current;
+    },
+    get viewVersion() {
+      return scene.viewVersion;
+    },
+    get sheetVersion() {
+      return scene.sheetVersion;
+    },
+    viewSize: () => ({ width: canvas.clientWidth, height: canvas.clientHeight }),
+  };
+}
+
 /** How far into a face, from its vertex or edge towards its centre, visibility is tested (share of the way). */
 const insetShare = 0.05;
 

@@ -45,3 +45,10 @@ export function operationsOf(sequence: GallerySequence): RecordedOperation[] {
 export function captionsOf(sequence: GallerySequence): string[] {
   return sequence.steps.map((step) => step.caption);
 }
+
+/** Fetches a JSON file of the site (a gallery model), rejecting on an HTTP error. */
+export async function fetchJson(path: string): Promise<unknown> {
+  const response = await fetch(path);
+  if (!response.ok) throw new Error(`HTTP ${response.status}`);
+  return (await response.json()) as unknown;
+}
