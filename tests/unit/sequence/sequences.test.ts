@@ -1,0 +1,133 @@
+// Sequences against a scripted session and a recording view: what it asks
+// and says, what it keeps for Undo, the gallery fetched once, share links.
+
+import { describe, expect, it } from 'vitest';
+import { History } from '../../../web/history/history';
+import { SequencePlayer } from '../../../web/sequence/player';
+import type { RecordedOperation } from '../../../web/sequence/recorded-operation';
+import { Sequences, type HistoryState, type SequencesSession } from '../../../web/sequence/sequences';
+import { decodeShareFragment } from '../../../web/sequence/share-link';
+
+const crease: RecordedOperation = { kind: 'crease', segments: [0, 0.5, 1, 0.5] };
+const diagonal: RecordedOperation = { kind: 'crease', segments: [0, 0, 1, 1] };
+const galleryFile = {
+  format: 1,
+  name: 'cup',
+  title: 'Drinking cup',
+  steps: [
+    { caption: 'Crease the middle', operation: crease },
+    { caption: 'Crease the diagonal', operation: diagonal },
+  ],
+};
+
+function scripted({ answer = true } = {}) {
+  const history = new History(new Uint8Array([0]));
+  const said: string[] = [];
+  const fetched: string[] = [];
+  const load = async (operations: readonly RecordedOperation[], position = operations.length): Promise<HistoryState> => {
+    const previous: HistoryState = {
+      initial: history.initialState,
+      steps: history.allEntries.map((e) => ({ operation: e.operation, after: e.after })),
+      position: history.undoCount,
+    };
+    history.replaceWith(new Uint8Array([0]), operations.map((operation, i) => ({ operation, after: new Uint8Array([i + 1]) })), position);
+    return previous;
+  };
+  const session: SequencesSession & ConstructorParameters<typeof SequencePlayer>[0] = {
+    get operations() {
+      return history.operations;
+    },
+    history,
+    loadSequence: load,
+    newSheet: () => load([]),
+    restoreHistory: async (state) => history.replaceWith(state.initial, state.steps, state.position),
+    gotoStep: async (n) => void history.goto(n),
+    beginFold: async () => 0,
+    setRotation: async () => {},
+    collapseFrame: async () => {},
+  };
+  const sequences = new Sequences({
+    session,
+    player: new SequencePlayer(session, { delay: async () => {}, nextFrame: async () => 0, now: () => 0 }),
+    view: {
+      showReplayProgress: (done, total) => void said.push(done === null ? 'progress done' : `progress ${done}/${total}`),
+      setCaptions: (captions) => void said.push(`captions ${captions.length}`),
+      notify: (message) => void said.push(message),
+      ask: async (question) => {
+        said.push(`ask: ${question.title}`);
+        return answer;
+      },
+    },
+    autosave: null,
+    pageAddress: () => 'https://tsuru.example/?model=cup#v1.old',
+    fetchJson: async (path) => {
+      fetched.push(path);
+      return structuredClone(galleryFile);
+    },
+    copyText: async () => {},
+  });
+  return { sequences, session, history, said, fetched };
+}
+
+describe('Sequences', () => {
+  it('opens a gallery model over a fold after asking, with its captions, and Undo brings the fold back', async () => {
+    const { sequences, history, said } = scripted();
+    await sequences.present([diagonal]);
+    said.length = 0;
+    expect(await sequences.openModel('cup', { play: false })).toBe(true);
+    expect(said).toEqual(['ask: Open Drinking cup?', 'progress 0/2', 'progress done', 'captions 2', 'Drinking cup: 2 steps']);
+    expect(history.operations).toEqual([crease, diagonal]);
+    expect(sequences.canUndoReplace).toBe(true);
+    expect(await sequences.undoReplace()).toBe(true);
+    expect(history.operations).toEqual([diagonal]);
+  });
+
+  it('keeps the fold when the answer is no', async () => {
+    const { sequences, history } = scripted({ answer: false });
+    await sequences.present([diagonal]);
+    expect(await sequences.openModel('cup', { play: false })).toBe(false);
+    expect(history.operations).toEqual([diagonal]);
+  });
+
+  it('fetches a gallery model once', async () => {
+    const { sequences, fetched } = scripted();
+    const first = await sequences.galleryModel('cup');
+    expect(await sequences.galleryModel('cup')).toBe(first);
+    expect(fetched).toEqual(['gallery/cup.json']);
+    expect(first.steps.map((s) => s.caption)).toEqual(['Crease the middle', 'Crease the diagonal']);
+  });
+
+  it('presents a sequence at a step without a question or a message, and keeps nothing for Undo', async () => {
+    const { sequences, history, said } = scripted();
+    await sequences.present([diagonal]);
+    await sequences.present([crease, diagonal], 0);
+    expect(said).toEqual([]);
+    expect(history.undoCount).toBe(0);
+    expect(history.stepCount).toBe(2);
+    expect(sequences.canUndoReplace).toBe(false);
+  });
+
+  it('shares the steps shown, from the page without its fragment and ?model=, or from a given base', async () => {
+    const { sequences } = scripted();
+    await sequences.present([crease, diagonal], 1);
+    const link = sequences.shareLink();
+    expect(link.startsWith('https://tsuru.example/#v1.')).toBe(true);
+    expect(decodeShareFragment(link)).toEqual([crease]);
+    expect(sequences.shareLink('https://exhibit.example/').startsWith('https://exhibit.example/#v1.')).toBe(true);
+  });
+
+  it('at start opens what the address holds: the fragment first, else the model, asking over a fold', async () => {
+    const { sequences, history, said } = scripted();
+    await sequences.present([diagonal]);
+    const link = sequences.shareLink();
+    await sequences.present([]);
+    await sequences.start(() => ({ fragment: link.slice(link.indexOf('#')), model: 'cup' }));
+    await sequences.whenIdle();
+    expect(history.operations).toEqual([diagonal]); // played through to its one step
+    expect(said).toEqual(['progress 0/1', 'progress done', 'captions 0']);
+    said.length = 0;
+    await sequences.start(() => ({ fragment: null, model: 'cup' }));
+    expect(said[0]).toBe('ask: Open Drinking cup?');
+    expect(history.stepCount).toBe(2);
+  });
+});
