@@ -267,4 +267,30 @@ describe('PaperSession', () => {
     expect(workers).toHaveLength(4);
     expect(restoredFlags.at(-1)).toBe(false);
   });
+
+  it('a gesture whose commit waits ends its entry where the paper came to rest meanwhile', async () => {
+    const { session } = sessionWithFakes();
+    await session.ready();
+    const gesture = await session.applyGesture(split);
+    await session.ready(); // the paper settles while, say, a question is open
+    session.commit(gesture.recorded!, new Uint8Array([99]));
+    // No `settled` follows the commit: the entry and the restore point are the settled state.
+    expect(session.status.settled).toBe(true);
+    expect(session.history!.current).toEqual(gesture.snapshot);
+    expect(session.lastCommittedSnapshot).toEqual(gesture.snapshot);
+  });
+
+  it('a gesture discarded goes back to the state before it, and a later settle is the history\'s again', async () => {
+    const { session, log } = sessionWithFakes();
+    await session.ready();
+    const before = session.history!.current;
+    await session.applyGesture(split);
+    await session.discardGesture();
+    expect(log.at(-1)).toMatchObject({ kind: 'load', snapshot: before });
+    await session.ready();
+    expect(session.operations).toEqual([]);
+    await session.apply(split);
+    await session.ready();
+    expect(session.history!.current).toEqual(session.lastCommittedSnapshot);
+  });
 });
