@@ -1,5 +1,5 @@
 // `window.tsuru`: the small automation API used by the end-to-end tests and
-// by pages that embed Tsuru. Documented in README.md; later issues add to it.
+// by pages that embed Tsuru. Documented in README.md (Automation API).
 
 import { takeMainThreadWork, type MainThreadWork } from './main-thread-meter';
 import type { FoldFile } from './fold-export';

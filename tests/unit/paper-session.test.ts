@@ -155,7 +155,9 @@ describe('PaperSession', () => {
     const loadPost = workers[1]!.posted.find((p) => p.message.kind === 'load')!;
     // Simulate the transfer: detach what was sent.
     structuredClone(loadPost.transfer[0], { transfer: [loadPost.transfer[0] as ArrayBuffer] });
-    expect(session.lastCommittedSnapshot!.length).toBeGreaterThan(0);
+    // The scripted solver's fresh sheet is the one byte [0]: the session still has it.
+    expect(Array.from(session.lastCommittedSnapshot!)).toEqual([0]);
+    expect(loadPost.message.kind === 'load' && loadPost.message.snapshot!.byteLength).toBe(0); // the copy sent is gone
   });
 
   it('undo loads the snapshot before the entry, redo the settled one after it; the log follows', async () => {
