@@ -70,7 +70,10 @@ export function startApp(session: PaperSession, { kiosk = false }: AppOptions = 
     mayCommit: () => (kiosk ? Promise.resolve(true) : sequences.mayDropLaterSteps()),
   });
   const help = new HelpOverlay(element<HTMLDialogElement>('help-dialog'), isMacPlatform(navigator));
-  const toolbar = new Toolbar(toolbarElements(), { onTool: (tool) => manager.setTool(tool), onCommand: (command) => void runCommand(command) });
+  const toolbar = new Toolbar(toolbarElements(), {
+    onTool: (tool) => manager.setTool(tool),
+    onCommand: (command) => void runCommand(command),
+  });
   const manager = new ToolManager(folding, {
     onToolChange: (tool, reason) => {
       toolbar.showTool(tool, reason === 'suggested');

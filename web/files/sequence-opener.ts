@@ -1,6 +1,6 @@
-// The seam through which a Tsuru file's fold sequence is opened: the app
-// passes the sequence loader (web/sequence/sequences.ts), which replays the
-// log in the worker and makes one undo entry per operation.
+// The seam through which a Tsuru file's fold sequence is opened: Sequences
+// (web/sequence/sequences.ts) implements it, replaying the log in the worker
+// with one undo entry per operation.
 
 import type { RecordedOperation } from '../sequence/recorded-operation';
 
