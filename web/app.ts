@@ -139,8 +139,8 @@ export function startApp(session: PaperSession, { kiosk = false }: AppOptions = 
     onHistory: () => historyChanged(),
     onReplayProgress: (done, total) => stepList.showReplayProgress(done, total),
     onCrash: (crash, restored) => {
-      reportSolverCrash(notice, crash, restored, session.failure);
       manager.cancel();
+      reportSolverCrash(notice, crash, restored, session.failure); // after the cancel: the crash is the message left on screen
       emit('crash');
     },
   });
