@@ -171,7 +171,7 @@ export function startApp(session: PaperSession, { kiosk = false }: AppOptions = 
     },
   });
   window.tsuru = createAutomationApi({
-    ...{ session, scene, probe, canvas, manager, folding, creasePattern, player, sequences, commands, files },
+    session, scene, probe, canvas, manager, folding, creasePattern, player, sequences, commands, files,
     frontColor: () => frontColor().hex,
   });
   reportSolverStart(session.hello(), notice);
