@@ -206,7 +206,7 @@ export class Sequences {
       play?: boolean;
       captions?: (string | null)[];
       title?: string;
-      /** False: a replay that fails rejects (with a SequenceError) instead of showing the message itself. */
+      /** False: a replay that fails rejects (with the session's error, which names the step) instead of showing the message itself. */
       reportErrors?: boolean;
     },
   ): Promise<boolean> {
