@@ -1,7 +1,7 @@
 import { defineConfig } from '@playwright/test';
+// Debian's Chromium (Playwright's own builds cannot be downloaded here), with the flags the scripts use too.
+import { chromiumArgs, chromiumPath } from './scripts/lib/browser.mjs';
 
-/** Debian's Chromium: Playwright's own browser builds cannot be downloaded here. */
-const chromiumPath = process.env['TSURU_CHROMIUM'] ?? '/usr/bin/chromium';
 /** TSURU_PREVIEW_PORT lets two checkouts on one machine test side by side. */
 const previewPort = Number(process.env['TSURU_PREVIEW_PORT'] ?? 4173);
 
@@ -22,15 +22,7 @@ export default defineConfig({
     trace: 'retain-on-failure',
     launchOptions: {
       executablePath: chromiumPath,
-      args: [
-        '--no-sandbox',
-        '--use-angle=swiftshader',
-        '--enable-unsafe-swiftshader',
-        '--disable-background-networking',
-        '--disable-component-update',
-        '--disable-sync',
-        '--no-first-run',
-      ],
+      args: chromiumArgs,
     },
   },
   // The production build, served as a static host would, with the CSP header.
