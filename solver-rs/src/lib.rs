@@ -4,6 +4,7 @@
 //! The core modules use glam and std only; `bindings` alone knows
 //! wasm-bindgen.
 
+pub mod hinges;
 pub mod import;
 pub mod kinematics;
 pub mod layers;

@@ -1,0 +1,337 @@
+//! Hinges: the lines a flap of paper can turn about, as a hand folds.
+//!
+//! The paper's axis rule turns the pressed face about one of its own
+//! creases. A person folding paper thinks in lines instead: with the four
+//! base creases, a corner folds along the diagonal, although the small face
+//! under the finger is bounded by a midline and the other diagonal. A hinge
+//! is a line through the model (every crease lying on it, in every layer)
+//! and the flap that turns about it: the paper reached from the pressed
+//! face across every crease not on the line. The line is a hinge for that
+//! face only when the flap stops at the line — if the paper is joined round
+//! the end of the line, or wraps across it, the flap would take both sides
+//! of some crease of the line with it and nothing can turn.
+
+use std::collections::HashMap;
+
+use glam::DVec3;
+
+use crate::model::{EdgeId, FaceId, Paper, NO_FACE};
+
+/// Creases lie on one line when both ends are this near it (world units):
+/// the spring noise of a settled model is far below, the narrowest flap far above.
+pub const LINE_TOLERANCE: f64 = 1e-4;
+
+/// A line of creases in the model as it is now.
+#[derive(Clone, Debug, PartialEq)]
+pub struct CreaseLine {
+    /// A point of the line (the foot of the origin on it) and its unit direction.
+    pub point: DVec3,
+    pub direction: DVec3,
+    /// The creases on the line, in handle order.
+    pub creases: Vec<EdgeId>,
+    /// The parameters along `direction` (from `point`) of the line's
+    /// outermost crease ends: the extent of the line across the paper.
+    pub extent: (f64, f64),
+}
+
+impl CreaseLine {
+    pub fn distance(&self, p: DVec3) -> f64 {
+        (p - self.point).reject_from_normalized(self.direction).length()
+    }
+
+    /// The world ends of the line's extent.
+    pub fn ends(&self) -> (DVec3, DVec3) {
+        (self.point + self.direction * self.extent.0, self.point + self.direction * self.extent.1)
+    }
+}
+
+/// The unit direction with its sign fixed (first clear component positive),
+/// so that a crease and its reverse give the same line.
+fn canonical(direction: DVec3) -> DVec3 {
+    let d = direction.normalize_or_zero();
+    let first = [d.x, d.y, d.z].into_iter().find(|c| c.abs() > 1e-9).unwrap_or(0.0);
+    if first < 0.0 {
+        -d
+    } else {
+        d
+    }
+}
+
+struct UnionFind(Vec<usize>);
+
+impl UnionFind {
+    fn find(&mut self, mut i: usize) -> usize {
+        while self.0[i] != i {
+            self.0[i] = self.0[self.0[i]];
+            i = self.0[i];
+        }
+        i
+    }
+    fn union(&mut self, i: usize, j: usize) {
+        let (a, b) = (self.find(i), self.find(j));
+        if a != b {
+            self.0[a.max(b)] = a.min(b);
+        }
+    }
+}
+
+/// Every line of creases in the model, in the order of their first crease.
+///
+/// Each crease is keyed by its line's direction and its foot point from the
+/// origin, on a grid of cells a few tolerances wide; creases of one cell,
+/// and of neighbouring cells, are joined when they truly lie on one line.
+/// So the work grows with the number of creases, not with its square.
+pub fn crease_lines(paper: &Paper) -> Vec<CreaseLine> {
+    const CELL: f64 = 1e-3;
+    let creases: Vec<EdgeId> = (0..paper.edges.len() as EdgeId).filter(|&e| paper.edges[e as usize].is_crease()).collect();
+    let lines: Vec<(DVec3, DVec3)> = creases
+        .iter()
+        .map(|&e| {
+            let edge = &paper.edges[e as usize];
+            let (a, b) = (paper.pos[edge.a as usize], paper.pos[edge.b as usize]);
+            let d = canonical(b - a);
+            (a - d * a.dot(d), d)
+        })
+        .collect();
+    let key = |(point, d): (DVec3, DVec3)| -> [i64; 6] {
+        let q = |x: f64| (x / CELL).floor() as i64;
+        [q(d.x), q(d.y), q(d.z), q(point.x), q(point.y), q(point.z)]
+    };
+    let mut cells: HashMap<[i64; 6], Vec<usize>> = HashMap::new();
+    for (i, &line) in lines.iter().enumerate() {
+        cells.entry(key(line)).or_default().push(i);
+    }
+    let on_line = |i: usize, j: usize| {
+        let (point, d) = lines[i];
+        let edge = &paper.edges[creases[j] as usize];
+        [edge.a, edge.b]
+            .iter()
+            .all(|&v| (paper.pos[v as usize] - point).reject_from_normalized(d).length() <= LINE_TOLERANCE)
+            && lines[j].1.dot(d).abs() >= 1.0 - 1e-6
+    };
+    let mut sets = UnionFind((0..creases.len()).collect());
+    let mut keys: Vec<&[i64; 6]> = cells.keys().collect();
+    keys.sort_unstable();
+    for cell in keys {
+        let members = &cells[cell];
+        let first = members[0];
+        for neighbour in neighbours(cell) {
+            let Some(others) = cells.get(&neighbour) else { continue };
+            for &j in others {
+                if sets.find(j) != sets.find(first) && on_line(first, j) {
+                    sets.union(first, j);
+                }
+            }
+        }
+    }
+    let mut groups: Vec<Vec<usize>> = Vec::new();
+    let mut group_of: HashMap<usize, usize> = HashMap::new();
+    for i in 0..creases.len() {
+        let root = sets.find(i);
+        let g = *group_of.entry(root).or_insert_with(|| {
+            groups.push(Vec::new());
+            groups.len() - 1
+        });
+        groups[g].push(i);
+    }
+    groups
+        .into_iter()
+        .map(|members| {
+            let (point, direction) = lines[members[0]];
+            let mut extent = (f64::INFINITY, f64::NEG_INFINITY);
+            for &i in &members {
+                let edge = &paper.edges[creases[i] as usize];
+                for v in [edge.a, edge.b] {
+                    let t = (paper.pos[v as usize] - point).dot(direction);
+                    extent = (extent.0.min(t), extent.1.max(t));
+                }
+            }
+            CreaseLine { point, direction, creases: members.iter().map(|&i| creases[i]).collect(), extent }
+        })
+        .collect()
+}
+
+/// The cell and its 728 neighbours (each of the six keys one step either way).
+fn neighbours(cell: &[i64; 6]) -> impl Iterator<Item = [i64; 6]> + '_ {
+    (0..729).map(move |mut n| {
+        let mut out = *cell;
+        for k in &mut out {
+            *k += n % 3 - 1;
+            n /= 3;
+        }
+        out
+    })
+}
+
+/// The flap that turns with face `f` about `line`: every face reached from
+/// `f` across creases that are not on the line. None when the flap is joined
+/// to itself across the line (some crease of the line has the flap on both
+/// of its sides): the paper goes round the line's end or wraps over it, and
+/// no flap can turn about it. The faces come sorted.
+pub fn flap_about(paper: &Paper, f: FaceId, line: &CreaseLine) -> Option<Vec<FaceId>> {
+    let mut on_line = vec![false; paper.edges.len()];
+    for &e in &line.creases {
+        on_line[e as usize] = true;
+    }
+    let mut reached = vec![false; paper.faces.len()];
+    reached[f as usize] = true;
+    let mut stack = vec![f];
+    while let Some(g) = stack.pop() {
+        for &e in &paper.faces[g as usize].edges {
+            let edge = &paper.edges[e as usize];
+            if !edge.is_crease() || on_line[e as usize] {
+                continue;
+            }
+            let h = if edge.faces[0] == g { edge.faces[1] } else { edge.faces[0] };
+            if h != NO_FACE && !reached[h as usize] {
+                reached[h as usize] = true;
+                stack.push(h);
+            }
+        }
+    }
+    let bounded = line.creases.iter().all(|&e| {
+        let [a, b] = paper.edges[e as usize].faces;
+        !(reached[a as usize] && reached[b as usize])
+    });
+    let touches = line.creases.iter().any(|&e| paper.edges[e as usize].faces.iter().any(|&g| reached[g as usize]));
+    (bounded && touches).then(|| (0..paper.faces.len() as FaceId).filter(|&g| reached[g as usize]).collect())
+}
+
+/// A line face `f` can turn about, with its flap.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Hinge {
+    pub line: CreaseLine,
+    /// A crease of the line bounding the flap: the rotation's axis runs from
+    /// its first vertex to its second.
+    pub edge: EdgeId,
+    pub flap: Vec<FaceId>,
+}
+
+/// Every hinge of face `f`: each line of creases its flap stops at, the
+/// lines through `press` (a point of the face, which could not move) left
+/// out. In the order of `crease_lines`.
+pub fn hinges_of(paper: &Paper, f: FaceId, press: DVec3) -> Vec<Hinge> {
+    if f as usize >= paper.faces.len() {
+        return Vec::new();
+    }
+    crease_lines(paper)
+        .into_iter()
+        .filter(|line| line.distance(press) > LINE_TOLERANCE * 10.0)
+        .filter_map(|line| {
+            let flap = flap_about(paper, f, &line)?;
+            let edge = *line
+                .creases
+                .iter()
+                .find(|&&e| paper.edges[e as usize].faces.iter().any(|g| flap.binary_search(g).is_ok()))?;
+            Some(Hinge { line, edge, flap })
+        })
+        .collect()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::split::split_faces_along_segments;
+    use glam::DVec2;
+
+    /// The unit square with both diagonals and both midlines creased.
+    fn base_creases() -> Paper {
+        let mut paper = Paper::square();
+        // Each piece within one face (a segment cuts the face holding its middle).
+        let c = DVec2::new(0.5, 0.5);
+        let segments = [
+            [DVec2::new(0.0, 0.0), DVec2::new(1.0, 1.0)],
+            [DVec2::new(1.0, 0.0), c],
+            [c, DVec2::new(0.0, 1.0)],
+            [DVec2::new(0.5, 0.0), c],
+            [c, DVec2::new(0.5, 1.0)],
+            [DVec2::new(0.0, 0.5), c],
+            [c, DVec2::new(1.0, 0.5)],
+        ];
+        for s in segments {
+            let cut = split_faces_along_segments(&mut paper, &[s]);
+            assert!(!cut.is_empty());
+        }
+        paper
+    }
+
+    #[test]
+    fn the_four_base_creases_make_four_lines_of_two_creases_each() {
+        let paper = base_creases();
+        assert_eq!(paper.faces.len(), 8);
+        let lines = crease_lines(&paper);
+        assert_eq!(lines.len(), 4);
+        for line in &lines {
+            assert_eq!(line.creases.len(), 2, "{line:?}");
+            let (a, b) = line.ends();
+            // Every line crosses the whole sheet, through its centre.
+            assert!(line.distance(DVec3::new(0.5, 0.5, 0.0)) < 1e-12);
+            assert!(a.distance(b) >= 1.0 - 1e-12);
+        }
+    }
+
+    #[test]
+    fn a_corner_face_hinges_on_all_four_lines_with_the_half_on_its_side() {
+        let paper = base_creases();
+        let press = DVec3::new(0.9, 0.15, 0.0);
+        let f = paper.face_at_cp(DVec2::new(0.9, 0.15)).unwrap();
+        let hinges = hinges_of(&paper, f, press);
+        assert_eq!(hinges.len(), 4);
+        for hinge in &hinges {
+            // Each flap is half the sheet: four of the eight triangles, all on the press's side.
+            assert_eq!(hinge.flap.len(), 4);
+            let side = |p: DVec3| (p - hinge.line.point).cross(hinge.line.direction).z.signum();
+            for &g in &hinge.flap {
+                assert_eq!(side(paper.face_centroid(g)), side(press));
+            }
+            assert!(paper.faces[hinge.flap[0] as usize].edges.len() >= 3);
+        }
+        // The main diagonal is among them, though no crease of the pressed face lies on it.
+        let diagonal = hinges
+            .iter()
+            .find(|h| h.line.direction.dot(DVec3::new(1.0, 1.0, 0.0).normalize()).abs() > 1.0 - 1e-12)
+            .unwrap();
+        assert!(diagonal.line.creases.iter().all(|e| !paper.faces[f as usize].edges.contains(e)));
+    }
+
+    #[test]
+    fn a_crease_that_stops_inside_the_sheet_is_no_hinge() {
+        let mut paper = Paper::square();
+        split_faces_along_segments(&mut paper, &[[DVec2::new(0.0, 0.5), DVec2::new(1.0, 0.5)]]);
+        // Half a line, from the middle of the sheet up to its top edge.
+        let cut = split_faces_along_segments(&mut paper, &[[DVec2::new(0.5, 0.5), DVec2::new(0.5, 1.0)]]);
+        assert_eq!(cut.len(), 1);
+        let f = paper.face_at_cp(DVec2::new(0.9, 0.1)).unwrap();
+        let hinges = hinges_of(&paper, f, DVec3::new(0.9, 0.1, 0.0));
+        // Only the midline: the flap about the vertical line would go round its lower end.
+        assert_eq!(hinges.len(), 1);
+        assert!(hinges[0].line.direction.dot(DVec3::X).abs() > 1.0 - 1e-12);
+    }
+
+    #[test]
+    fn creases_of_two_layers_at_one_place_make_one_line() {
+        // The sheet folded in half (the upper half on the lower), then creased through both layers.
+        let mut paper = Paper::square();
+        split_faces_along_segments(&mut paper, &[[DVec2::new(0.0, 0.5), DVec2::new(1.0, 0.5)]]);
+        for p in &mut paper.pos {
+            if p.y > 0.5 + 1e-9 {
+                *p = DVec3::new(p.x, 1.0 - p.y, 0.0);
+            }
+        }
+        split_faces_along_segments(
+            &mut paper,
+            &[[DVec2::new(0.25, 0.0), DVec2::new(0.25, 0.5)], [DVec2::new(0.25, 1.0), DVec2::new(0.25, 0.5)]],
+        );
+        let lines = crease_lines(&paper);
+        let vertical: Vec<&CreaseLine> = lines.iter().filter(|l| l.direction.dot(DVec3::Y).abs() > 1.0 - 1e-9).collect();
+        assert_eq!(vertical.len(), 1);
+        assert_eq!(vertical[0].creases.len(), 2);
+        // Pressed on the lower layer's left part: the flap is the left part of both layers, joined at the fold.
+        let f = paper.face_at_cp(DVec2::new(0.1, 0.1)).unwrap();
+        let flap = flap_about(&paper, f, vertical[0]).unwrap();
+        assert_eq!(flap.len(), 2);
+        for g in flap {
+            assert!(paper.face_cp_centroid(g).x < 0.25);
+        }
+    }
+}

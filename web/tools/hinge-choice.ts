@@ -1,0 +1,66 @@
+// Which line a fold turns about, chosen by where the hand drags the paper.
+//
+// A person folding paper does not pick a crease; they take the paper near a
+// corner or an edge and move it towards where it must go. With several lines
+// of creases on the sheet (the four base creases: two diagonals, two
+// midlines), the press alone cannot say which is meant: the same corner folds
+// along a diagonal onto the opposite corner, or along a midline onto the
+// neighbouring one. The drag does: folded flat about a line, the pressed
+// point lands on its mirror image across the line, so the line meant is the
+// one whose mirror image lies in the direction of the drag, on screen.
+
+import type { ScreenPoint } from './snapping';
+import { add, dot, normalize, scale, sub, type Vec3 } from './vec3';
+
+/** A line of creases a pressed face can turn about, as the solver lists them. */
+export interface HingeView {
+  /** A crease of the line next to the flap: the rotation's axis runs from its first vertex to its second. */
+  edge: number;
+  /** The line's extent across the paper, world space. */
+  ends: readonly [Vec3, Vec3];
+  /** The faces that turn with the pressed face about this line. */
+  flap: readonly number[];
+}
+
+/** Where `point` lands when turned half a turn about the line through `a` and `b`. */
+export function mirrorAcross(point: Vec3, a: Vec3, b: Vec3): Vec3 | null {
+  const direction = normalize(sub(b, a));
+  if (!direction) return null;
+  const foot = add(a, scale(direction, dot(sub(point, a), direction)));
+  return sub(scale(foot, 2), point);
+}
+
+/** Cosines closer than this count as a tie, broken in favour of the nearer line. */
+const TIE = 0.02;
+
+/**
+ * The hinge whose flat fold sends the pressed point the way the drag goes on
+ * screen (the largest cosine between the drag and the point's way to its
+ * mirror image); among near ties, the line nearest the press. Null when no
+ * hinge is given, or the drag has no direction yet.
+ */
+export function chooseHinge(
+  hinges: readonly HingeView[],
+  pressed: Vec3,
+  drag: { from: ScreenPoint; to: ScreenPoint },
+  project: (world: Vec3) => ScreenPoint,
+): HingeView | null {
+  const dx = drag.to.x - drag.from.x;
+  const dy = drag.to.y - drag.from.y;
+  const dragLength = Math.hypot(dx, dy);
+  if (dragLength === 0) return null;
+  const at = project(pressed);
+  let best: { hinge: HingeView; cosine: number; reach: number } | null = null;
+  for (const hinge of hinges) {
+    const mirror = mirrorAcross(pressed, hinge.ends[0], hinge.ends[1]);
+    if (!mirror) continue;
+    const landing = project(mirror);
+    const [mx, my] = [landing.x - at.x, landing.y - at.y];
+    const reach = Math.hypot(mx, my);
+    if (reach < 1e-9) continue;
+    const cosine = (mx * dx + my * dy) / (reach * dragLength);
+    const better = !best || cosine > best.cosine + TIE || (cosine > best.cosine - TIE && reach < best.reach);
+    if (better) best = { hinge, cosine, reach };
+  }
+  return best?.hinge ?? null;
+}
