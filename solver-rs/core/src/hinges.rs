@@ -15,7 +15,9 @@ use std::collections::HashMap;
 
 use glam::DVec3;
 
-use crate::model::{EdgeId, FaceId, Paper, NO_FACE};
+use crate::layers::stacked;
+use crate::model::{distance_to_segment, EdgeId, FaceId, Paper, NO_FACE, SEGMENT_TOLERANCE};
+use glam::DVec2;
 
 /// Creases lie on one line when both ends are this near it (world units):
 /// the spring noise of a settled model is far below, the narrowest flap far above.
@@ -226,6 +228,145 @@ pub fn hinges_of(paper: &Paper, f: FaceId, press: DVec3) -> Vec<Hinge> {
             Some(Hinge { line, edge, flap })
         })
         .collect()
+}
+
+/// Which layers turn with the pressed one.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Layers {
+    /// The pressed flap and every layer on its side of the line lying on
+    /// the side it turns to (above it, folding towards the viewer): what a
+    /// finger lifting the flap takes along, and what the fold must not pass.
+    Lifted,
+    /// The pressed flap alone.
+    Flap,
+    /// Every layer on the flap's side of the line stacked with it.
+    All,
+}
+
+impl Layers {
+    /// The code a recorded operation keeps.
+    pub fn code(self) -> u64 {
+        match self {
+            Layers::Lifted => 0,
+            Layers::Flap => 1,
+            Layers::All => 2,
+        }
+    }
+    pub fn from_code(code: u64) -> Option<Layers> {
+        [Layers::Lifted, Layers::Flap, Layers::All].into_iter().find(|l| l.code() == code)
+    }
+}
+
+/// Why no flap can turn about a line.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub enum HingeError {
+    /// The pressed paper is joined round the line's end, or across it.
+    NotAHinge,
+    /// A layer that would have to turn too (or that the fold would pass
+    /// through) is held by paper that does not turn.
+    Held(FaceId),
+}
+
+impl HingeError {
+    pub fn reason(&self) -> &'static str {
+        match self {
+            HingeError::NotAHinge => "not-a-hinge",
+            HingeError::Held(_) => "held",
+        }
+    }
+}
+
+impl std::fmt::Display for HingeError {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            HingeError::NotAHinge => f.write_str("the paper is joined across this line: nothing can turn about it"),
+            HingeError::Held(_) => f.write_str("a layer in the way is joined to paper that does not fold: fold this flap alone, or all layers"),
+        }
+    }
+}
+
+/// The faces that turn about `line` when face `f` is lifted, `upward` when
+/// the fold turns it towards the viewer (+z), with `layers` saying which
+/// layers go along (sorted). Each face taken along brings its own flap, and
+/// every such flap must stop at the line.
+pub fn moving_faces(paper: &Paper, f: FaceId, line: &CreaseLine, layers: Layers, upward: bool) -> Result<Vec<FaceId>, HingeError> {
+    let mut moving = flap_about(paper, f, line).ok_or(HingeError::NotAHinge)?;
+    if layers == Layers::Flap {
+        return Ok(moving);
+    }
+    let side = |g: FaceId| (paper.face_centroid(g) - line.point).reject_from_normalized(line.direction);
+    let own_side = side(f);
+    // How high a face lies in the stack of `m`, counted towards the viewer.
+    let height = |g: FaceId, m: FaceId| {
+        let n = paper.face_normal(m);
+        let towards_viewer = if n.z < 0.0 { -1 } else { 1 };
+        let facing = if paper.face_normal(g).dot(n) < 0.0 { -1 } else { 1 };
+        paper.faces[g as usize].layer * facing * towards_viewer
+    };
+    let mut taken = vec![false; paper.faces.len()];
+    for &g in &moving {
+        taken[g as usize] = true;
+    }
+    let mut frontier = moving.clone();
+    while let Some(m) = frontier.pop() {
+        for g in 0..paper.faces.len() as FaceId {
+            if taken[g as usize] || side(g).dot(own_side) <= 0.0 || !stacked(paper, m, g) {
+                continue;
+            }
+            let in_the_way = match layers {
+                Layers::All => true,
+                _ => (height(g, m) > height(m, m)) == upward,
+            };
+            if !in_the_way {
+                continue;
+            }
+            let flap = flap_about(paper, g, line).ok_or(HingeError::Held(g))?;
+            for h in flap {
+                if !taken[h as usize] {
+                    taken[h as usize] = true;
+                    moving.push(h);
+                    frontier.push(h);
+                }
+            }
+        }
+    }
+    moving.sort_unstable();
+    Ok(moving)
+}
+
+/// The crease whose crease-pattern segment passes through `point` (the
+/// nearest, within [`SEGMENT_TOLERANCE`]), in any face.
+pub fn crease_at_cp(paper: &Paper, point: DVec2) -> Option<EdgeId> {
+    (0..paper.edges.len() as EdgeId)
+        .filter(|&e| paper.edges[e as usize].is_crease())
+        .map(|e| {
+            let edge = &paper.edges[e as usize];
+            (distance_to_segment(point, paper.cp[edge.a as usize], paper.cp[edge.b as usize]), e)
+        })
+        .filter(|&(d, _)| d <= SEGMENT_TOLERANCE)
+        .min_by(|x, y| x.0.total_cmp(&y.0))
+        .map(|(_, e)| e)
+}
+
+/// +1 when turning by a positive angle (right-handed about crease `e`'s
+/// first → second vertex) first carries the point `pressed` towards the
+/// viewer (+z), −1 when away; +1 when it moves across the view (a face
+/// standing on edge). Valley and mountain, as the viewer sees them.
+pub fn towards_viewer_sign(paper: &Paper, e: EdgeId, pressed: DVec3) -> f64 {
+    let edge = &paper.edges[e as usize];
+    let (a, b) = (paper.pos[edge.a as usize], paper.pos[edge.b as usize]);
+    let direction = (b - a).normalize_or_zero();
+    let motion = direction.cross((pressed - a).reject_from_normalized(direction));
+    if motion.z < -1e-9 {
+        -1.0
+    } else {
+        1.0
+    }
+}
+
+/// The line of creases that holds crease `e`.
+pub fn line_of(paper: &Paper, e: EdgeId) -> Option<CreaseLine> {
+    crease_lines(paper).into_iter().find(|line| line.creases.contains(&e))
 }
 
 #[cfg(test)]

@@ -47,6 +47,16 @@ pub enum Operation {
     /// `face` staying still: every crease on `segments[k]` goes to
     /// `angles[k]` (hundredths of a degree, positive valley).
     Collapse { face: [i64; 2], segments: Vec<GridSegment>, angles: Vec<i64> },
+    /// A flap turned about a line of creases, as a hand folds it
+    /// (`crate::hinges`): `face` a point inside the pressed face, `axis` a
+    /// point on a crease of the line (in any layer), `angle` in hundredths
+    /// of a degree as the viewer sees it (positive: towards the viewer, a
+    /// valley fold; negative: behind, a mountain fold), `layers` the code of
+    /// the [`crate::hinges::Layers`] that turn.
+    HingeFold { face: [i64; 2], axis: [i64; 2], angle: i64, layers: u64 },
+    /// The model turned over, as diagrams do (half a turn about the
+    /// vertical line through its middle).
+    TurnOver,
 }
 
 /// JavaScript's `Math.round` (halves towards +∞), which the grid has always
@@ -91,6 +101,8 @@ mod tag {
     pub const SQUASH: u64 = 2;
     pub const COLLAPSE: u64 = 3;
     pub const CREASE_PATTERN: u64 = 4;
+    pub const HINGE_FOLD: u64 = 5;
+    pub const TURN_OVER: u64 = 6;
 }
 
 /// Why bytes are not a log.
@@ -222,6 +234,13 @@ fn write_operation(w: &mut Writer, op: &Operation) {
                 w.signed(angle);
             }
         }
+        Operation::HingeFold { face, axis, angle, layers } => {
+            w.varint(tag::HINGE_FOLD);
+            face.iter().chain(axis).for_each(|&x| w.signed(x));
+            w.signed(*angle);
+            w.varint(*layers);
+        }
+        Operation::TurnOver => w.varint(tag::TURN_OVER),
     }
 }
 
@@ -246,6 +265,13 @@ fn read_operation(r: &mut Reader) -> Result<Operation, DecodeError> {
             }
             Ok(Operation::Collapse { face, segments, angles })
         }
+        tag::HINGE_FOLD => Ok(Operation::HingeFold {
+            face: r.points()?,
+            axis: r.points()?,
+            angle: r.signed()?,
+            layers: r.varint()?,
+        }),
+        tag::TURN_OVER => Ok(Operation::TurnOver),
         other => Err(DecodeError::Invalid(format!("unknown operation {other}"))),
     }
 }
@@ -343,6 +369,15 @@ pub fn validate_log(ops: &[Operation]) -> Result<(), DecodeError> {
                 }
                 total_segments += segments.len();
             }
+            Operation::HingeFold { face, axis, angle: a, layers } => {
+                if !face.iter().chain(axis).all(unit) || !angle(a) {
+                    return invalid("a fold off the sheet or beyond a half turn");
+                }
+                if crate::hinges::Layers::from_code(*layers).is_none() {
+                    return invalid("a fold of unknown layers");
+                }
+            }
+            Operation::TurnOver => {}
         }
     }
     if total_segments > MAX_SEGMENTS {

@@ -13,6 +13,7 @@
 
 use glam::{DVec2, DVec3};
 
+use crate::hinges::{crease_at_cp, hinges_of, line_of, moving_faces, towards_viewer_sign, Hinge, Layers};
 use crate::import::paper_from_crease_pattern;
 use crate::kinematics::creases_on_segment;
 use crate::model::{EdgeId, FaceId, Paper};
@@ -107,6 +108,67 @@ pub fn record_fold(paper: &Paper, f: FaceId, e: EdgeId, angle: f64) -> Result<Op
         }
     }
     Err(OperationError::new("too-thin", "this face is too thin to fold"))
+}
+
+/// A grid point well inside face `f` (its centroid, or for a sliver the
+/// grid would leave, points nearer `towards`), checked to find the face
+/// again. The crease-pattern positions are read as f32, as `record_fold`'s.
+fn point_inside(paper: &Paper, f: FaceId, towards: DVec2) -> Option<DVec2> {
+    let face = paper.faces.get(f as usize)?;
+    let cp = |v: u32| {
+        let p = paper.cp[v as usize];
+        DVec2::new(f64::from(p.x as f32), f64::from(p.y as f32))
+    };
+    let n = face.vertices.len() as f64;
+    let centre = face.vertices.iter().fold(DVec2::ZERO, |c, &v| DVec2::new(c.x + cp(v).x / n, c.y + cp(v).y / n));
+    let on_grid = |x: f64| from_grid(to_grid(x));
+    [0.0, 0.25, 0.5, 0.75]
+        .into_iter()
+        .map(|w| DVec2::new(on_grid(centre.x + (towards.x - centre.x) * w), on_grid(centre.y + (towards.y - centre.y) * w)))
+        .find(|&inside| paper.face_at_cp(inside) == Some(f))
+}
+
+/// A flap turned about a line of creases, as recorded from the paper as it
+/// was before the turn: a point inside the pressed face `f`, a point on the
+/// line's crease `e`, the angle (radians, right-handed about `e`'s a → b)
+/// as the viewer sees it, and which layers turned.
+pub fn record_hinge_fold(paper: &Paper, f: FaceId, e: EdgeId, angle: f64, layers: Layers) -> Result<Operation, OperationError> {
+    let edge = paper.edges.get(e as usize).ok_or_else(|| OperationError::new("not-there", format!("no edge {e}")))?;
+    let on_grid = |x: f64| from_grid(to_grid(x));
+    let (a, b) = (paper.cp[edge.a as usize], paper.cp[edge.b as usize]);
+    let axis = DVec2::new(on_grid((a.x + b.x) / 2.0), on_grid((a.y + b.y) / 2.0));
+    if crease_at_cp(paper, axis) != Some(e) {
+        return Err(OperationError::new("too-thin", "this crease is too short to fold about"));
+    }
+    let inside = point_inside(paper, f, axis).ok_or_else(|| OperationError::new("too-thin", "this face is too thin to fold"))?;
+    let seen = towards_viewer_sign(paper, e, paper.world_of_cp(f, inside)) * angle;
+    Ok(Operation::HingeFold {
+        face: [to_grid(inside.x), to_grid(inside.y)],
+        axis: [to_grid(axis.x), to_grid(axis.y)],
+        angle: angle_steps(seen),
+        layers: layers.code(),
+    })
+}
+
+/// A recorded hinge fold found again: the pressed face, a crease of the
+/// line, the angle in the rotation gesture's sense, and the faces that turn.
+#[derive(Clone, Debug, PartialEq)]
+pub struct LocatedHinge {
+    pub face: FaceId,
+    pub edge: EdgeId,
+    pub angle: f64,
+    pub moving: Vec<FaceId>,
+}
+
+pub fn locate_hinge_fold(paper: &Paper, face: [i64; 2], axis: [i64; 2], angle: i64, layers: u64) -> Result<LocatedHinge, OperationError> {
+    let not_there = || OperationError::new("not-there", "this fold refers to paper that is not there");
+    let f = paper.face_at_cp(point_of(face)).ok_or_else(not_there)?;
+    let e = crease_at_cp(paper, point_of(axis)).ok_or_else(not_there)?;
+    let layers = Layers::from_code(layers).ok_or_else(|| OperationError::new("invalid", "a fold of unknown layers"))?;
+    let line = line_of(paper, e).ok_or_else(not_there)?;
+    let moving = moving_faces(paper, f, &line, layers, angle >= 0).map_err(|e| OperationError::new(e.reason(), e.to_string()))?;
+    let sign = towards_viewer_sign(paper, e, paper.world_of_cp(f, point_of(face)));
+    Ok(LocatedHinge { face: f, edge: e, angle: sign * angle_radians(angle), moving })
 }
 
 /// A squash as recorded: the view direction and a point of the plane on
@@ -246,6 +308,17 @@ pub fn apply(sheet: &mut Sheet, op: &Operation) -> Result<Applied, OperationErro
             })?;
             Ok(Applied::default())
         }
+        &Operation::HingeFold { face, axis, angle, layers } => {
+            let hinge = locate_hinge_fold(&sheet.paper, face, axis, angle, layers)?;
+            sheet.begin_flap_rotation(hinge.face, hinge.edge, &hinge.moving)?;
+            sheet.set_rotation(hinge.angle)?;
+            sheet.end_rotation()?;
+            Ok(Applied::default())
+        }
+        Operation::TurnOver => {
+            sheet.turn_over()?;
+            Ok(Applied::default())
+        }
     }
 }
 
@@ -264,6 +337,8 @@ pub enum Gesture {
     /// See [`record_collapse`] (the app has no such gesture yet; scripts
     /// plan collapses on the model and commit them as the app would).
     Collapse { face: DVec2, segments: Vec<[DVec2; 2]>, angles: Vec<f64> },
+    /// The model turned over.
+    TurnOver,
 }
 
 /// A committed gesture.
@@ -280,6 +355,9 @@ struct OpenRotation {
     before: Vec<u8>,
     face: FaceId,
     edge: EdgeId,
+    /// A flap turned about a line of creases (recorded as a hinge fold), and
+    /// which layers turn; None for a face turned about its own crease.
+    hinge: Option<Layers>,
 }
 
 /// The paper as the app folds it: the sheet, the creases the last split
@@ -400,6 +478,7 @@ impl Folding {
             Gesture::Rotate { face, edge, angle } => Some(record_fold(&self.sheet.paper, face, edge, angle)?),
             Gesture::Squash { direction, point, factor } => Some(record_squash(direction, point, factor)),
             Gesture::Collapse { face, ref segments, ref angles } => Some(record_collapse(face, segments, angles)),
+            Gesture::TurnOver => Some(Operation::TurnOver),
         })
     }
 
@@ -427,13 +506,50 @@ impl Folding {
         self.settle_finish();
         let before = snapshot::encode(&self.sheet.paper);
         self.sheet.begin_rotation(face, edge)?;
-        self.rotation = Some(OpenRotation { before, face, edge });
+        self.rotation = Some(OpenRotation { before, face, edge, hinge: None });
+        Ok(())
+    }
+
+    /// The lines face `face` can turn about, pressed at `press` (world), with their flaps.
+    pub fn hinges(&self, face: FaceId, press: DVec3) -> Vec<Hinge> {
+        hinges_of(&self.sheet.paper, face, press)
+    }
+
+    /// The faces that would turn with face `face` about the line of crease
+    /// `edge`: the flap and the layers `layers` takes along, turning
+    /// towards the viewer (`upward`) or behind.
+    pub fn moving_faces(&self, face: FaceId, edge: EdgeId, layers: Layers, upward: bool) -> Result<Vec<FaceId>, OperationError> {
+        let paper = &self.sheet.paper;
+        if face as usize >= paper.faces.len() {
+            return Err(OperationError::new("not-there", format!("no face {face}")));
+        }
+        let line = line_of(paper, edge).ok_or_else(|| OperationError::new("not-an-axis", "the edge is not a crease"))?;
+        moving_faces(paper, face, &line, layers, upward).map_err(|e| OperationError::new(e.reason(), e.to_string()))
+    }
+
+    /// Opens a rotation gesture of the flap of face `face` about the line of
+    /// its crease `edge` (see `moving_faces`); committed as a hinge fold.
+    pub fn begin_hinge_rotation(&mut self, face: FaceId, edge: EdgeId, layers: Layers, upward: bool) -> Result<(), OperationError> {
+        self.settle_finish();
+        let moving = self.moving_faces(face, edge, layers, upward)?;
+        let before = snapshot::encode(&self.sheet.paper);
+        self.sheet.begin_flap_rotation(face, edge, &moving)?;
+        self.rotation = Some(OpenRotation { before, face, edge, hinge: Some(layers) });
         Ok(())
     }
 
     /// Opens a rotation gesture for a recorded fold (to animate it);
     /// returns the angle it turns by, in the gesture's sense.
     pub fn begin_fold(&mut self, op: &Operation) -> Result<f64, OperationError> {
+        if let &Operation::HingeFold { face, axis, angle, layers } = op {
+            self.settle_finish();
+            let hinge = locate_hinge_fold(&self.sheet.paper, face, axis, angle, layers)?;
+            let before = snapshot::encode(&self.sheet.paper);
+            self.sheet.begin_flap_rotation(hinge.face, hinge.edge, &hinge.moving)?;
+            let layers = Layers::from_code(layers).unwrap_or(Layers::Lifted);
+            self.rotation = Some(OpenRotation { before, face: hinge.face, edge: hinge.edge, hinge: Some(layers) });
+            return Ok(hinge.angle);
+        }
         let &Operation::Fold { face, axis, angle } = op else {
             return Err(OperationError::new("not-a-fold", "the operation is not a fold"));
         };
@@ -457,7 +573,11 @@ impl Folding {
             .rotation
             .take()
             .ok_or_else(|| OperationError::new("no-gesture", "no rotation to end"))?;
-        let recorded = record_fold(&self.sheet.paper, open.face, open.edge, angle)?;
+        let recorded = match open.hinge {
+            // Which way is towards the viewer is read from the paper before the turn.
+            Some(layers) => record_hinge_fold(&decode_snapshot(&open.before)?, open.face, open.edge, angle, layers)?,
+            None => record_fold(&self.sheet.paper, open.face, open.edge, angle)?,
+        };
         self.commit_recorded(&open.before, &recorded)?;
         Ok(recorded)
     }

@@ -232,32 +232,81 @@ impl Sheet {
         if axis == DVec3::ZERO {
             return Err(SheetError::NotAnAxis);
         }
-        let base = face.vertices.iter().map(|&v| (v as usize, self.paper.pos[v as usize])).collect::<Vec<_>>();
+        let base: Vec<usize> = face.vertices.iter().map(|&v| v as usize).collect();
         let predicted = if self.def.predict_flap {
             flap_vertices(&self.paper, f, e)
         } else {
             Vec::new()
         };
-        let flap = predicted
-            .into_iter()
-            .filter(|v| !face.vertices.contains(&(*v as u32)))
-            .map(|v| (v, self.paper.pos[v]))
+        let flap: Vec<usize> = predicted.into_iter().filter(|v| !face.vertices.contains(&(*v as u32))).collect();
+        self.open_rotation(f, a, axis, &base, &flap);
+        Ok(())
+    }
+
+    /// Starts turning a whole flap about a crease `e` of its hinge line
+    /// (`crate::hinges`): every vertex of the faces `flap` (which hold `f`)
+    /// follows the rotation exactly, the rest of the sheet stays. For a
+    /// flap that stops at the line, the motion is rigid and exact.
+    pub fn begin_flap_rotation(&mut self, f: FaceId, e: EdgeId, flap: &[FaceId]) -> Result<(), SheetError> {
+        if self.rotation.is_some() {
+            return Err(SheetError::RotationState);
+        }
+        if f as usize >= self.paper.faces.len() || flap.iter().any(|&g| g as usize >= self.paper.faces.len()) {
+            return Err(SheetError::NoSuchFace);
+        }
+        let edge = self.paper.edges.get(e as usize).ok_or(SheetError::NoSuchEdge)?;
+        if !edge.is_crease() || !flap.contains(&f) || !edge.faces.iter().any(|g| flap.contains(g)) {
+            return Err(SheetError::NotAnAxis);
+        }
+        let (a, b) = (self.paper.pos[edge.a as usize], self.paper.pos[edge.b as usize]);
+        let axis = (b - a).normalize_or_zero();
+        if axis == DVec3::ZERO {
+            return Err(SheetError::NotAnAxis);
+        }
+        let mut base: Vec<usize> = flap
+            .iter()
+            .flat_map(|&g| self.paper.faces[g as usize].vertices.iter().map(|&v| v as usize))
             .collect();
+        base.sort_unstable();
+        base.dedup();
+        self.open_rotation(f, a, axis, &base, &[]);
+        Ok(())
+    }
+
+    /// The rotation about the line through `origin` along `axis`: `base`
+    /// vertices kinematic, `flap` vertices moved along as a prediction.
+    fn open_rotation(&mut self, f: FaceId, origin: DVec3, axis: DVec3, base: &[usize], flap: &[usize]) {
         let mut pinned = vec![false; self.paper.vertex_count()];
-        for &(v, _) in &base {
+        for &v in base {
             pinned[v] = true;
             self.inverse_mass[v] = 0.0;
         }
         self.network.order_outward_from(&pinned);
+        let at = |v: &usize| (*v, self.paper.pos[*v]);
         self.rotation = Some(Rotation {
             face: f,
-            origin: a,
+            origin,
             axis,
-            base,
-            flap,
+            base: base.iter().map(at).collect(),
+            flap: flap.iter().map(at).collect(),
             before: self.paper.pos.clone(),
             angle: 0.0,
         });
+    }
+
+    /// Turns the model over as diagrams do: half a turn about the vertical
+    /// (world y) line through the middle of its extent, so that its back
+    /// faces the viewer. Faces keep their layers: each face's offset is
+    /// along its own normal, which turns with it.
+    pub fn turn_over(&mut self) -> Result<(), SheetError> {
+        if self.rotation.is_some() {
+            return Err(SheetError::RotationState);
+        }
+        let (lo, hi) = self.paper.pos.iter().fold((DVec3::INFINITY, DVec3::NEG_INFINITY), |(lo, hi), p| (lo.min(*p), hi.max(*p)));
+        let centre = 0.5 * (lo + hi);
+        for p in &mut self.paper.pos {
+            *p = DVec3::new(2.0 * centre.x - p.x, p.y, 2.0 * centre.z - p.z);
+        }
         Ok(())
     }
 
