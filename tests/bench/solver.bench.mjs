@@ -19,10 +19,11 @@ import { readFileSync } from 'node:fs';
 import { join } from 'node:path';
 import { runnerImport } from 'vite';
 
-const wasmDir = process.env.TSURU_WASM_DIR ?? join(process.cwd(), 'web', 'solver-wasm');
-const glue = await import(join(wasmDir, 'solver.js'));
-glue.initSync({ module: readFileSync(join(wasmDir, 'solver_bg.wasm')) });
-const { Paper } = glue;
+const load = async (path) => (await runnerImport(join(process.cwd(), path), { logLevel: 'silent', configFile: false })).module;
+const { Paper, loadSolverSync } = await load('web/solver/paper.ts');
+const { faceLoops } = await load('web/solver/model-buffers.ts');
+// The module scripts/bench.mjs built (its glue is web/solver-wasm/solver.js, which paper.ts imports).
+loadSolverSync(readFileSync(join(process.env.TSURU_WASM_DIR ?? join(process.cwd(), 'web', 'solver-wasm'), 'solver_bg.wasm')));
 const { module: reference } = await runnerImport(join(process.cwd(), 'tests', 'bench', 'reference-integrator.ts'), {
   logLevel: 'silent',
   configFile: false,
@@ -51,7 +52,7 @@ function creaseRandomly(paper, faces, seed) {
     }
     const x = x0 + (x1 - x0) * next(), y = y0 + (y1 - y0) * next(), a = Math.PI * next();
     const dx = 3 * Math.cos(a), dy = 3 * Math.sin(a);
-    paper.splitOrthographic(x - dx, y - dy, 5, x + dx, y + dy, 5, 0, 0, -1);
+    paper.splitOrthographic([x - dx, y - dy, 5], [x + dx, y + dy, 5], [0, 0, -1]);
   }
   return paper;
 }
@@ -59,29 +60,25 @@ function creaseRandomly(paper, faces, seed) {
 /** The face at the sheet's corner (0, 0) and its axis for a press there. */
 function cornerFold(paper) {
   const face = paper.faceAt(0.001, 0.001);
-  return { face, edge: paper.axisForCreasePattern(face, 0, 0) };
+  return { face, edge: paper.axisForCreasePattern(face, [0, 0]) };
 }
 
 function faceVertexList(paper, face) {
-  const loops = paper.faceVertices();
-  for (let at = 0, f = 0; at < loops.length; f++) {
-    const n = loops[at];
-    if (f === face) return Array.from(loops.subarray(at + 1, at + 1 + n));
-    at += n + 1;
-  }
-  throw new Error(`no face ${face}`);
+  const loop = faceLoops(paper.faceVertices())[face];
+  if (!loop) throw new Error(`no face ${face}`);
+  return Array.from(loop);
 }
 
 /** Relaxes in calls of one iteration until settled or out of time. */
 function settle(paper, tolerance, budgetMs) {
   const start = performance.now();
   let result = paper.relax(1, tolerance);
-  let iterations = result[0];
-  while (result[2] !== 1 && performance.now() - start < budgetMs) {
+  let iterations = result.iterations;
+  while (!result.settled && performance.now() - start < budgetMs) {
     result = paper.relax(1, tolerance);
-    iterations += result[0];
+    iterations += result.iterations;
   }
-  return { ms: performance.now() - start, iterations, error: result[1], settled: result[2] === 1 };
+  return { ms: performance.now() - start, iterations, error: result.maxError, settled: result.settled };
 }
 
 const round = (x, digits = 3) => Number(x.toPrecision(digits));
@@ -156,8 +153,8 @@ function trackingBenchmark(faces, seed, predict) {
     paper.setRotation((k * 1.5 * Math.PI) / 180);
     const result = paper.relax(50, 1e-3);
     const ms = performance.now() - t;
-    total += ms; worst = Math.max(worst, ms); iterations += result[0];
-    held &&= result[2] === 1;
+    total += ms; worst = Math.max(worst, ms); iterations += result.iterations;
+    held &&= result.settled;
   }
   const springs = paper.springCount();
   paper.free();
@@ -179,12 +176,12 @@ function trackingBenchmark(faces, seed, predict) {
 function splitBenchmark(faces, seed) {
   // Layers first: the square folded in half twice (4 layers), then creased.
   const paper = new Paper();
-  paper.splitOrthographic(-1, -1, 5, 2, 2, 5, 0, 0, -1);
+  paper.splitOrthographic([-1, -1, 5], [2, 2, 5], [0, 0, -1]);
   let f = paper.faceAt(0.1, 0.9);
-  paper.rotateFace(f, paper.axisForCreasePattern(f, 0.1, 0.9), Math.PI, 0.1);
-  paper.splitOrthographic(1.5, -0.5, 5, -0.5, 1.5, 5, 0, 0, -1);
+  paper.rotateFace(f, paper.axisForCreasePattern(f, [0.1, 0.9]), Math.PI, 0.1);
+  paper.splitOrthographic([1.5, -0.5, 5], [-0.5, 1.5, 5], [0, 0, -1]);
   f = paper.faceAt(0.9, 0.8);
-  paper.rotateFace(f, paper.axisForCreasePattern(f, 0.95, 0.9), Math.PI, 0.1);
+  paper.rotateFace(f, paper.axisForCreasePattern(f, [0.95, 0.9]), Math.PI, 0.1);
   creaseRandomly(paper, faces, seed);
   const bytes = paper.snapshot();
   const next = random(seed + 1);
@@ -194,7 +191,7 @@ function splitBenchmark(faces, seed) {
     const copy = Paper.fromSnapshot(bytes);
     const a = Math.PI * next(), x = 0.25 + 0.3 * next(), y = 0.25 + 0.3 * next();
     const t = performance.now();
-    split = copy.splitOrthographic(x - 3 * Math.cos(a), y - 3 * Math.sin(a), 5, x + 3 * Math.cos(a), y + 3 * Math.sin(a), 5, 0, 0, -1);
+    split = copy.splitOrthographic([x - 3 * Math.cos(a), y - 3 * Math.sin(a), 5], [x + 3 * Math.cos(a), y + 3 * Math.sin(a), 5], [0, 0, -1]);
     times.push(performance.now() - t);
     copy.free();
   }

@@ -8,8 +8,9 @@ import { describe, expect, it } from 'vitest';
 import { toFold, type FoldFile, type FoldFrame, type FoldStep } from '../../web/fold-export';
 import { openFoldFile } from '../../web/sequence/fold-import';
 import type { RecordedOperation } from '../../web/sequence/recorded-operation';
-import { replayAll, replayStep } from '../../web/sequence/replay';
+import { encodeLog } from '../../web/sequence/share-link';
 import { readModelBuffers } from '../../web/solver/model-buffers';
+import { LogReplay } from '../../web/solver/paper';
 import { loadSolver } from './support/real-wasm';
 
 const require = createRequire(import.meta.url);
@@ -48,14 +49,19 @@ const faceKey = (loop: readonly number[]) => {
 
 /** Replays a log from a fresh sheet as the worker does, with the model after every step. */
 function exportOf(operations: RecordedOperation[]): { file: FoldFile; steps: FoldStep[] } {
-  const paper = new Paper();
-  replayAll(paper, []);
-  const steps = operations.map((operation, step) => {
-    replayStep(paper, operation, step);
-    return { operation, model: readModelBuffers(paper) };
+  const replay = new LogReplay(encodeLog(operations));
+  const modelNow = () => {
+    const paper = Paper.fromSnapshot(replay.snapshot());
+    const model = readModelBuffers(paper);
+    paper.free();
+    return model;
+  };
+  const steps = operations.map((operation) => {
+    replay.step();
+    return { operation, model: modelNow() };
   });
-  const file = toFold(readModelBuffers(paper), steps, 'Test fold');
-  paper.free();
+  const file = toFold(modelNow(), steps, 'Test fold');
+  replay.free();
   return { file: JSON.parse(JSON.stringify(file)) as FoldFile, steps };
 }
 
@@ -127,13 +133,13 @@ describe('toFold: a valley fold in half, then a squash', () => {
     expect(folded.faceOrders).toEqual(
       Array.from({ length: finalModel.faceOrders.length / 3 }, (_, i) => Array.from(finalModel.faceOrders.subarray(i * 3, i * 3 + 3))),
     );
-    expect(folded.faceOrders!.length).toBeGreaterThan(0);
+    expect(folded.faceOrders).toHaveLength(1);
     // The face that stayed put is the root of the library's reflections.
     const cp = file.vertices_coords!;
     const root = file.faces_vertices!.findIndex((loop) =>
       loop.every((v) => Math.hypot(folded.vertices_coords![v]![0]! - cp[v]![0]!, folded.vertices_coords![v]![1]! - cp[v]![1]!) < 1e-3),
     );
-    expect(root).toBeGreaterThanOrEqual(0);
+    expect(root).toBe(1); // the left half, the face the valley fold left in place
     const copy: FoldObject = structuredClone({
       vertices_coords: cp,
       edges_vertices: file.edges_vertices!,

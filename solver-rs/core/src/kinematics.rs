@@ -21,7 +21,7 @@ use crate::model::{on_segment, EdgeId, FaceId, Paper};
 /// the step recorded operations keep angles in): a settled model's angles
 /// carry spring noise (~1e-5 rad), and a collapse must not build on it. A
 /// face folded flat reads exactly ±π, one folded by 90° exactly π/2.
-pub const ANGLE_STEP: f64 = std::f64::consts::PI / 18_000.0;
+pub const ANGLE_STEP: f64 = std::f64::consts::PI / (180.0 * crate::operation::ANGLE_STEPS_PER_DEGREE);
 
 /// The angle with spring noise removed: the nearest hundredth of a degree.
 pub fn snapped(angle: f64) -> f64 {
@@ -40,6 +40,25 @@ pub fn creases_on_segment(paper: &Paper, a: DVec2, b: DVec2) -> Vec<EdgeId> {
             edge.is_crease() && on_segment(paper.cp[edge.a as usize], a, b) && on_segment(paper.cp[edge.b as usize], a, b)
         })
         .collect()
+}
+
+/// The fold angle, ±π, that turns face `moving` across crease `e` by a
+/// half turn (a collapse's target for that crease, see [`face_motions`])
+/// so that the face first moves towards `towards` (its centre's velocity
+/// at the start of the turn, seen along that direction). None when `e` is
+/// not a crease of `moving`.
+pub fn half_turn_towards(paper: &Paper, e: EdgeId, moving: FaceId, towards: DVec3) -> Option<f64> {
+    let edge = paper.edges.get(e as usize)?;
+    if !edge.is_crease() || !edge.faces.contains(&moving) {
+        return None;
+    }
+    let still = if edge.faces[0] == moving { edge.faces[1] } else { edge.faces[0] };
+    let (from, to) = paper.edge_in_loop(still, e)?;
+    let (from, to) = (paper.pos[from as usize], paper.pos[to as usize]);
+    // The face across turns by −angle about from → to: a turn +φ moves its
+    // centre along (to − from) × r.
+    let lift = (to - from).cross(paper.face_centroid(moving) - from).dot(towards);
+    Some(if lift == 0.0 { 0.0 } else { -lift.signum() * std::f64::consts::PI })
 }
 
 /// The motion of every face (a rigid motion of the world) when each
