@@ -80,21 +80,15 @@ pub fn record_crease(paper: &Paper, creases: &[EdgeId]) -> Operation {
 /// find the same face and crease again, and the angle about the crease as
 /// it runs in the face's loop.
 pub fn record_fold(paper: &Paper, f: FaceId, e: EdgeId, angle: f64) -> Result<Operation, OperationError> {
-    let face = paper.faces.get(f as usize).ok_or_else(|| OperationError::new("not-there", format!("no face {f}")))?;
+    if f as usize >= paper.faces.len() {
+        return Err(OperationError::new("not-there", format!("no face {f}")));
+    }
     let edge = paper.edges.get(e as usize).ok_or_else(|| OperationError::new("not-there", format!("no edge {e}")))?;
-    // Exact (f64) crease-pattern positions. Recording once read the f32 copy
-    // the page held; reading f64 records the same gallery and test logs.
-    let cp = |v: u32| paper.cp[v as usize];
-    let n = face.vertices.len() as f64;
-    let centre = face.vertices.iter().fold(DVec2::ZERO, |c, &v| DVec2::new(c.x + cp(v).x / n, c.y + cp(v).y / n));
-    let (a, b) = (cp(edge.a), cp(edge.b));
     let on_grid = |x: f64| from_grid(to_grid(x));
+    let (a, b) = (paper.cp[edge.a as usize], paper.cp[edge.b as usize]);
     let axis = DVec2::new(on_grid((a.x + b.x) / 2.0), on_grid((a.y + b.y) / 2.0));
-    // The centroid, or (for a sliver the grid would leave) points nearer the
-    // crease's middle, where the face is widest along the way.
-    for w in [0.0, 0.25, 0.5, 0.75] {
-        let inside = DVec2::new(on_grid(centre.x + (axis.x - centre.x) * w), on_grid(centre.y + (axis.y - centre.y) * w));
-        if paper.face_at_cp(inside) == Some(f) && paper.edge_of_face_at_cp(f, axis) == Some(e) {
+    if paper.edge_of_face_at_cp(f, axis) == Some(e) {
+        if let Some(inside) = point_inside(paper, f, axis) {
             let degrees = (paper.loop_sign(f, e) * angle * 180.0) / std::f64::consts::PI;
             return Ok(Operation::Fold {
                 face: [to_grid(inside.x), to_grid(inside.y)],
@@ -106,15 +100,12 @@ pub fn record_fold(paper: &Paper, f: FaceId, e: EdgeId, angle: f64) -> Result<Op
     Err(OperationError::new("too-thin", "this face is too thin to fold"))
 }
 
-/// A grid point well inside face `f` (its centroid, or for a sliver the
-/// grid would leave, points nearer `towards`), checked to find the face
-/// again. The crease-pattern positions are read as f32, as `record_fold`'s.
+/// A grid point well inside face `f`: its centroid, or (for a sliver the
+/// grid would leave) points nearer `towards`, where the face is widest
+/// along the way; checked to find the face again.
 fn point_inside(paper: &Paper, f: FaceId, towards: DVec2) -> Option<DVec2> {
     let face = paper.faces.get(f as usize)?;
-    let cp = |v: u32| {
-        let p = paper.cp[v as usize];
-        DVec2::new(f64::from(p.x as f32), f64::from(p.y as f32))
-    };
+    let cp = |v: u32| paper.cp[v as usize];
     let n = face.vertices.len() as f64;
     let centre = face.vertices.iter().fold(DVec2::ZERO, |c, &v| DVec2::new(c.x + cp(v).x / n, c.y + cp(v).y / n));
     let on_grid = |x: f64| from_grid(to_grid(x));
