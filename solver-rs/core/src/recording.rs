@@ -497,9 +497,14 @@ impl Folding {
         Ok(())
     }
 
-    /// The lines face `face` can turn about, pressed at `press` (world), with their flaps.
-    pub fn hinges(&self, face: FaceId, press: DVec3) -> Vec<Hinge> {
-        hinges_of(&self.sheet.paper, face, press)
+    /// The lines face `face` can turn about, pressed at `press` (world),
+    /// with their flaps, and which of them the paper's axis rule names (the
+    /// line of the face's crease opposite the press), if any.
+    pub fn hinges(&self, face: FaceId, press: DVec3) -> (Vec<Hinge>, Option<usize>) {
+        let hinges = hinges_of(&self.sheet.paper, face, press);
+        let axis = self.sheet.axis_for(face, press);
+        let preferred = axis.and_then(|e| hinges.iter().position(|h| h.line.creases.contains(&e)));
+        (hinges, preferred)
     }
 
     /// The faces that would turn with face `face` about the line of crease

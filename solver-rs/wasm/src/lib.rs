@@ -16,6 +16,7 @@ use glam::{DVec2, DVec3};
 use tsuru_core::recording::{Folding, OperationError};
 use wasm_bindgen::prelude::*;
 
+mod hinges;
 mod model;
 mod recording;
 mod settle;
@@ -23,6 +24,7 @@ mod sheet;
 mod split;
 mod springs;
 
+pub use hinges::Hinges;
 pub use recording::{Commit, Replay};
 pub use settle::SettleReport;
 pub use sheet::{RotationAxis, SolveReport};

@@ -78,6 +78,12 @@ impl PaperHandle {
         self.commit(&Gesture::Squash { direction: vec3(direction)?, point: vec3(point)?, factor })
     }
 
+    /// Commits turning the model over (half a turn about the vertical line through its middle).
+    #[wasm_bindgen(js_name = commitTurnOver)]
+    pub fn commit_turn_over(&mut self) -> Result<Commit, JsValue> {
+        self.commit(&Gesture::TurnOver)
+    }
+
     /// Commits a collapse: every crease on crease-pattern segment k (stride
     /// 4) driven to `angles[k]` (radians, positive valley), the face at the
     /// crease-pattern point `face` ([u, v]) staying still.
