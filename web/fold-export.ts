@@ -143,7 +143,11 @@ export function stepTitle(operation: RecordedOperation, after: ModelBuffers | nu
     case 'collapse':
     case 'crease':
     case 'squash':
+    case 'turnOver':
       return stepName(operation);
+    case 'hingeFold':
+      // Named as the viewer saw it; a flap turned back flat is unfolded.
+      return after && creaseKindAt(after, operation.axis) === EdgeKind.flat ? 'Unfold' : stepName(operation);
     case 'fold': {
       const kind = after ? creaseKindAt(after, operation.axis) : null;
       if (kind === EdgeKind.valley) return 'Valley fold';

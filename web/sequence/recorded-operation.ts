@@ -74,7 +74,39 @@ export type RecordedOperation =
       segments: readonly number[];
       /** Hundredths of a degree per segment, positive valley (as `fold`). */
       angles: readonly number[];
+    }
+  | {
+      /**
+       * A flap turned about a line of creases, as a hand folds it: the flap
+       * of the pressed face, and the layers `layers` takes along.
+       */
+      kind: 'hingeFold';
+      /** A crease-pattern point inside the pressed face. */
+      face: Point2;
+      /** A crease-pattern point on a crease of the line (in any layer). */
+      axis: Point2;
+      /**
+       * Hundredths of a degree as the viewer sees it: positive towards the
+       * viewer (a valley fold), negative behind (a mountain fold).
+       */
+      angle: number;
+      /** Which layers turned. */
+      layers: FoldLayers;
+    }
+  | {
+      /** The model turned over, as diagrams do (half a turn about the vertical). */
+      kind: 'turnOver';
     };
+
+/**
+ * Which layers a hand fold turns: `lifted`, the pressed flap and the layers
+ * on its way (above it, folding towards the viewer); `flap`, the pressed flap
+ * alone; `all`, every layer on its side of the line.
+ */
+export type FoldLayers = 'lifted' | 'flap' | 'all';
+
+/** The codes the log keeps for `FoldLayers` (solver-rs/core/src/hinges.rs `Layers`). */
+export const foldLayersCodes: readonly FoldLayers[] = ['lifted', 'flap', 'all'];
 
 export const onGrid = (x: number): number => Math.round(x * GRID) / GRID;
 

@@ -8,8 +8,9 @@
 // operation as a tag byte and its fields as zigzag varints of grid integers
 // (crease-pattern coordinates × 2²⁰, angles in hundredths of a degree,
 // squash factors in thousandths): see `writeOperation`. Tags 0–2 (crease,
-// fold, squash) are the first links'; tag 3 (collapse) came later, so a
-// link without it reads exactly as it always did.
+// fold, squash) are the first links'; tags 3 (collapse), 4 (crease
+// pattern), 5 (hinge fold) and 6 (turn over) came later, so a link without
+// them reads exactly as it always did.
 //
 // Decoding trusts nothing: a strict pattern and a length cap on the text, a
 // cap on the inflated size, bounds on every count, then every field checked
@@ -19,7 +20,7 @@
 
 import { deflateSync, inflateSync } from 'fflate';
 import * as v from 'valibot';
-import { ANGLE_STEPS_PER_DEGREE, FACTOR_STEPS, GRID, type RecordedOperation } from './recorded-operation';
+import { ANGLE_STEPS_PER_DEGREE, FACTOR_STEPS, foldLayersCodes, GRID, type RecordedOperation } from './recorded-operation';
 
 /** The format written now. Every earlier format must keep decoding. */
 export const SHARE_FORMAT_VERSION = 1;
@@ -107,6 +108,14 @@ const operationSchema = v.variant('kind', [
     }),
     v.check((op) => op.angles.length * 4 === op.segments.length, 'one angle per segment'),
   ),
+  v.object({
+    kind: v.literal('hingeFold'),
+    face: point2,
+    axis: point2,
+    angle,
+    layers: v.picklist(foldLayersCodes),
+  }),
+  v.object({ kind: v.literal('turnOver') }),
 ]);
 
 const logSchema = v.pipe(
@@ -131,7 +140,7 @@ export function validateLog(value: unknown): RecordedOperation[] {
 /** The tag byte that starts each operation. */
 // Tags are never renumbered: a link keeps its meaning. New kinds get new tags
 // (format version 1 readers before a tag existed refuse it as invalid).
-const Tag = { Crease: 0, Fold: 1, Squash: 2, Collapse: 3, CreasePattern: 4 } as const;
+const Tag = { Crease: 0, Fold: 1, Squash: 2, Collapse: 3, CreasePattern: 4, HingeFold: 5, TurnOver: 6 } as const;
 
 class Writer {
   private bytes: number[] = [];
@@ -220,6 +229,15 @@ function writeOperation(w: Writer, op: RecordedOperation): void {
         w.signed(op.angles[k]!);
       }
       return;
+    case 'hingeFold':
+      w.varint(Tag.HingeFold);
+      for (const x of [...op.face, ...op.axis]) w.grid(x);
+      w.signed(op.angle);
+      w.varint(foldLayersCodes.indexOf(op.layers));
+      return;
+    case 'turnOver':
+      w.varint(Tag.TurnOver);
+      return;
   }
 }
 
@@ -254,6 +272,16 @@ function readOperation(r: Reader): unknown {
       }
       return { kind: 'collapse', face, segments, angles };
     }
+    case Tag.HingeFold:
+      return {
+        kind: 'hingeFold',
+        face: [r.grid(), r.grid()],
+        axis: [r.grid(), r.grid()],
+        angle: r.signed(),
+        layers: foldLayersCodes[r.varint()],
+      };
+    case Tag.TurnOver:
+      return { kind: 'turnOver' };
     default:
       throw new ShareLinkError('invalid', `unknown operation ${tag}`);
   }

@@ -3,11 +3,13 @@
 
 import type { RecordedOperation } from './recorded-operation';
 
-export type StepName = 'Crease pattern' | 'Crease' | 'Valley fold' | 'Mountain fold' | 'Collapse' | 'Squash';
+export type StepName = 'Crease pattern' | 'Crease' | 'Valley fold' | 'Mountain fold' | 'Collapse' | 'Squash' | 'Turn over';
 
 /**
- * A fold's recorded angle is valley-positive (about the crease as the face's
- * counter-clockwise loop runs), so its sign tells a valley fold from a mountain fold.
+ * A hand fold's recorded angle is as the viewer saw it: positive towards the
+ * viewer, a valley fold; negative behind, a mountain fold. An older `fold`'s
+ * angle is valley-positive about the crease as the face's loop runs (seen
+ * from the paper's front).
  */
 export function stepName(op: RecordedOperation): StepName {
   switch (op.kind) {
@@ -16,7 +18,10 @@ export function stepName(op: RecordedOperation): StepName {
     case 'crease':
       return 'Crease';
     case 'fold':
+    case 'hingeFold':
       return op.angle >= 0 ? 'Valley fold' : 'Mountain fold';
+    case 'turnOver':
+      return 'Turn over';
     case 'collapse':
       return 'Collapse';
     case 'squash':
@@ -37,6 +42,12 @@ export function stepDetail(op: RecordedOperation): string {
     }
     case 'fold':
       return `${Math.round(Math.abs(op.angle) / 100)}°`;
+    case 'hingeFold': {
+      const layers = { lifted: '', flap: ' · this flap', all: ' · all layers' }[op.layers];
+      return `${Math.round(Math.abs(op.angle) / 100)}°${layers}`;
+    }
+    case 'turnOver':
+      return '';
     case 'collapse': {
       const n = op.segments.length / 4;
       return n === 1 ? '1 crease' : `${n} creases`;

@@ -50,6 +50,23 @@ export interface Commit {
   recorded: Uint8Array | null;
 }
 
+/** A line of creases a pressed face can turn about, with the faces that turn with it (its flap). */
+export interface Hinge {
+  /** A crease of the line next to the flap: the rotation's axis runs from its first vertex to its second. */
+  edge: number;
+  /** The line's extent across the paper, world space. */
+  ends: readonly [Vec3, Vec3];
+  /** The flap's faces, sorted. */
+  flap: readonly number[];
+}
+
+/**
+ * Which layers a hand fold turns: the pressed flap and the layers on its way
+ * (`lifted`), the flap alone, or every layer on its side of the line.
+ */
+export type Layers = 'lifted' | 'flap' | 'all';
+const layerCodes: Record<Layers, number> = { lifted: 0, flap: 1, all: 2 };
+
 /**
  * Why the solver refused: `reason` is a short stable code ('bad-snapshot',
  * 'not-there', 'too-thin', 'crease-pattern', 'too-many-faces', 'corrupt',
@@ -413,6 +430,33 @@ export class Paper {
   /** The fold `commitRotate` would record, without making it. */
   recordFold(face: number, edge: number, angle: number): Uint8Array {
     return call(() => this.raw.recordFold(face, edge, angle));
+  }
+  /** Commits turning the model over (half a turn about the vertical line through its middle). */
+  commitTurnOver(): Commit {
+    return commit(call(() => this.raw.commitTurnOver()));
+  }
+  /**
+   * The lines face `face` can turn about, pressed at the world point
+   * `press`, and the index of the one the paper's axis rule names (−1: none).
+   */
+  hinges(face: number, press: Vec3): { hinges: Hinge[]; preferred: number } {
+    return read(call(() => this.raw.hinges(face, f64(press))), (raw) => {
+      const [edges, ends, starts, faces] = [raw.edges, raw.ends, raw.flapStarts, raw.flapFaces];
+      const hinges = Array.from(edges, (edge, k): Hinge => ({
+        edge,
+        ends: [vec3(ends.subarray(6 * k, 6 * k + 3)), vec3(ends.subarray(6 * k + 3, 6 * k + 6))],
+        flap: Array.from(faces.subarray(starts[k]!, starts[k + 1]!)),
+      }));
+      return { hinges, preferred: raw.preferred };
+    });
+  }
+  /** The faces that turn with `face` about the line of its hinge crease `edge` (`upward`: towards the viewer). */
+  movingFaces(face: number, edge: number, layers: Layers, upward: boolean): Uint32Array {
+    return call(() => this.raw.movingFaces(face, edge, layerCodes[layers], upward));
+  }
+  /** Opens the rotation gesture of those faces (then `setRotation`, `endRotation`: a hinge fold). */
+  beginHingeRotation(face: number, edge: number, layers: Layers, upward: boolean): void {
+    call(() => this.raw.beginHingeRotation(face, edge, layerCodes[layers], upward));
   }
   /** Opens a rotation gesture for a recorded fold; the angle it turns by. */
   beginFold(operation: Uint8Array): number {

@@ -13,6 +13,7 @@
 // encodes and decodes them; the worker hands them to the solver as they are.
 
 import { modelBuffersOf, type ModelBuffers } from './model-buffers';
+import type { Hinge, Layers } from './paper';
 
 // ------------------------------------------------------------------ model data
 
@@ -76,7 +77,8 @@ export type PaperOperation =
       direction: Vec3;
       point: Vec3;
       factor: number;
-    };
+    }
+  | { kind: 'turnOver' };
 
 // ------------------------------------------------------------------ requests
 
@@ -88,6 +90,24 @@ export type SolverRequest =
   | { kind: 'apply'; id: number; operation: PaperOperation }
   | { kind: 'axisFor'; id: number; face: number; point: Vec3 }
   | { kind: 'beginRotation'; id: number; face: number; edge: number }
+  | {
+      kind: 'hinges';
+      id: number;
+      /** The pressed face and the world point pressed on it. */
+      face: number;
+      point: Vec3;
+    }
+  | {
+      kind: 'movingFaces';
+      id: number;
+      /** The faces that would turn with `face` about the line of its hinge crease `edge`. */
+      face: number;
+      edge: number;
+      layers: Layers;
+      /** Folding towards the viewer (false: behind). */
+      upward: boolean;
+    }
+  | { kind: 'beginHingeRotation'; id: number; face: number; edge: number; layers: Layers; upward: boolean }
   | { kind: 'setRotation'; id: number; angleRadians: number }
   | { kind: 'endRotation'; id: number }
   | { kind: 'cancelRotation'; id: number }
@@ -145,6 +165,14 @@ export interface ResponsePayloads {
   };
   axisFor: { /** A crease edge handle, or −1 when the face has no crease to rotate about. */ edge: number };
   beginRotation: Record<string, never>;
+  hinges: {
+    /** Every line of creases the pressed face can turn about, with its flap. */
+    hinges: Hinge[];
+    /** The one the paper's axis rule names (the line of the face's crease opposite the press), or −1. */
+    preferred: number;
+  };
+  movingFaces: { /** Sorted face handles. */ faces: Uint32Array };
+  beginHingeRotation: Record<string, never>;
   setRotation: Record<string, never>;
   endRotation: { snapshot: Uint8Array; /** The fold, as the operation log records it (a log of one operation's bytes). */ recorded: Uint8Array };
   cancelRotation: Record<string, never>;
@@ -239,10 +267,15 @@ export function transferablesOf(message: SolverRequest | WorkerMessage): ArrayBu
     case 'collapseFrame':
       if ('operation' in message) buffers.push(message.operation.buffer);
       break;
+    case 'movingFaces':
+      if ('faces' in message) buffers.push(message.faces.buffer);
+      break;
     case 'hello':
     case 'replayProgress':
     case 'axisFor':
     case 'beginRotation':
+    case 'hinges':
+    case 'beginHingeRotation':
     case 'setRotation':
     case 'cancelRotation':
     case 'crashForTesting':

@@ -128,6 +128,8 @@ function commitOperation(p: Paper, operation: PaperOperation): Commit {
       return p.commitRotate(operation.face, operation.edge, operation.angleRadians);
     case 'squash':
       return p.commitSquash(operation.direction, operation.point, operation.factor);
+    case 'turnOver':
+      return p.commitTurnOver();
     default:
       return assertNever(operation);
   }
@@ -188,6 +190,16 @@ function handle(request: SolverRequest): Payload<SolverRequestKind> {
       requirePaper().beginRotation(request.face, request.edge);
       postModel();
       return {} satisfies Payload<'beginRotation'>;
+    }
+    case 'hinges':
+      return requirePaper().hinges(request.face, request.point) satisfies Payload<'hinges'>;
+    case 'movingFaces':
+      return { faces: requirePaper().movingFaces(request.face, request.edge, request.layers, request.upward) } satisfies Payload<'movingFaces'>;
+    case 'beginHingeRotation': {
+      finishRelaxing();
+      requirePaper().beginHingeRotation(request.face, request.edge, request.layers, request.upward);
+      postModel();
+      return {} satisfies Payload<'beginHingeRotation'>;
     }
     case 'setRotation':
       requirePaper().setRotation(request.angleRadians);
