@@ -13,6 +13,7 @@
 // in order, so the final setRotation, endRotation and cancelRotation are sent
 // without waiting.
 
+import type { Hinge } from '../solver/paper';
 import type { PaperOperation } from '../solver/protocol';
 import { FoldCommitting } from './fold/committing';
 import { FoldIdle } from './fold/idle';
@@ -71,7 +72,11 @@ export interface FoldGesture {
   /** The last angle sent with setRotation (0: the pose at beginRotation). */
   sentAngle: number;
   setInFlight: boolean;
-  tilted: boolean;
+  /** The lines the pressed face can turn about (null until the solver answers), and the axis rule's. */
+  hinges: readonly Hinge[] | null;
+  preferred: number;
+  /** The one chosen (by the drag when there are several), once chosen. */
+  hinge: Hinge | null;
 }
 
 export class FoldTool extends Tool<FoldStateId> {
@@ -85,6 +90,10 @@ export class FoldTool extends Tool<FoldStateId> {
 
   gesture: FoldGesture | null = null;
   private gestureCount = 0;
+  /** The hover highlight: the point asked about (one request at a time), and the latest one waiting. */
+  private hoverAsked: ToolPointerEvent | null = null;
+  private hoverNext: ToolPointerEvent | null = null;
+  private hoverShown = false;
 
   constructor(ctx: ToolContext, options: Partial<ToolOptions> = {}) {
     super(ctx, options);
@@ -112,7 +121,9 @@ export class FoldTool extends Tool<FoldStateId> {
       released: false,
       sentAngle: 0,
       setInFlight: false,
-      tilted: false,
+      hinges: null,
+      preferred: -1,
+      hinge: null,
     };
     return this.gesture;
   }
@@ -120,6 +131,62 @@ export class FoldTool extends Tool<FoldStateId> {
   /** Whether `gesture` is still the one in progress (not cancelled, failed or finished). */
   isCurrent(gesture: FoldGesture): boolean {
     return this.gesture === gesture;
+  }
+
+  /**
+   * Shows what a press at the hovered point would fold (null: nothing, the
+   * pointer left the paper or a gesture starts). One request at a time; the
+   * latest point waiting is asked next.
+   */
+  hover(event: ToolPointerEvent | null): void {
+    const { ctx } = this;
+    if (!ctx.showHover) return;
+    if (!event) {
+      this.hoverNext = null;
+      this.hoverAsked = null;
+      if (this.hoverShown) ctx.showHover(null);
+      this.hoverShown = false;
+      return;
+    }
+    if (this.hoverAsked) {
+      this.hoverNext = event;
+      return;
+    }
+    const hit = ctx.pick({ x: event.x, y: event.y });
+    if (!hit) {
+      if (this.hoverShown) ctx.showHover(null);
+      this.hoverShown = false;
+      return;
+    }
+    this.hoverAsked = event;
+    const layers = event[this.options.allLayersModifier] ? 'all' : this.options.foldLayers;
+    const upward = !event[this.options.foldBehindModifier];
+    const asked = event;
+    const show = async () => {
+      const { hinges, preferred } = await ctx.hinges(hit.face, hit.world);
+      const hinge = hinges[Math.max(0, preferred)];
+      if (!hinge) return null;
+      const faces = ctx.movingFaces ? await ctx.movingFaces(hit.face, hinge.edge, layers, upward) : hinge.flap;
+      return { line: hinge.ends, faces };
+    };
+    this.track(show()).then(
+      (hover) => {
+        if (this.hoverAsked !== asked) return; // withdrawn meanwhile
+        this.hoverAsked = null;
+        ctx.showHover?.(hover);
+        this.hoverShown = hover !== null;
+        const next = this.hoverNext;
+        this.hoverNext = null;
+        if (next && this.state === 'fold.idle') this.hover(next);
+      },
+      () => {
+        // A layer in the way is held, or the paper changed meanwhile: no highlight.
+        if (this.hoverAsked !== asked) return;
+        this.hoverAsked = null;
+        ctx.showHover?.(null);
+        this.hoverShown = false;
+      },
+    );
   }
 
   /** Sets the disc of the gesture, and which way is towards the viewer. */
@@ -161,7 +228,7 @@ export class FoldTool extends Tool<FoldStateId> {
       flat = g.rawAngle >= 0 ? Math.PI : -Math.PI;
     } else {
       const sign = event[this.options.foldBehindModifier] ? -g.side : g.side;
-      const hit = followPointer(disc, (p) => this.ctx.project(p), pointer, sign > 0 ? 0 : -Math.PI, sign > 0 ? Math.PI : 0);
+      const hit = followPointer(disc, (p) => this.ctx.project(p), pointer, sign > 0 ? 0 : -Math.PI, sign > 0 ? Math.PI : 0, g.rawAngle);
       g.rawAngle = hit.angle;
       g.cursor = hit.point;
       flat = sign * Math.PI;
@@ -231,9 +298,7 @@ export class FoldTool extends Tool<FoldStateId> {
 
   /** Ends the gesture (committed, cancelled or failed): the disc goes, the view returns, the tool idles. */
   finish(): void {
-    const g = this.gesture;
     this.gesture = null;
-    if (g?.tilted) this.ctx.restoreView?.();
     this.ctx.showDisc(null);
     this.transition('idle');
   }

@@ -9,18 +9,9 @@
 // point lands on its mirror image across the line, so the line meant is the
 // one whose mirror image lies in the direction of the drag, on screen.
 
+import type { Hinge } from '../solver/paper';
 import type { ScreenPoint } from './snapping';
 import { add, dot, normalize, scale, sub, type Vec3 } from './vec3';
-
-/** A line of creases a pressed face can turn about, as the solver lists them. */
-export interface HingeView {
-  /** A crease of the line next to the flap: the rotation's axis runs from its first vertex to its second. */
-  edge: number;
-  /** The line's extent across the paper, world space. */
-  ends: readonly [Vec3, Vec3];
-  /** The faces that turn with the pressed face about this line. */
-  flap: readonly number[];
-}
 
 /** Where `point` lands when turned half a turn about the line through `a` and `b`. */
 export function mirrorAcross(point: Vec3, a: Vec3, b: Vec3): Vec3 | null {
@@ -40,17 +31,17 @@ const TIE = 0.02;
  * hinge is given, or the drag has no direction yet.
  */
 export function chooseHinge(
-  hinges: readonly HingeView[],
+  hinges: readonly Hinge[],
   pressed: Vec3,
   drag: { from: ScreenPoint; to: ScreenPoint },
   project: (world: Vec3) => ScreenPoint,
-): HingeView | null {
+): Hinge | null {
   const dx = drag.to.x - drag.from.x;
   const dy = drag.to.y - drag.from.y;
   const dragLength = Math.hypot(dx, dy);
   if (dragLength === 0) return null;
   const at = project(pressed);
-  let best: { hinge: HingeView; cosine: number; reach: number } | null = null;
+  let best: { hinge: Hinge; cosine: number; reach: number } | null = null;
   for (const hinge of hinges) {
     const mirror = mirrorAcross(pressed, hinge.ends[0], hinge.ends[1]);
     if (!mirror) continue;

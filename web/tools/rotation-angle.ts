@@ -12,7 +12,7 @@
 // The tests check this equivalence.
 
 import type { ScreenPoint } from './snapping';
-import { add, cross, dot, length, normalize, rotateAbout, scale, sub, type Vec3 } from './vec3';
+import { add, cross, dot, length, normalize, scale, sub, type Vec3 } from './vec3';
 
 export interface Axis {
   point: Vec3;
@@ -133,7 +133,7 @@ export interface FollowHit {
  * angle on the disc is badly conditioned; where the point lands on screen is
  * not. The search samples the range by the degree, then narrows the best
  * sample's neighbourhood by golden sections (the distance is smooth and has
- * one minimum there).
+ * one minimum there). `previous` (the angle before) settles near ties.
  */
 export function followPointer(
   disc: Disc,
@@ -141,39 +141,56 @@ export function followPointer(
   pointer: ScreenPoint,
   lo: number,
   hi: number,
+  previous = 0,
 ): FollowHit {
+  /** Samples this much farther (CSS pixels) than the nearest count as as near. */
+  const tiePx = 1;
   const distance = (angle: number) => {
     const s = project(pointOnDisc(disc, angle));
     return Math.hypot(s.x - pointer.x, s.y - pointer.y);
   };
   const samples = Math.max(2, Math.ceil((hi - lo) / (Math.PI / 180)));
   const step = (hi - lo) / samples;
-  let best = 0;
-  let bestDistance = Infinity;
-  for (let k = 0; k <= samples; k++) {
-    const d = distance(lo + k * step);
-    if (d < bestDistance) [best, bestDistance] = [k, d];
-  }
-  let a = lo + Math.max(0, best - 1) * step;
-  let b = lo + Math.min(samples, best + 1) * step;
+  const distances = Array.from({ length: samples + 1 }, (_, k) => distance(lo + k * step));
   const golden = (Math.sqrt(5) - 1) / 2;
-  let c = b - golden * (b - a);
-  let d = a + golden * (b - a);
-  let [fc, fd] = [distance(c), distance(d)];
-  for (let i = 0; i < 60 && b - a > 1e-13; i++) {
-    if (fc <= fd) {
-      [b, d, fd] = [d, c, fc];
-      c = b - golden * (b - a);
-      fc = distance(c);
-    } else {
-      [a, c, fc] = [c, d, fd];
-      d = a + golden * (b - a);
-      fd = distance(d);
+  /** The minimum of the distance between two samples around sample k, by golden sections. */
+  const refine = (k: number): number => {
+    let a = lo + Math.max(0, k - 1) * step;
+    let b = lo + Math.min(samples, k + 1) * step;
+    let c = b - golden * (b - a);
+    let d = a + golden * (b - a);
+    let [fc, fd] = [distance(c), distance(d)];
+    for (let i = 0; i < 60 && b - a > 1e-13; i++) {
+      if (fc <= fd) {
+        [b, d, fd] = [d, c, fc];
+        c = b - golden * (b - a);
+        fc = distance(c);
+      } else {
+        [a, c, fc] = [c, d, fd];
+        d = a + golden * (b - a);
+        fd = distance(d);
+      }
     }
+    let angle = (a + b) / 2;
+    // An end of the range (dragging past a flat fold) is its own best.
+    for (const end of [lo, hi]) if (Math.abs(end - angle) <= step && distance(end) <= distance(angle)) angle = end;
+    return angle;
+  };
+  // Every local minimum, refined. Seen from the side, the half-turn can come
+  // back over itself on screen: among the minima about as near as the
+  // nearest, the one nearest the angle before, so that the fold goes on the
+  // way it was going.
+  const minima: { angle: number; distance: number }[] = [];
+  for (let k = 0; k <= samples; k++) {
+    // A minimum, or the first sample of a level run that is one.
+    if ((k > 0 && distances[k - 1]! <= distances[k]!) || (k < samples && distances[k + 1]! < distances[k]!)) continue;
+    const angle = refine(k);
+    minima.push({ angle, distance: distance(angle) });
   }
-  let angle = (a + b) / 2;
-  // An end of the range (dragging past a flat fold) is its own best.
-  for (const end of [lo, hi]) if (distance(end) < distance(angle)) angle = end;
+  const nearest = Math.min(...minima.map((m) => m.distance));
+  const angle = minima
+    .filter((m) => m.distance <= nearest + tiePx)
+    .reduce((best, m) => (Math.abs(m.angle - previous) < Math.abs(best.angle - previous) ? m : best)).angle;
   return { angle, point: pointOnDisc(disc, angle), distance: distance(angle) };
 }
 
@@ -213,53 +230,4 @@ export function snapAngle(angle: number, options: { enabled?: boolean; tolerance
 export function formatAngle(angle: number): string {
   const degrees = Math.round((angle * 180) / Math.PI);
   return degrees < 0 ? `\u2212${-degrees}°` : `${degrees}°`;
-}
-
-export const defaultEdgeOnLimit = 0.2;
-
-/**
- * Whether the disc is seen nearly edge-on: the line of sight nearly
- * perpendicular to the disc's normal (the axis), so that the cursor's angle
- * on it is badly conditioned.
- */
-export function isEdgeOn(viewDirection: Vec3, axisDirection: Vec3, limit = defaultEdgeOnLimit): boolean {
-  const v = normalize(viewDirection);
-  const a = normalize(axisDirection);
-  if (!v || !a) return false;
-  return Math.abs(dot(v, a)) < limit;
-}
-
-export interface ViewTilt {
-  /** Unit vector to orbit the camera about (through the orbit target). */
-  about: Vec3;
-  /** Radians, right-handed about `about`, applied to the view direction (and the camera's offset from its target). */
-  angle: number;
-}
-
-/**
- * The smallest camera orbit that turns the view direction towards the axis
- * (or its opposite, whichever is nearer) until |view · axis| = target; null
- * when the disc is not edge-on. Rotating the view direction by the tilt gives
- * a direction v' with |v'·a| = target.
- */
-export function suggestedTilt(
-  viewDirection: Vec3,
-  axisDirection: Vec3,
-  options: { limit?: number; target?: number } = {},
-): ViewTilt | null {
-  const limit = options.limit ?? defaultEdgeOnLimit;
-  const target = options.target ?? 0.5;
-  const v = normalize(viewDirection);
-  const a0 = normalize(axisDirection);
-  if (!v || !a0 || !isEdgeOn(v, a0, limit)) return null;
-  const a = dot(v, a0) >= 0 ? a0 : scale(a0, -1);
-  const about = normalize(cross(v, a));
-  if (!about) return null; // cannot happen when edge-on: v and a are far from parallel
-  const angle = Math.acos(Math.min(1, dot(v, a))) - Math.acos(target);
-  return { about, angle };
-}
-
-/** `tilt` applied to a vector (the view direction, or the camera's offset from its orbit target). */
-export function applyTilt(vector: Vec3, tilt: ViewTilt): Vec3 {
-  return rotateAbout(vector, tilt.about, tilt.angle);
 }

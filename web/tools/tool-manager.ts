@@ -105,8 +105,9 @@ function withSuggestions(ctx: ToolContext, suggestTool: (tool: ToolId) => void):
       return ctx.isPerspective;
     },
     edgeEndpoints: (edge) => ctx.edgeEndpoints(edge),
-    axisFor: (face, world) => ctx.axisFor(face, world),
-    beginRotation: (face, edge) => ctx.beginRotation(face, edge),
+    hinges: (face, world) => ctx.hinges(face, world),
+    beginRotation: (face, edge, layers, upward) => ctx.beginRotation(face, edge, layers, upward),
+    movingFaces: ctx.movingFaces ? (face, edge, layers, upward) => ctx.movingFaces!(face, edge, layers, upward) : undefined,
     setRotation: (angle) => ctx.setRotation(angle),
     endRotation: () => ctx.endRotation(),
     cancelRotation: () => ctx.cancelRotation(),
@@ -114,10 +115,9 @@ function withSuggestions(ctx: ToolContext, suggestTool: (tool: ToolId) => void):
     commit: (operation, snapshot) => ctx.commit(operation, snapshot),
     showGuides: (guides) => ctx.showGuides(guides),
     showDisc: (disc) => ctx.showDisc(disc),
+    showHover: ctx.showHover ? (hover) => ctx.showHover?.(hover) : undefined,
     message: (text) => ctx.message(text),
     suggestTool,
-    tiltView: ctx.tiltView ? (tilt) => ctx.tiltView?.(tilt) : undefined,
-    restoreView: ctx.restoreView ? () => ctx.restoreView?.() : undefined,
     reportError: ctx.reportError ? (error) => ctx.reportError?.(error) : undefined,
   };
 }

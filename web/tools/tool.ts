@@ -18,7 +18,9 @@
 
 import type { RecordedOperation } from '../sequence/recorded-operation';
 import type { PaperOperation } from '../solver/protocol';
-import type { Disc, Ray, ViewTilt } from './rotation-angle';
+import type { FoldLayers } from '../sequence/recorded-operation';
+import type { Hinge } from '../solver/paper';
+import type { Disc, Ray } from './rotation-angle';
 import type { ScreenGeometry, ScreenPoint, SnapResult, Vec2 } from './snapping';
 import type { Vec3 } from './vec3';
 
@@ -139,8 +141,20 @@ export interface ToolContext {
    */
   edgeEndpoints(edge: number): readonly [Vec3, Vec3] | null;
 
-  axisFor(face: number, world: Vec3): Promise<number>;
-  beginRotation(face: number, edge: number): Promise<void>;
+  /**
+   * The lines of creases the pressed face can turn about, each with its
+   * flap, and which of them the paper's axis rule names (the line of the
+   * face's crease opposite the press; −1: none).
+   */
+  hinges(face: number, world: Vec3): Promise<{ hinges: Hinge[]; preferred: number }>;
+  /**
+   * Opens the rotation of the flap of `face` about the line of its hinge
+   * crease `edge`, with the layers `layers` takes along, folding towards the
+   * viewer (`upward`) or behind.
+   */
+  beginRotation(face: number, edge: number, layers: FoldLayers, upward: boolean): Promise<void>;
+  /** The faces that would turn so (for the highlight before a press); optional. */
+  movingFaces?(face: number, edge: number, layers: FoldLayers, upward: boolean): Promise<readonly number[]>;
   setRotation(angleRadians: number): Promise<void>;
   /** Closes the rotation: the solver's state after it, and the fold as the operation log records it. */
   endRotation(): Promise<CommittedGesture>;
@@ -156,16 +170,22 @@ export interface ToolContext {
   commit(operation: RecordedOperation, snapshot: Uint8Array): void;
   showGuides(guides: CreaseGuides | null): void;
   showDisc(disc: RotationDiscView | null): void;
+  /** Before a press: what a fold pressed here would turn, and about which line (null: nothing); optional. */
+  showHover?(hover: FoldHover | null): void;
   /** A short message for the user ("Draw a fold line first"). */
   message(text: string): void;
   /** The tool the user will likely want next; the tool manager decides whether to switch. */
   suggestTool(tool: ToolId): void;
-  /** Orbit the camera for the gesture (the disc is edge-on); smoothly, if the page likes. */
-  tiltView?(tilt: ViewTilt): void;
-  /** Undo the gesture's tilt. */
-  restoreView?(): void;
   /** A solver call failed; the tool is back in its idle state. */
   reportError?(error: unknown): void;
+}
+
+/** What a fold pressed at the hovered point would turn. */
+export interface FoldHover {
+  /** The line it turns about, world space. */
+  line: readonly [Vec3, Vec3];
+  /** The faces that turn. */
+  faces: readonly number[];
 }
 
 export interface ToolOptions {
@@ -188,6 +208,12 @@ export interface ToolOptions {
    */
   minFoldDegrees: number;
   minFoldPx: number;
+  /** Which layers a fold turns, unless the all-layers modifier is held. */
+  foldLayers: FoldLayers;
+  /** Held at a fold's start, every layer on the flap's side of the line turns. */
+  allLayersModifier: Modifier;
+  /** With several lines to fold about, the drag goes this far (CSS pixels) before its direction chooses one. */
+  hingeChoicePx: number;
 }
 
 export const defaultToolOptions: ToolOptions = {
@@ -199,6 +225,9 @@ export const defaultToolOptions: ToolOptions = {
   flatSnapPx: 12,
   minFoldDegrees: 10,
   minFoldPx: 8,
+  foldLayers: 'lifted',
+  allLayersModifier: 'ctrlKey',
+  hingeChoicePx: 6,
 };
 
 /** One state of a tool; every handler is optional. */

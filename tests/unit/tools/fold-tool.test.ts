@@ -44,8 +44,8 @@ describe('the fold tool', () => {
     expect(tool.state).toBe('fold.pressing');
     await flush();
     expect(ctx.calls.slice(0, 2)).toEqual([
-      { kind: 'axisFor', args: [1, pressed] },
-      { kind: 'beginRotation', args: [1, 4] },
+      { kind: 'hinges', args: [1, pressed] },
+      { kind: 'beginRotation', args: [1, 4, 'lifted', true] },
     ]);
     expect(tool.state).toBe('fold.rotating');
     expect(ctx.lastDisc).toMatchObject({ face: 1, edge: 4, centre: [0.5, 0.5, 0], radius: 0.5, start: [0, 1, 0], angle: 0, label: '0°' });
@@ -61,7 +61,7 @@ describe('the fold tool', () => {
     tool.pointerUp(at(91));
     expect(tool.state).toBe('fold.committing');
     await tool.whenIdle();
-    expect(ctx.callKinds).toEqual(['axisFor', 'beginRotation', 'setRotation', 'setRotation', 'endRotation']);
+    expect(ctx.callKinds).toEqual(['hinges', 'beginRotation', 'setRotation', 'setRotation', 'endRotation']);
     expect(ctx.commits).toEqual([{ operation: fakeFoldRecord(1, 4, Math.PI / 2), snapshot: Uint8Array.of(1) }]);
     expect(ctx.lastDisc).toBeNull();
     expect(tool.state).toBe('fold.idle');
@@ -74,7 +74,7 @@ describe('the fold tool', () => {
     await tool.whenIdle();
     expect(ctx.messages).toEqual([foldMessages.noCrease]);
     expect(ctx.suggestions).toEqual(['crease']);
-    expect(ctx.callKinds).toEqual(['axisFor']);
+    expect(ctx.callKinds).toEqual(['hinges']);
     expect(tool.state).toBe('fold.idle');
     tool.pointerUp(press);
     // The pointer was let go of: the next press is a new gesture.
@@ -116,7 +116,7 @@ describe('the fold tool', () => {
     tool.pointerMove(at(30));
     tool.pointerMove(at(120));
     tool.pointerUp(at(120));
-    expect(ctx.callKinds).toEqual(['axisFor', 'beginRotation', 'setRotation', 'setRotation', 'endRotation']);
+    expect(ctx.callKinds).toEqual(['hinges', 'beginRotation', 'setRotation', 'setRotation', 'endRotation']);
     expect(setAngles(ctx)[1]).toBeCloseTo(deg(120), 12);
     ctx.release('setRotation');
     ctx.release('setRotation');
@@ -136,19 +136,19 @@ describe('the fold tool', () => {
     expect(ctx.lastDisc).toBeNull();
     tool.pointerUp(at(70));
     await tool.whenIdle();
-    expect(ctx.callKinds).toEqual(['axisFor', 'beginRotation', 'setRotation', 'cancelRotation']);
+    expect(ctx.callKinds).toEqual(['hinges', 'beginRotation', 'setRotation', 'cancelRotation']);
     expect(ctx.commits).toEqual([]);
   });
 
   it('cancels on Escape before the axis is known: nothing is begun', async () => {
     const { ctx, tool } = setup();
-    ctx.holdKinds.add('axisFor');
+    ctx.holdKinds.add('hinges');
     tool.pointerDown(press);
     tool.keyDown({ key: 'Escape' });
     expect(tool.state).toBe('fold.idle');
-    ctx.release('axisFor');
+    ctx.release('hinges');
     await tool.whenIdle();
-    expect(ctx.callKinds).toEqual(['axisFor']);
+    expect(ctx.callKinds).toEqual(['hinges']);
     expect(tool.state).toBe('fold.idle');
   });
 
@@ -159,10 +159,10 @@ describe('the fold tool', () => {
     await flush();
     tool.pointerMove(at(50));
     tool.keyDown({ key: 'Escape' });
-    expect(ctx.callKinds).toEqual(['axisFor', 'beginRotation', 'cancelRotation']);
+    expect(ctx.callKinds).toEqual(['hinges', 'beginRotation', 'cancelRotation']);
     ctx.release('beginRotation');
     await tool.whenIdle();
-    expect(ctx.callKinds).toEqual(['axisFor', 'beginRotation', 'cancelRotation']);
+    expect(ctx.callKinds).toEqual(['hinges', 'beginRotation', 'cancelRotation']);
     expect(tool.state).toBe('fold.idle');
   });
 
@@ -175,22 +175,22 @@ describe('the fold tool', () => {
     tool.pointerMove(at(2)); // snaps to 0°
     tool.pointerUp(at(2));
     await tool.whenIdle();
-    expect(ctx.callKinds).toEqual(['axisFor', 'beginRotation', 'setRotation', 'setRotation', 'cancelRotation']);
+    expect(ctx.callKinds).toEqual(['hinges', 'beginRotation', 'setRotation', 'setRotation', 'cancelRotation']);
     expect(setAngles(ctx)[1]).toBe(0);
     expect(ctx.commits).toEqual([]);
   });
 
   it('keeps a quick drag released before the solver answered', async () => {
     const { ctx, tool } = setup();
-    ctx.holdKinds.add('axisFor');
+    ctx.holdKinds.add('hinges');
     tool.pointerDown(press);
     tool.pointerMove(at(45));
     tool.pointerMove(at(90));
     tool.pointerUp(at(90));
     expect(tool.state).toBe('fold.pressing');
-    ctx.release('axisFor');
+    ctx.release('hinges');
     await tool.whenIdle();
-    expect(ctx.callKinds).toEqual(['axisFor', 'beginRotation', 'setRotation', 'endRotation']);
+    expect(ctx.callKinds).toEqual(['hinges', 'beginRotation', 'setRotation', 'endRotation']);
     expect(setAngles(ctx)).toEqual([Math.PI / 2]);
     expect(ctx.commits[0]!.operation).toEqual(fakeFoldRecord(1, 4, Math.PI / 2));
   });
@@ -266,7 +266,6 @@ describe('the fold tool', () => {
       expect(ctx.lastDisc).toMatchObject({ snappedTo: 180, angle: Math.PI, label: 'Valley 180°' });
       tool.pointerUp({ x: 153, y: 290 });
       await tool.whenIdle();
-      expect(ctx.tilts).toEqual([]);
       expect(ctx.commits).toEqual([{ operation: fakeFoldRecord(1, 4, Math.PI), snapshot: Uint8Array.of(1) }]);
     });
 
@@ -310,6 +309,79 @@ describe('the fold tool', () => {
     });
   });
 
+  describe('with several lines to fold about, the drag chooses', () => {
+    // From above: the crease y = 0.5 (edge 4) and the crease x = 0.5 (edge 7); the press at (0.8, 0.9).
+    const press3: Vec3 = [0.8, 0.9, 0];
+    function twoLines() {
+      const ctx = new FakeContext();
+      ctx.pickFn = () => ({ face: 2, world: press3, creasePattern: [0.8, 0.9] });
+      ctx.edges.set(4, [
+        [0, 0.5, 0],
+        [1, 0.5, 0],
+      ]);
+      ctx.edges.set(7, [
+        [0.5, 0, 0],
+        [0.5, 1, 0],
+      ]);
+      ctx.hingesAnswer = {
+        hinges: [
+          { edge: 4, ends: [[0, 0.5, 0], [1, 0.5, 0]], flap: [2, 3] },
+          { edge: 7, ends: [[0.5, 0, 0], [0.5, 1, 0]], flap: [1, 2] },
+        ],
+        preferred: 0,
+      };
+      return { ctx, tool: new FoldTool(ctx) };
+    }
+    const at3 = (p: Vec3) => topView.project(p);
+
+    it('waits for the drag, then folds about the line the drag goes across', async () => {
+      const { ctx, tool } = twoLines();
+      tool.pointerDown(at3(press3));
+      await flush();
+      expect(tool.state).toBe('fold.pressing');
+      expect(ctx.callKinds).toEqual(['hinges']);
+      // Towards the left: across the vertical line.
+      tool.pointerMove({ x: at3(press3).x - 8, y: at3(press3).y + 1 });
+      await flush();
+      expect(ctx.callsOf('beginRotation')[0]!.args).toEqual([2, 7, 'lifted', true]);
+      expect(tool.state).toBe('fold.rotating');
+      tool.pointerMove(at3([0.2, 0.9, 0]));
+      tool.pointerUp(at3([0.2, 0.9, 0]));
+      await tool.whenIdle();
+      expect(ctx.commits).toEqual([{ operation: fakeFoldRecord(2, 7, -Math.PI), snapshot: Uint8Array.of(1) }]);
+    });
+
+    it('a drag down folds about the horizontal line; Ctrl at the press takes all layers, Shift folds behind', async () => {
+      const { ctx, tool } = twoLines();
+      tool.pointerDown({ ...at3(press3), ctrlKey: true, shiftKey: true });
+      await flush();
+      tool.pointerMove({ x: at3(press3).x, y: at3(press3).y + 10, shiftKey: true });
+      await flush();
+      expect(ctx.callsOf('beginRotation')[0]!.args).toEqual([2, 4, 'all', false]);
+    });
+
+    it('pressed and let go before the drag chose a line: nothing is begun', async () => {
+      const { ctx, tool } = twoLines();
+      tool.pointerDown(at3(press3));
+      await flush();
+      tool.pointerUp({ x: at3(press3).x + 2, y: at3(press3).y });
+      await tool.whenIdle();
+      expect(ctx.callKinds).toEqual(['hinges']);
+      expect(tool.state).toBe('fold.idle');
+    });
+
+    it('hovering shows the line of the axis rule and the faces that would turn', async () => {
+      const { ctx, tool } = twoLines();
+      tool.pointerMove(at3(press3));
+      await tool.whenIdle();
+      expect(ctx.hovers.at(-1)).toEqual({ line: [[0, 0.5, 0], [1, 0.5, 0]], faces: [2] });
+      expect(ctx.callsOf('movingFaces')[0]!.args).toEqual([2, 4, 'lifted', true]);
+      ctx.pickFn = () => null;
+      tool.pointerMove({ x: 5, y: 5 });
+      expect(ctx.hovers.at(-1)).toBeNull();
+    });
+  });
+
   it('a release below the smallest fold (4° on a disc seen face-on) records nothing', async () => {
     const { ctx, tool } = setup();
     tool.pointerDown(press);
@@ -329,7 +401,7 @@ describe('the fold tool', () => {
     tool.pointerMove(at(45));
     await tool.whenIdle();
     expect(ctx.errors).toHaveLength(1);
-    expect(ctx.callKinds).toEqual(['axisFor', 'beginRotation', 'setRotation', 'cancelRotation']);
+    expect(ctx.callKinds).toEqual(['hinges', 'beginRotation', 'setRotation', 'cancelRotation']);
     expect(tool.state).toBe('fold.idle');
     expect(tool.capturedPointer).toBeNull();
   });

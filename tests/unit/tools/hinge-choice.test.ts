@@ -1,10 +1,11 @@
 import { describe, expect, it } from 'vitest';
-import { chooseHinge, mirrorAcross, type HingeView } from '../../../web/tools/hinge-choice';
+import type { Hinge } from '../../../web/solver/paper';
+import { chooseHinge, mirrorAcross } from '../../../web/tools/hinge-choice';
 import type { Vec3 } from '../../../web/tools/vec3';
 import { topView } from './support/fake-context';
 
 // The four base creases of the unit square, seen from above.
-const hinge = (edge: number, a: Vec3, b: Vec3): HingeView => ({ edge, ends: [a, b], flap: [edge] });
+const hinge = (edge: number, a: Vec3, b: Vec3): Hinge => ({ edge, ends: [a, b], flap: [edge] });
 const diagonal = hinge(1, [0, 0, 0], [1, 1, 0]);
 const antiDiagonal = hinge(2, [1, 0, 0], [0, 1, 0]);
 const vertical = hinge(3, [0.5, 0, 0], [0.5, 1, 0]);

@@ -8,11 +8,11 @@
 
 import { describe, expect, it } from 'vitest';
 import { History } from '../../../web/history/history';
-import type { Paper } from '../../../web/solver/paper';
+import type { Hinge, Paper } from '../../../web/solver/paper';
 import type { PaperOperation } from '../../../web/solver/protocol';
-import type { RecordedOperation } from '../../../web/sequence/recorded-operation';
+import type { FoldLayers, RecordedOperation } from '../../../web/sequence/recorded-operation';
 import { operationOf } from '../../../web/sequence/share-link';
-import type { Ray, ViewTilt } from '../../../web/tools/rotation-angle';
+import type { Ray } from '../../../web/tools/rotation-angle';
 import type { ScreenGeometry, ScreenPoint } from '../../../web/tools/snapping';
 import type { CommittedGesture, CreaseGuides, PickHit, RotationDiscView, ToolContext, ToolId } from '../../../web/tools/tool';
 import { ToolManager } from '../../../web/tools/tool-manager';
@@ -96,11 +96,11 @@ class RealContext implements ToolContext {
     const edges = this.paper.edges();
     return edge < this.paper.edgeCount() ? [this.position(edges[edge * 3]!), this.position(edges[edge * 3 + 1]!)] : null;
   }
-  async axisFor(face: number, w: Vec3): Promise<number> {
-    return this.paper.axisFor(face, w);
+  async hinges(face: number, w: Vec3): Promise<{ hinges: Hinge[]; preferred: number }> {
+    return this.paper.hinges(face, w);
   }
-  async beginRotation(face: number, edge: number): Promise<void> {
-    this.paper.beginRotation(face, edge);
+  async beginRotation(face: number, edge: number, layers: FoldLayers, upward: boolean): Promise<void> {
+    this.paper.beginHingeRotation(face, edge, layers, upward);
   }
   async setRotation(angle: number): Promise<void> {
     this.paper.setRotation(angle);
@@ -132,9 +132,6 @@ class RealContext implements ToolContext {
     this.messages.push(text);
   }
   suggestTool(_tool: ToolId): void {}
-  tiltView(_tilt: ViewTilt): void {
-    throw new Error('this camera sees the disc well: no tilt expected');
-  }
 }
 
 describe('the tools on the real solver', () => {
@@ -185,12 +182,12 @@ describe('the tools on the real solver', () => {
     await manager.whenIdle();
     expect(history.undoCount).toBe(2);
     const rotate = history.entries[1]!.operation;
-    // Recorded in crease-pattern terms: a point of the lower-right triangle, one on the diagonal, ±180.00°.
-    expect(rotate).toMatchObject({ kind: 'fold' });
-    if (rotate.kind !== 'fold') throw new Error('not a fold');
+    // Recorded in crease-pattern terms: a point of the lower-right triangle, one on the diagonal,
+    // 180.00° towards the viewer (a valley fold as seen), the lifted layers.
+    expect(rotate).toMatchObject({ kind: 'hingeFold', angle: 18000, layers: 'lifted' });
+    if (rotate.kind !== 'hingeFold') throw new Error('not a hinge fold');
     expect(rotate.face[0]).toBeGreaterThan(rotate.face[1]);
     expect(rotate.axis[0]).toBe(rotate.axis[1]);
-    expect(Math.abs(rotate.angle)).toBe(18000);
 
     relaxFully(ctx.paper);
     const folded = ctx.paper.positionsF64().slice();
@@ -198,7 +195,7 @@ describe('the tools on the real solver', () => {
     for (let v = 0; v < 4; v++) expect(Math.abs(folded[v * 3 + 2]!)).toBeLessThan(1e-9);
     expect(folded[corner * 3]!).toBeCloseTo(0, 9);
     expect(folded[corner * 3 + 1]!).toBeCloseTo(1, 9);
-    expect(ctx.paper.maxSpringError()).toBeLessThan(1e-4);
+    expect(ctx.paper.maxSpringError()).toBeLessThan(1e-9);
     history.settle(ctx.paper.snapshot());
 
     // 3. Undo twice to the square, redo twice to the fold: bit-identical each time.

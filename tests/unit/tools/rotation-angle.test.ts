@@ -2,15 +2,15 @@ import fc from 'fast-check';
 import { describe, expect, it } from 'vitest';
 import {
   angleOnDisc,
-  applyTilt,
   axisThrough,
   continueAngle,
   discFor,
+  followPointer,
   formatAngle,
-  isEdgeOn,
+  pointOnDisc,
   rotationAngle,
   snapAngle,
-  suggestedTilt,
+  towardViewerSign,
   type Axis,
   type Ray,
 } from '../../../web/tools/rotation-angle';
@@ -149,38 +149,48 @@ describe('continuing and snapping the angle', () => {
   });
 });
 
-describe('edge-on discs and the view tilt', () => {
-  it('calls a disc edge-on when the view is nearly perpendicular to the axis', () => {
-    expect(isEdgeOn([0, 0, -1], [1, 0, 0])).toBe(true); // looking straight down at an axis in the sheet
-    expect(isEdgeOn([0, 0, -1], normalize([1, 0, 0.1])!)).toBe(true);
-    expect(isEdgeOn([0, 0, -1], normalize([1, 0, 0.5])!)).toBe(false);
-    expect(isEdgeOn([0, 0, -1], [0, 0, 1])).toBe(false); // axis along the view: the disc faces the viewer
-    expect(suggestedTilt([0, 0, -1], [0, 0, 1])).toBeNull();
+describe('the pressed point following the pointer', () => {
+  // The disc of a press at (0.5, 1, 0) about the crease y = 0.5 of the sheet (axis +x).
+  const disc = discFor({ point: [0, 0.5, 0], direction: [1, 0, 0] }, [0.5, 1, 0])!;
+
+  it('carries the pressed point round the axis: at half a turn it lies on its mirror image', () => {
+    expect(pointOnDisc(disc, 0)).toEqual([0.5, 1, 0]);
+    const flat = pointOnDisc(disc, Math.PI);
+    [0.5, 0, 0].forEach((x, k) => expect(flat[k]).toBeCloseTo(x, 12));
+    expect(pointOnDisc(disc, Math.PI / 2)[2]).toBeCloseTo(0.5, 12);
   });
 
-  it('suggests the smallest tilt after which the disc is no longer edge-on (|view · axis| = 0.5)', () => {
+  it('knows which way is towards the viewer, and when the disc faces the viewer', () => {
+    expect(towardViewerSign(disc, [0, 0, 1])).toBe(1); // from above: positive angles lift the point
+    expect(towardViewerSign(disc, [0, 0, -1])).toBe(-1); // from below
+    expect(towardViewerSign(disc, [1, 0, 0])).toBe(0); // looking along the axis: the disc faces the viewer
+  });
+
+  it('finds the angle of any point of the half-turn from where it is on screen, from any view', () => {
     fc.assert(
-      fc.property(unitVector, unitVector, (view, axisDirection) => {
-        const tilt = suggestedTilt(view, axisDirection);
-        if (!isEdgeOn(view, axisDirection)) {
-          expect(tilt).toBeNull();
-          return;
-        }
-        expect(tilt).not.toBeNull();
-        const tilted = applyTilt(view, tilt!);
-        expect(Math.abs(dot(tilted, axisDirection))).toBeCloseTo(0.5, 9);
-        expect(isEdgeOn(tilted, axisDirection)).toBe(false);
-        // The smallest such turn: at most 30° (from perpendicular) plus nothing more.
-        expect(Math.abs(tilt!.angle)).toBeLessThanOrEqual(deg(30) + 1e-9);
-      }),
+      fc.property(
+        fc.double({ min: 0.02, max: Math.PI - 0.02, noNaN: true }),
+        fc.tuple(fc.double({ min: -1, max: 1, noNaN: true }), fc.double({ min: -1, max: 1, noNaN: true }), fc.double({ min: 0.3, max: 1, noNaN: true })),
+        (angle, towardsEye) => {
+          const view = normalize(towardsEye as Vec3)!;
+          // Looking across the axis at a slant, the half-turn comes back over itself on screen.
+          fc.pre(Math.abs(view[0]) > 0.2 || Math.abs(view[1]) < 0.05);
+          // An orthographic camera looking along −view.
+          const right = normalize(cross([0, 1, 0], view)) ?? [1, 0, 0];
+          const up = cross(view, right);
+          const project = (p: Vec3) => ({ x: 400 * dot(p, right), y: -400 * dot(p, up) });
+          const pointer = project(pointOnDisc(disc, angle));
+          const hit = followPointer(disc, project, pointer, 0, Math.PI);
+          expect(hit.distance).toBeLessThan(1e-6);
+          expect(hit.angle).toBeCloseTo(angle, 5);
+        },
+      ),
     );
   });
 
-  it('tilts a top view of an axis along x by 30° about the line of sight × axis', () => {
-    const tilt = suggestedTilt([0, 0, -1], [1, 0, 0])!;
-    expect(tilt.angle).toBeCloseTo(deg(30), 12);
-    const tilted = applyTilt([0, 0, -1], tilt);
-    expect(tilted[0]).toBeCloseTo(0.5, 12);
-    expect(tilted[1]).toBeCloseTo(0, 12);
+  it('past the end of the half-turn stays at its end', () => {
+    const project = (p: Vec3) => ({ x: 100 * p[0], y: -100 * p[1] }); // from above
+    expect(followPointer(disc, project, { x: 50, y: 80 }, 0, Math.PI).angle).toBe(Math.PI);
+    expect(followPointer(disc, project, { x: 50, y: -200 }, 0, Math.PI).angle).toBe(0);
   });
 });

@@ -1,22 +1,29 @@
-// Fold tool, pressing: the face is pressed; the solver is asked for the axis
-// (its axis rule) and to begin the rotation. The cursor is followed meanwhile,
-// so that nothing of a quick drag is lost.
+// Fold tool, pressing: the face is pressed; the solver is asked for the lines
+// it can turn about (its hinges). With one, the rotation begins at once;
+// with several, the drag chooses: once the pointer has gone a few pixels,
+// the line whose flat fold sends the pressed point that way (see
+// ../hinge-choice.ts). The cursor is followed meanwhile, so that nothing of a
+// quick drag is lost; a release before any line is chosen folds nothing.
 
 import type { FoldGesture, FoldTool } from '../fold-tool';
+import { chooseHinge } from '../hinge-choice';
 import { axisThrough, discFor } from '../rotation-angle';
 import { ToolState, type ToolPointerEvent } from '../tool';
 import { foldMessages } from './messages';
+import type { Hinge } from '../../solver/paper';
 
 export class FoldPressing extends ToolState<FoldTool> {
   readonly id = 'pressing';
 
   override onEnter(): void {
     const g = this.tool.gesture;
-    if (g) void this.begin(g);
+    if (g) void this.findHinges(g);
   }
 
   override onPointerMove(event: ToolPointerEvent): void {
     this.tool.updateAngle(event);
+    const g = this.tool.gesture;
+    if (g) this.chooseWhenReady(g);
   }
 
   override onModifiersChanged(event: ToolPointerEvent): void {
@@ -28,25 +35,52 @@ export class FoldPressing extends ToolState<FoldTool> {
     if (!g) return;
     this.tool.updateAngle(event);
     g.released = true; // finished once the rotation has begun
+    this.chooseWhenReady(g);
   }
 
   override onCancel(): void {
     this.tool.abandon();
   }
 
-  private async begin(g: FoldGesture): Promise<void> {
+  private async findHinges(g: FoldGesture): Promise<void> {
     const { ctx } = this.tool;
     try {
-      const edge = await this.tool.track(ctx.axisFor(g.hit.face, g.hit.world));
+      const { hinges, preferred } = await this.tool.track(ctx.hinges(g.hit.face, g.hit.world));
       if (!this.tool.isCurrent(g)) return;
-      if (edge < 0) {
+      if (hinges.length === 0) {
         ctx.message(foldMessages.noCrease);
         this.tool.releasePointer();
         this.tool.finish();
         ctx.suggestTool('crease');
         return;
       }
-      const ends = ctx.edgeEndpoints(edge);
+      g.hinges = hinges;
+      g.preferred = preferred;
+      this.chooseWhenReady(g);
+    } catch (error) {
+      if (this.tool.isCurrent(g)) this.tool.fail(error);
+    }
+  }
+
+  /** Chooses the line once it can be told (one line, or a drag long enough), and begins. */
+  private chooseWhenReady(g: FoldGesture): void {
+    if (!g.hinges || g.hinge) return;
+    const { ctx, options } = this.tool;
+    const drag = { from: { x: g.press.x, y: g.press.y }, to: { x: g.lastEvent.x, y: g.lastEvent.y } };
+    let hinge: Hinge | undefined;
+    if (g.hinges.length === 1) hinge = g.hinges[0];
+    else if (Math.hypot(drag.to.x - drag.from.x, drag.to.y - drag.from.y) >= options.hingeChoicePx) {
+      hinge = chooseHinge(g.hinges, g.hit.world, drag, (p) => ctx.project(p)) ?? g.hinges[Math.max(0, g.preferred)];
+    }
+    if (hinge) void this.begin(g, hinge);
+    else if (g.released) this.tool.finish(); // pressed and let go: no fold
+  }
+
+  private async begin(g: FoldGesture, hinge: Hinge): Promise<void> {
+    const { ctx, options } = this.tool;
+    g.hinge = hinge;
+    try {
+      const ends = ctx.edgeEndpoints(hinge.edge);
       const axis = ends ? axisThrough(ends[0], ends[1]) : null;
       const disc = axis ? discFor(axis, g.hit.world) : null;
       if (!ends || !axis || !disc) {
@@ -55,11 +89,13 @@ export class FoldPressing extends ToolState<FoldTool> {
         this.tool.finish();
         return;
       }
-      Object.assign(g, { edge, axisEnds: ends, axis });
+      Object.assign(g, { edge: hinge.edge, axisEnds: ends, axis });
       this.tool.setDisc(g, disc);
-      this.tool.updateAngle(g.lastEvent); // moves made while the axis was being found
+      this.tool.updateAngle(g.lastEvent); // moves made while the line was being found
       g.beginSent = true;
-      await this.tool.track(ctx.beginRotation(g.hit.face, edge));
+      const layers = g.press[options.allLayersModifier] ? 'all' : options.foldLayers;
+      const upward = !g.lastEvent[options.foldBehindModifier];
+      await this.tool.track(ctx.beginRotation(g.hit.face, hinge.edge, layers, upward));
       if (!this.tool.isCurrent(g)) return; // cancelled meanwhile: abandon() has sent cancelRotation
       g.begun = true;
       this.tool.transition(g.released ? 'committing' : 'rotating');

@@ -4,11 +4,13 @@
 
 import type { RecordedOperation } from '../../../../web/sequence/recorded-operation';
 import type { PaperOperation, Vec3 } from '../../../../web/solver/protocol';
-import type { Ray, ViewTilt } from '../../../../web/tools/rotation-angle';
+import type { Hinge } from '../../../../web/solver/paper';
+import type { FoldLayers } from '../../../../web/sequence/recorded-operation';
+import type { Ray } from '../../../../web/tools/rotation-angle';
 import type { ScreenGeometry, ScreenPoint } from '../../../../web/tools/snapping';
-import type { CommittedGesture, CreaseGuides, PickHit, RotationDiscView, ToolContext, ToolId } from '../../../../web/tools/tool';
+import type { CommittedGesture, CreaseGuides, FoldHover, PickHit, RotationDiscView, ToolContext, ToolId } from '../../../../web/tools/tool';
 
-export type SolverCallKind = 'axisFor' | 'beginRotation' | 'setRotation' | 'endRotation' | 'cancelRotation' | 'apply';
+export type SolverCallKind = 'hinges' | 'movingFaces' | 'beginRotation' | 'setRotation' | 'endRotation' | 'cancelRotation' | 'apply';
 
 export interface SolverCall {
   kind: SolverCallKind;
@@ -75,7 +77,9 @@ export class FakeContext implements ToolContext {
   // --- the scripted solver
   /** Calls whose kind is listed here wait for release(); the others answer at once. */
   holdKinds = new Set<SolverCallKind>();
+  /** The one hinge the scripted solver lists: the line of this crease (−1: none), unless `hingesAnswer` is set. */
   axisAnswer = 0;
+  hingesAnswer: { hinges: Hinge[]; preferred: number } | null = null;
   facesSplitAnswer = 1;
   snapshotCounter = 0;
   failKinds = new Set<SolverCallKind>();
@@ -90,8 +94,7 @@ export class FakeContext implements ToolContext {
   /** The open rotation as the fake solver knows it: face, edge and the last angle set. */
   private rotation = { face: -1, edge: -1, angle: 0 };
   readonly suggestions: ToolId[] = [];
-  readonly tilts: ViewTilt[] = [];
-  restoreCount = 0;
+  readonly hovers: (FoldHover | null)[] = [];
   readonly errors: unknown[] = [];
 
   pick(screen: ScreenPoint): PickHit | null {
@@ -113,11 +116,19 @@ export class FakeContext implements ToolContext {
     return this.edges.get(edge) ?? null;
   }
 
-  axisFor(face: number, world: Vec3): Promise<number> {
-    return this.solver('axisFor', [face, world], () => this.axisAnswer);
+  hinges(face: number, world: Vec3): Promise<{ hinges: Hinge[]; preferred: number }> {
+    return this.solver('hinges', [face, world], () => {
+      if (this.hingesAnswer) return this.hingesAnswer;
+      const ends = this.edges.get(this.axisAnswer);
+      if (this.axisAnswer < 0 || !ends) return { hinges: [], preferred: -1 };
+      return { hinges: [{ edge: this.axisAnswer, ends, flap: [face] }], preferred: 0 };
+    });
   }
-  beginRotation(face: number, edge: number): Promise<void> {
-    return this.solver('beginRotation', [face, edge], () => {
+  movingFaces(face: number, edge: number, layers: FoldLayers, upward: boolean): Promise<readonly number[]> {
+    return this.solver('movingFaces', [face, edge, layers, upward], () => [face]);
+  }
+  beginRotation(face: number, edge: number, layers: FoldLayers, upward: boolean): Promise<void> {
+    return this.solver('beginRotation', [face, edge, layers, upward], () => {
       this.rotation = { face, edge, angle: 0 };
     });
   }
@@ -158,11 +169,8 @@ export class FakeContext implements ToolContext {
   suggestTool(tool: ToolId): void {
     this.suggestions.push(tool);
   }
-  tiltView(tilt: ViewTilt): void {
-    this.tilts.push(tilt);
-  }
-  restoreView(): void {
-    this.restoreCount++;
+  showHover(hover: FoldHover | null): void {
+    this.hovers.push(hover);
   }
   reportError(error: unknown): void {
     this.errors.push(error);
