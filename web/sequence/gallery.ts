@@ -35,3 +35,20 @@ export function parseGallerySequence(json: unknown): GallerySequence {
     steps: file.steps.map((s, k) => ({ caption: s.caption, operation: operations[k]! })),
   };
 }
+
+/** The model's operation log, step by step. */
+export function operationsOf(sequence: GallerySequence): RecordedOperation[] {
+  return sequence.steps.map((step) => step.operation);
+}
+
+/** The caption of every step, in step order (English; the kiosk translates them). */
+export function captionsOf(sequence: GallerySequence): string[] {
+  return sequence.steps.map((step) => step.caption);
+}
+
+/** Fetches a JSON file of the site (a gallery model), rejecting on an HTTP error. */
+export async function fetchJson(path: string): Promise<unknown> {
+  const response = await fetch(path);
+  if (!response.ok) throw new Error(`HTTP ${response.status}`);
+  return (await response.json()) as unknown;
+}
