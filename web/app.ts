@@ -11,11 +11,12 @@ import { FoldingContext } from './interaction/folding-context';
 import { wireInput } from './interaction/input-wiring';
 import { runPageCommand, type PageCommand } from './interaction/page-commands';
 import { PaperProbe, probeSourceOf } from './interaction/paper-probe';
-import { squashAlongView } from './interaction/squash';
+import { modelCentre, squashAlongView } from './interaction/squash';
 import type { AppHandle } from './kiosk/app-handle';
 import { element, fileMenuElements, stepListElements, toolbarElements } from './page-elements';
 import type { PaperSession } from './paper-session';
 import { PaperScene } from './render/paper-scene';
+import { FoldHoverView } from './render/fold-hover';
 import { RotationDisc } from './render/rotation-disc';
 import { startPageAutosave } from './sequence/autosave';
 import { fetchJson, galleryModels } from './sequence/gallery';
@@ -51,22 +52,25 @@ export function startApp(session: PaperSession, { kiosk = false }: AppOptions = 
   const status = new StatusLine(element('status'));
 
   const disc = new RotationDisc();
+  const hover = new FoldHoverView();
   const scene = new PaperScene(canvas, {
     onFirstPaperFrame: () => performance.mark('tsuru:first-paper-frame'),
     onBeforeRender: () => {
       disc.setResolution(canvas.width, canvas.height);
+      hover.setResolution(canvas.width, canvas.height);
       folding.placeAngleLabel();
     },
   });
   const frontColor = mountFrontColor(element('colors'), (hex) => scene.setFrontColor(hex));
   scene.add(disc.object);
+  scene.add(hover.object);
 
   // ---------------------------------------------------------------- the tools
   const creasePattern = new CreasePatternView(element<SVGSVGElement>('crease-pattern'));
   const probe = new PaperProbe(probeSourceOf(scene, canvas));
   const confirm = new ConfirmDialog(element<HTMLDialogElement>('confirm-dialog'));
   const guides = new GuidesOverlay(element<SVGSVGElement>('guides'));
-  const folding = new FoldingContext(probe, session, { scene, guides, disc, creasePattern, notice }, {
+  const folding = new FoldingContext(probe, session, { scene, guides, disc, hover, creasePattern, notice }, {
     mayCommit: () => (kiosk ? Promise.resolve(true) : sequences.mayDropLaterSteps()),
   });
   const help = new HelpOverlay(element<HTMLDialogElement>('help-dialog'), isMacPlatform(navigator));
@@ -109,6 +113,9 @@ export function startApp(session: PaperSession, { kiosk = false }: AppOptions = 
     session,
     sequences,
     squash: () => (scene.current ? squashAlongView(scene.current.positions, probe.viewDirection()) : null),
+    turnOver: async () => {
+      if (scene.current) await scene.turnOver(modelCentre(scene.current.positions), () => session.apply({ kind: 'turnOver' }));
+    },
     notify: (message) => notice.show(message),
     reportError: (error) => folding.reportError(error),
   });

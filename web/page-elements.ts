@@ -15,6 +15,7 @@ export function toolbarElements(): ToolbarElements {
   return {
     tools: { crease: element('tool-crease'), fold: element('tool-fold') },
     commands: {
+      'turn-over': element('turn-over'),
       squash: element('squash'),
       undo: element('undo'),
       redo: element('redo'),

@@ -16,6 +16,7 @@ import type { HistoryState } from './sequence/sequences';
 import { noOpenGesture, uncommittedGesture, type OpenGesture } from './session/open-gesture';
 import { SolverConnection, type SpawnSolver } from './session/solver-connection';
 import { SolverCrashedError, type SolverCrash } from './solver/client';
+import type { Hinge, Layers } from './solver/paper';
 import type { ModelBuffers, PaperOperation, RelaxStatus, SolverEvent, Vec3 } from './solver/protocol';
 
 export type { HistoryState, SpawnSolver };
@@ -155,13 +156,18 @@ export class PaperSession {
   }
 
   // The rotation gesture, request by request (see the tools' ToolContext).
-  async axisFor(face: number, point: Vec3): Promise<number> {
+  async hinges(face: number, point: Vec3): Promise<{ hinges: Hinge[]; preferred: number }> {
     await this.connection.loaded;
-    return (await this.connection.request({ kind: 'axisFor', face, point })).edge;
+    const { hinges, preferred } = await this.connection.request({ kind: 'hinges', face, point });
+    return { hinges, preferred };
   }
-  async beginRotation(face: number, edge: number): Promise<void> {
+  async movingFaces(face: number, edge: number, layers: Layers, upward: boolean): Promise<readonly number[]> {
     await this.connection.loaded;
-    await this.connection.request({ kind: 'beginRotation', face, edge });
+    return Array.from((await this.connection.request({ kind: 'movingFaces', face, edge, layers, upward })).faces);
+  }
+  async beginHingeRotation(face: number, edge: number, layers: Layers, upward: boolean): Promise<void> {
+    await this.connection.loaded;
+    await this.connection.request({ kind: 'beginHingeRotation', face, edge, layers, upward });
   }
   async setRotation(angleRadians: number): Promise<void> {
     await this.connection.request({ kind: 'setRotation', angleRadians });

@@ -1,4 +1,4 @@
-// The commands that change the paper (undo, redo, squash, new sheet) run one
+// The commands that change the paper (undo, redo, turn over, squash, new sheet) run one
 // after another: each waits for the ones before it, and first winds up the
 // gesture in progress (and the player) so that an undo, say, never lands in
 // the middle of a fold being committed. A failure is reported and the queue
@@ -10,7 +10,7 @@ import type { Sequences } from '../sequence/sequences';
 import type { PaperOperation } from '../solver/protocol';
 import type { ToolManager } from '../tools/tool-manager';
 
-export type PaperCommand = 'undo' | 'redo' | 'squash' | 'new-sheet';
+export type PaperCommand = 'undo' | 'redo' | 'turn-over' | 'squash' | 'new-sheet';
 
 export interface CommandQueueDeps {
   manager: Pick<ToolManager, 'cancel' | 'whenIdle'>;
@@ -19,6 +19,8 @@ export interface CommandQueueDeps {
   sequences: Pick<Sequences, 'undoReplace' | 'newSheet'>;
   /** The squash along the current view, or null when there is no paper yet. */
   squash(): PaperOperation | null;
+  /** Turns the model over (recorded as a step), animated; resolves when it is done. */
+  turnOver(): Promise<void>;
   notify(message: string): void;
   reportError(error: unknown): void;
 }
@@ -46,7 +48,7 @@ export class CommandQueue {
     await this.d.sequences.newSheet();
   }
 
-  private async changePaper(command: 'undo' | 'redo' | 'squash'): Promise<void> {
+  private async changePaper(command: 'undo' | 'redo' | 'turn-over' | 'squash'): Promise<void> {
     const { manager, player, session, sequences } = this.d;
     manager.cancel();
     await manager.whenIdle();
@@ -56,6 +58,8 @@ export class CommandQueue {
       if (!(await session.undo()) && !(await sequences.undoReplace())) this.d.notify('Nothing to undo');
     } else if (command === 'redo') {
       if (!(await session.redo())) this.d.notify('Nothing to redo');
+    } else if (command === 'turn-over') {
+      await this.d.turnOver();
     } else {
       const squash = this.d.squash();
       if (squash) await session.apply(squash);

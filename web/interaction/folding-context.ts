@@ -1,16 +1,18 @@
 // The tools' ToolContext in the page: the scene through the PaperProbe
 // (three.js raycasting and projection), the solver through the PaperSession,
 // and the sinks drawn by the overlays (guides, the rotation disc, the
-// crease-pattern preview, messages, the camera tilt).
+// crease-pattern preview, messages, what a fold would turn under the cursor).
 
 import type { PaperSession } from '../paper-session';
-import type { RecordedOperation } from '../sequence/recorded-operation';
+import type { FoldLayers, RecordedOperation } from '../sequence/recorded-operation';
+import type { Hinge } from '../solver/paper';
 import type { PaperOperation, Vec3 } from '../solver/protocol';
 import type { PaperScene } from '../render/paper-scene';
 import type { RotationDisc } from '../render/rotation-disc';
-import type { Ray, ViewTilt } from '../tools/rotation-angle';
+import type { FoldHoverView } from '../render/fold-hover';
+import { pointOnDisc, type Ray } from '../tools/rotation-angle';
 import type { ScreenGeometry, ScreenPoint } from '../tools/snapping';
-import type { CommittedGesture, CreaseGuides, PickHit, RotationDiscView, ToolContext, ToolId } from '../tools/tool';
+import type { CommittedGesture, CreaseGuides, FoldHover, PickHit, RotationDiscView, ToolContext, ToolId } from '../tools/tool';
 import type { CreasePatternView } from '../ui/crease-pattern-view';
 import type { GuidesOverlay } from '../ui/guides-overlay';
 import type { Notice } from '../ui/notice';
@@ -28,6 +30,7 @@ export interface FoldingViews {
   scene: PaperScene;
   guides: GuidesOverlay;
   disc: RotationDisc;
+  hover: FoldHoverView;
   creasePattern: CreasePatternView;
   notice: Notice;
 }
@@ -80,11 +83,14 @@ export class FoldingContext implements ToolContext {
   }
 
   // --- the solver
-  axisFor(face: number, world: Vec3): Promise<number> {
-    return this.session.axisFor(face, world);
+  hinges(face: number, world: Vec3): Promise<{ hinges: Hinge[]; preferred: number }> {
+    return this.session.hinges(face, world);
   }
-  beginRotation(face: number, edge: number): Promise<void> {
-    return this.session.beginRotation(face, edge);
+  movingFaces(face: number, edge: number, layers: FoldLayers, upward: boolean): Promise<readonly number[]> {
+    return this.session.movingFaces(face, edge, layers, upward);
+  }
+  beginRotation(face: number, edge: number, layers: FoldLayers, upward: boolean): Promise<void> {
+    return this.session.beginHingeRotation(face, edge, layers, upward);
   }
   setRotation(angleRadians: number): Promise<void> {
     return this.session.setRotation(angleRadians);
@@ -145,12 +151,10 @@ export class FoldingContext implements ToolContext {
     // The ToolManager switches (and the toolbar shows the switch); nothing else to do here.
   }
 
-  tiltView(tilt: ViewTilt): void {
-    this.views.scene.tilt(tilt.about, tilt.angle);
-  }
-
-  restoreView(): void {
-    this.views.scene.restoreTilt();
+  showHover(hover: FoldHover | null): void {
+    const current = this.views.scene.current;
+    this.views.hover.show(hover, current?.model ?? null, current?.positions ?? new Float32Array(0));
+    this.views.scene.requestRender();
   }
 
   reportError(error: unknown): void {
@@ -166,9 +170,7 @@ export class FoldingContext implements ToolContext {
       return;
     }
     // The label rides on the rim where the pressed point has turned to.
-    const [c, n, s, r, a] = [disc.centre, disc.normal, disc.start, disc.radius, disc.angle];
-    const t: Vec3 = [n[1] * s[2] - n[2] * s[1], n[2] * s[0] - n[0] * s[2], n[0] * s[1] - n[1] * s[0]];
-    const rim: Vec3 = [0, 1, 2].map((k) => c[k]! + r * (Math.cos(a) * s[k]! + Math.sin(a) * t[k]!)) as unknown as Vec3;
+    const rim = pointOnDisc(disc, disc.angle);
     this.views.guides.showAngle({ point: this.probe.project(rim), label: disc.label, snapped: disc.snappedTo !== null });
   }
 }

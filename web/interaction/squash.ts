@@ -6,13 +6,13 @@ import { bounds } from '../render/paper-geometry';
 import type { PaperOperation, Vec3 } from '../solver/protocol';
 import { squashOperation } from '../tools/operations';
 
-/** The centre of the positions' axis-aligned bounding box. */
-export function squashCentre(positions: Float32Array): Vec3 {
+/** The centre of the positions' axis-aligned bounding box: what squash flattens towards and turning over turns about. */
+export function modelCentre(positions: Float32Array): Vec3 {
   const [minX, minY, minZ, maxX, maxY, maxZ] = bounds(positions);
   return [(minX + maxX) / 2, (minY + maxY) / 2, (minZ + maxZ) / 2];
 }
 
 /** The squash that flattens the model seen along `viewDirection`. */
 export function squashAlongView(positions: Float32Array, viewDirection: Vec3): PaperOperation {
-  return squashOperation(viewDirection, squashCentre(positions), 1);
+  return squashOperation(viewDirection, modelCentre(positions), 1);
 }

@@ -24,7 +24,6 @@ import {
   PCFShadowMap,
   PerspectiveCamera,
   PlaneGeometry,
-  Quaternion,
   Scene,
   ShadowMaterial,
   SRGBColorSpace,
@@ -48,14 +47,13 @@ const tableGap = 0.03;
 /** Where the key light sits relative to the middle of the paper. */
 const keyLightOffset = new Vector3(-0.6, 0.9, 1.9);
 
-/** How long the camera takes to tilt for an edge-on rotation disc, and back (ms). */
-const tiltDurationMs = 280;
+/** How long the camera takes to go round the model when it is turned over (ms). */
+const turnDurationMs = 600;
 
 // Scratch objects: no allocation per call.
 const scratch = new Vector3();
-const scratchQuaternion = new Quaternion();
 
-/** The camera's pose before a tilt, to return to. (Its up stays +y: OrbitControls orbits about that.) */
+/** Where the camera is and looks. (Its up stays +y: OrbitControls orbits about that.) */
 interface CameraPose {
   position: Vector3;
   target: Vector3;
@@ -107,7 +105,6 @@ export class PaperScene {
   private positionsChanged = false;
   private model: ModelBuffers | null = null;
   private positions: Float32Array = new Float32Array(0);
-  private tiltFrom: CameraPose | null = null;
   private animation: { cancel: () => void; done: Promise<void> } | null = null;
   private facesOfEdge: Int32Array = new Int32Array(0);
   private frameRequested = false;
@@ -247,23 +244,32 @@ export class PaperScene {
   }
 
   /**
-   * Orbits the camera about `about` (a unit world axis through the orbit
-   * target) by `angle` radians, animated unless the user prefers reduced
-   * motion; `restoreTilt` goes back. For a rotation disc seen edge-on.
+   * Turns the model over as diagrams do, seen: the camera goes half a turn
+   * round the vertical line through `centre` (animated unless the user
+   * prefers reduced motion), then `swap` puts the model turned over in its
+   * place (the solver turns it about the same line), and the camera comes
+   * back in the same frame: the model turned over, seen from where the
+   * camera was, is what the camera saw from behind.
    */
-  tilt(about: readonly [number, number, number], angle: number): void {
-    this.tiltFrom ??= this.pose();
-    scratchQuaternion.setFromAxisAngle(scratch.set(about[0], about[1], about[2]), angle);
-    const to = this.pose();
-    to.position.sub(to.target).applyQuaternion(scratchQuaternion).add(to.target);
-    this.animateTo(to);
-  }
-
-  /** Back to the view before `tilt`. */
-  restoreTilt(): void {
-    const from = this.tiltFrom;
-    this.tiltFrom = null;
-    if (from) this.animateTo(from);
+  async turnOver(centre: readonly [number, number, number], swap: () => Promise<unknown>): Promise<void> {
+    const from = this.pose();
+    const axis = new Vector3(0, 1, 0);
+    const pivot = new Vector3(centre[0], centre[1], centre[2]);
+    const at = (angle: number, point: Vector3) => point.clone().sub(pivot).applyAxisAngle(axis, angle).add(pivot);
+    await this.animate((t) => {
+      this.controls.target.copy(at(Math.PI * t, from.target));
+      this.camera.position.copy(at(Math.PI * t, from.position));
+    }).done;
+    try {
+      await swap();
+    } finally {
+      this.controls.target.copy(from.target);
+      this.camera.position.copy(from.position);
+      this.camera.lookAt(this.controls.target);
+      this.controls.update();
+      this.viewVersion++;
+      this.requestRender();
+    }
   }
 
   /** Resolves once no camera animation is running. */
@@ -278,7 +284,6 @@ export class PaperScene {
   /** Back to the start view: from above, the whole sheet in view. */
   resetView(): void {
     this.animation?.cancel();
-    this.tiltFrom = null;
     const distance = topViewDistance(this.camera.fov, this.camera.aspect);
     this.controls.target.copy(sheetCentre);
     this.camera.position.set(sheetCentre.x, sheetCentre.y, sheetCentre.z + distance);
@@ -369,13 +374,9 @@ export class PaperScene {
     return { position: this.camera.position.clone(), target: this.controls.target.clone() };
   }
 
-  /** Moves the camera to `to` along the orbit (spherical interpolation of its offset from the target). */
-  private animateTo(to: CameraPose): void {
+  /** Runs a camera motion over `turnDurationMs` (at once with reduced motion): `place(t)` for t from 0 to 1, eased. */
+  private animate(place: (t: number) => void): { cancel: () => void; done: Promise<void> } {
     this.animation?.cancel();
-    const from = this.pose();
-    const fromOffset = from.position.clone().sub(from.target);
-    const toOffset = to.position.clone().sub(to.target);
-    const turn = new Quaternion().setFromUnitVectors(fromOffset.clone().normalize(), toOffset.clone().normalize());
     const reduced = window.matchMedia?.('(prefers-reduced-motion: reduce)').matches ?? false;
     const start = performance.now();
     let frame = 0;
@@ -391,13 +392,8 @@ export class PaperScene {
     };
     this.animation = animation;
     const step = (): void => {
-      const t = reduced ? 1 : Math.min(1, (performance.now() - start) / tiltDurationMs);
-      const eased = t * t * (3 - 2 * t);
-      const q = scratchQuaternion.identity().slerp(turn, eased);
-      this.controls.target.lerpVectors(from.target, to.target, eased);
-      this.camera.position.copy(fromOffset).applyQuaternion(q).setLength(
-        fromOffset.length() + (toOffset.length() - fromOffset.length()) * eased,
-      ).add(this.controls.target);
+      const t = reduced ? 1 : Math.min(1, (performance.now() - start) / turnDurationMs);
+      place(t * t * (3 - 2 * t));
       this.camera.lookAt(this.controls.target);
       this.controls.update();
       this.viewVersion++;
@@ -406,6 +402,7 @@ export class PaperScene {
       else animation.cancel();
     };
     step();
+    return animation;
   }
 
   private resize(): void {

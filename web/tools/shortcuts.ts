@@ -38,12 +38,13 @@ export function isMacPlatform(navigatorLike: { platform?: string; userAgent?: st
   return /Mac|iPhone|iPad|iPod/.test(navigatorLike.platform || navigatorLike.userAgent || '');
 }
 
-export type Shortcut = HistoryCommand | 'tool.crease' | 'tool.fold' | 'squash' | 'help' | 'share' | 'reset-view';
+export type Shortcut = HistoryCommand | 'tool.crease' | 'tool.fold' | 'turn-over' | 'squash' | 'help' | 'share' | 'reset-view';
 
 /** Single keys, without Ctrl/Cmd/Alt (by `key`, lower case). */
 const plainKeys: Record<string, Shortcut> = {
   c: 'tool.crease',
   f: 'tool.fold',
+  o: 'turn-over',
   s: 'squash',
   l: 'share',
   '?': 'help',
@@ -64,6 +65,7 @@ export function shortcutHelp(isMac: boolean): { keys: string; action: string }[]
   return [
     { keys: 'C', action: 'Crease tool: drag a fold line' },
     { keys: 'F', action: 'Fold tool: drag a face about its fold line' },
+    { keys: 'O', action: 'Turn the model over (as diagrams do)' },
     { keys: 'S', action: 'Squash the model flat along the view' },
     { keys: 'L', action: 'Copy a link to this fold (share)' },
     { keys: 'Alt (held)', action: 'No snapping while held' },

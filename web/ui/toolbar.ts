@@ -1,11 +1,11 @@
 // The folding toolbar: tool buttons (a pressed state each, aria-pressed),
-// the commands (squash, undo, redo, share, new sheet), the crease-pattern
+// the commands (turn over, squash, undo, redo, share, new sheet), the crease-pattern
 // toggle, help and the view from above. DOM buttons, so the keyboard and
 // screen readers reach every one of them.
 
 import type { ToolId } from '../tools/tool';
 
-export type ToolbarCommand = 'squash' | 'undo' | 'redo' | 'toggle-crease-pattern' | 'help' | 'share' | 'new-sheet' | 'reset-view';
+export type ToolbarCommand = 'turn-over' | 'squash' | 'undo' | 'redo' | 'toggle-crease-pattern' | 'help' | 'share' | 'new-sheet' | 'reset-view';
 
 export interface ToolbarElements {
   tools: Record<ToolId, HTMLButtonElement>;

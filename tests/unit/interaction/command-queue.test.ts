@@ -3,7 +3,7 @@
 
 import { describe, expect, it } from 'vitest';
 import { CommandQueue, type CommandQueueDeps } from '../../../web/interaction/command-queue';
-import { squashAlongView, squashCentre } from '../../../web/interaction/squash';
+import { squashAlongView, modelCentre } from '../../../web/interaction/squash';
 import type { PaperOperation } from '../../../web/solver/protocol';
 
 function queueWithLog(overrides: Partial<CommandQueueDeps> = {}) {
@@ -26,6 +26,7 @@ function queueWithLog(overrides: Partial<CommandQueueDeps> = {}) {
     },
     sequences: { undoReplace: () => later(false, 'undo replace'), newSheet: () => later(undefined, 'new sheet') },
     squash: () => ({ kind: 'squash', direction: [0, 0, -1], point: [0.5, 0.5, 0], factor: 1 }),
+    turnOver: () => later(undefined, 'turn over'),
     notify: (message) => void log.push(`notice: ${message}`),
     reportError: (error) => void log.push(`error: ${(error as Error).message}`),
     ...overrides,
@@ -43,6 +44,16 @@ describe('CommandQueue', () => {
       'cancel gesture', 'tools idle', 'pause player', 'player idle', 'undo',
       'cancel gesture', 'tools idle', 'pause player', 'player idle', 'undo', 'undo replace', 'notice: Nothing to undo',
       'cancel gesture', 'tools idle', 'pause player', 'player idle', 'apply squash',
+    ]);
+  });
+
+  it('turning over waits its turn like the others', async () => {
+    const { queue, log } = queueWithLog();
+    void queue.run('turn-over');
+    await queue.run('redo');
+    expect(log).toEqual([
+      'cancel gesture', 'tools idle', 'pause player', 'player idle', 'turn over',
+      'cancel gesture', 'tools idle', 'pause player', 'player idle', 'redo', 'notice: Nothing to redo',
     ]);
   });
 
@@ -70,7 +81,7 @@ describe('CommandQueue', () => {
 describe('squash along the view', () => {
   it('flattens towards the plane through the middle of the bounding box', () => {
     const positions = new Float32Array([0, 0, 0, 1, 0, 0.5, 1, 2, 0.25, -1, 1, -0.5]);
-    expect(squashCentre(positions)).toEqual([0, 1, 0]);
+    expect(modelCentre(positions)).toEqual([0, 1, 0]);
     expect(squashAlongView(positions, [0, 0, -1])).toEqual({ kind: 'squash', direction: [0, 0, -1], point: [0, 1, 0], factor: 1 });
   });
 });
