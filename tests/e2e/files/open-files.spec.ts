@@ -8,7 +8,7 @@
 import { expect, test, type Page } from '@playwright/test';
 import { openTsuru } from '../support/app';
 import { dropFile, fixture } from '../support/files';
-import { drawLine, foldOver } from '../support/folding';
+import { drawLine, foldOnto } from '../support/folding';
 
 test.describe.configure({ timeout: 120_000 });
 
@@ -40,7 +40,7 @@ test('a crease pattern dropped on the page opens as a creased, unfolded sheet', 
   expect(await state(page)).toMatchObject({ faces: 4, creases: 4, vertices: 5 });
   // And it folds: one triangle over the other along a half-diagonal.
   await page.evaluate(() => window.tsuru.setTool('fold'));
-  expect(Math.abs((await foldOver(page, [0.5, 0.1]))!)).toBe(180);
+  expect(Math.abs((await foldOnto(page, [0.5, 0.1], [0.1, 0.5]))!)).toBe(180);
   expect(Math.max(...zs(await positions(page)))).toBeLessThan(1e-3);
   expect((await state(page)).operations).toBe(2);
   // The pattern travels with the fold: a share link opens the same paper, bit for bit.
@@ -106,7 +106,7 @@ test('a broken file, or a pattern that cannot be folded, gets a message; the pap
   await expect(page.locator('#undo')).toBeEnabled();
 
   // The page still folds: the upper half over onto the lower one.
-  expect(Math.abs((await foldOver(page, [0.5, 0.85]))!)).toBe(180);
+  expect(Math.abs((await foldOnto(page, [0.5, 0.85], [0.5, 0.15]))!)).toBe(180);
   expect((await state(page)).operations).toBe(2);
   expect(log.errors).toEqual([]);
 });
@@ -115,7 +115,7 @@ test('a file Tsuru saved opens through File → Open… as its sequence, one und
   let page = first;
   await openTsuru(page);
   await drawLine(page, [0, 0], [1, 1]);
-  expect(Math.abs((await foldOver(page, [0.85, 0.15]))!)).toBe(180);
+  expect(Math.abs((await foldOnto(page, [0.85, 0.15], [0.15, 0.85]))!)).toBe(180);
   const saved = await page.evaluate(async () => JSON.stringify(await window.tsuru.exportFold()));
   const folded = { ops: await page.evaluate(() => window.tsuru.ops()), positions: await positions(page) };
 

@@ -5,7 +5,7 @@
 
 import { expect, test } from '@playwright/test';
 import { openTsuru } from '../support/app';
-import { drawLine, footprintArea, foldOver, isFlat, layersAt, screenOf, settle } from '../support/folding';
+import { drawLine, footprintArea, foldOnto, isFlat, layersAt, screenOf, settle } from '../support/folding';
 
 test.describe.configure({ timeout: 180_000 });
 
@@ -25,7 +25,7 @@ test('fold the square in half twice by hand, then undo to the square and redo, b
   const diagonal = await page.evaluate(() => window.tsuru.positions());
 
   // Press the lower-right triangle near its free corner and turn it over the top, onto the other half.
-  expect(Math.abs((await foldOver(page, [0.85, 0.15]))!)).toBe(180);
+  expect(Math.abs((await foldOnto(page, [0.85, 0.15], [0.15, 0.85]))!)).toBe(180);
   state = await page.evaluate(() => window.tsuru.state());
   expect(state.faces).toBe(2);
   expect(state.maxSpringError).toBeLessThanOrEqual(1e-4);
@@ -61,7 +61,7 @@ test('fold the square in half twice by hand, then undo to the square and redo, b
   }
 
   // Fold the lower flap (both layers) over onto the upper one: the press is on the top layer, near the free corner (0, 0).
-  expect(Math.abs((await foldOver(page, [0.3, 0.12]))!)).toBe(180);
+  expect(Math.abs((await foldOnto(page, [0.3, 0.12], [0.88, 0.7]))!)).toBe(180);
   state = await page.evaluate(() => window.tsuru.state());
   expect(state.faces).toBe(4);
   expect(state.maxSpringError).toBeLessThanOrEqual(1e-4);

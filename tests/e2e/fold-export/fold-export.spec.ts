@@ -8,7 +8,7 @@ import { createRequire } from 'node:module';
 import { expect, test } from '@playwright/test';
 import type { FoldFile } from '../../../web/fold-export';
 import { openTsuru } from '../support/app';
-import { drawLine, foldOver, settle } from '../support/folding';
+import { drawLine, foldOnto, settle } from '../support/folding';
 
 const require = createRequire(import.meta.url);
 // The FOLD authors' own library (CommonJS).
@@ -47,7 +47,7 @@ test('a fresh sheet exports as one boundary square the fold library reads, with 
 test('crease, valley fold and squash by hand: the crease pattern, the folded form and a frame per step', async ({ page }) => {
   const log = await openTsuru(page);
   await drawLine(page, [0.5, 0], [0.5, 1]);
-  expect(Math.abs((await foldOver(page, [0.85, 0.5]))!)).toBe(180);
+  expect(Math.abs((await foldOnto(page, [0.85, 0.5], [0.15, 0.5]))!)).toBe(180);
   await page.keyboard.press('s');
   await settle(page);
 

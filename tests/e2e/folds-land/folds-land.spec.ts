@@ -38,8 +38,8 @@ async function worldOfCorner(page: Page, point: Point2): Promise<[number, number
 async function lastFold(page: Page) {
   const ops = await page.evaluate(() => window.tsuru.ops());
   const op = ops.at(-1)!;
-  expect(op.kind).toBe('fold');
-  return op.kind === 'fold' ? op : null;
+  expect(op.kind).toBe('hingeFold');
+  return op.kind === 'hingeFold' ? op : null;
 }
 
 /** Which half of the book fold the cursor meets first above the footprint's middle. */

@@ -7,7 +7,7 @@
 
 import { expect, test, type Page } from '@playwright/test';
 import { openTsuru, tsuruReady } from '../support/app';
-import { drawLine, foldOver, settle } from '../support/folding';
+import { drawLine, foldOnto, settle } from '../support/folding';
 import { readFileSync } from 'node:fs';
 import { galleryModels, parseGallerySequence } from '../../../web/sequence/gallery';
 import { replayed } from '../../unit/support/real-wasm';
@@ -29,7 +29,7 @@ const steps = (page: Page) => page.evaluate(() => window.tsuru.steps());
 /** The diagonal valley fold, by mouse: 2 operations. */
 async function foldDiagonal(page: Page): Promise<void> {
   await drawLine(page, [0, 0], [1, 1]);
-  expect(Math.abs((await foldOver(page, [0.85, 0.15]))!)).toBe(180);
+  expect(Math.abs((await foldOnto(page, [0.85, 0.15], [0.15, 0.85]))!)).toBe(180);
 }
 
 test('a fold made by mouse, shared by link, opens in a fresh page with identical geometry', async ({ page, browser }) => {
@@ -39,7 +39,7 @@ test('a fold made by mouse, shared by link, opens in a fresh page with identical
   await drawLine(page, [1, 0], [0.5, 0.5], [5, 3]);
   const made = await positions(page);
   const ops = await page.evaluate(() => window.tsuru.ops());
-  expect(ops.map((op) => op.kind)).toEqual(['crease', 'fold', 'crease']);
+  expect(ops.map((op) => op.kind)).toEqual(['crease', 'hingeFold', 'crease']);
 
   // The step list names every step, the current one marked.
   const list = page.locator('#steps button');
@@ -114,7 +114,7 @@ test('a reload restores the paper and its undo history from the autosave', async
 });
 
 async function foldDiagonal2(page: Page): Promise<void> {
-  expect(Math.abs((await foldOver(page, [0.85, 0.15]))!)).toBe(180);
+  expect(Math.abs((await foldOnto(page, [0.85, 0.15], [0.15, 0.85]))!)).toBe(180);
 }
 
 test('the step list and the player move through the steps; folding from a past step asks first', async ({ page }) => {

@@ -1,13 +1,13 @@
 // Folding with the real mouse, as a person does: positions come from
-// window.tsuru (screenOf for points of the sheet, the rotation disc for the
-// path of a fold), and every step waits for the paper to settle.
+// window.tsuru (screenOf: where a point of the sheet is seen now), a fold is
+// a straight drag from the point pressed to where it must land, and every
+// step waits for the paper to settle.
 
 import { expect, type Page } from '@playwright/test';
 import { convexHullArea } from '../../unit/support/hull';
 import type { FoldFile } from '../../../web/fold-export';
 
 type Point2 = readonly [number, number];
-type Vec3 = [number, number, number];
 
 export async function settle(page: Page): Promise<void> {
   await page.evaluate(() => window.tsuru.ready());
@@ -36,34 +36,22 @@ export async function drawLine(page: Page, from: Point2, to: Point2, miss: [numb
 }
 
 /**
- * Presses the Fold tool on the sheet point `press` (on the topmost layer) and
- * sweeps the cursor along the rotation disc over the top (towards the
- * camera), past the axis to the other side, so that the face turns by 180°:
- * a valley fold that lands on top. Returns the angle the disc snapped to.
+ * Folds as a person does with the Fold tool: presses the sheet point `press`
+ * (on its layer, where it is seen now) and drags in a straight line to where
+ * the sheet point `onto` is seen, then lets go. Returns the angle the fold
+ * snapped to just before the release (±180 for a flat fold), or null.
  */
-export async function foldOver(page: Page, press: Point2): Promise<number | null> {
-  const start = await screenOf(page, press);
-  await page.mouse.move(start[0], start[1]);
+export async function foldOnto(page: Page, press: Point2, onto: Point2, options: { shift?: boolean } = {}): Promise<number | null> {
+  const a = await screenOf(page, press);
+  const b = await screenOf(page, onto);
+  await page.mouse.move(a[0], a[1]);
+  if (options.shift) await page.keyboard.down('Shift');
   await page.mouse.down();
-  // The axis is found and the camera tilts (the disc is edge-on from above): wait for both.
+  await page.mouse.move(b[0], b[1], { steps: 12 });
   await expect.poll(() => page.evaluate(() => window.tsuru.tool().state), { timeout: 20_000 }).toBe('fold.rotating');
-  await expect.poll(() => page.evaluate(() => window.tsuru.tool().viewAnimating)).toBe(false);
-  const disc = (await page.evaluate(() => window.tsuru.tool().disc))!;
-  expect(disc).not.toBeNull();
-  const { centre: c, start: s, normal: n, radius: r } = disc;
-  const t: Vec3 = [n[1] * s[2] - n[2] * s[1], n[2] * s[0] - n[0] * s[2], n[0] * s[1] - n[1] * s[0]];
-  // Over the top: the half of the disc on the camera's side of the paper (the view is from above).
-  const sign = t[2] >= 0 ? 1 : -1;
-  const steps = 12;
-  for (let k = 1; k <= steps; k++) {
-    const angle = (sign * Math.PI * k) / steps;
-    const world: Vec3 = [0, 1, 2].map((i) => c[i]! + r * (Math.cos(angle) * s[i]! + Math.sin(angle) * t[i]!)) as Vec3;
-    const [x, y] = await page.evaluate((p) => window.tsuru.debug.worldToScreen(p), world);
-    await page.mouse.move(x, y, { steps: 2 });
-  }
-  await expect.poll(() => page.evaluate(() => window.tsuru.tool().disc?.snappedTo ?? null)).not.toBeNull();
   const snapped = await page.evaluate(() => window.tsuru.tool().disc?.snappedTo ?? null);
   await page.mouse.up();
+  if (options.shift) await page.keyboard.up('Shift');
   await settle(page);
   return snapped;
 }

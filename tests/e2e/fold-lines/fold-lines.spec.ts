@@ -1,0 +1,124 @@
+// Which line a fold turns about and which layers turn, as a person folds:
+// the drag from the pressed point to where it must land says which line,
+// pressing a layer takes it and what lies on it, Ctrl takes every layer;
+// and turning the model over, as diagrams do. Real mouse events at the
+// positions `screenOf` gives, from the view the page opens with.
+
+import { expect, test, type Page } from '@playwright/test';
+import { openTsuru } from '../support/app';
+import { drawLine, footprintArea, foldOnto, isFlat, layersAt, screenOf, settle } from '../support/folding';
+
+type Point2 = readonly [number, number];
+
+test.describe.configure({ timeout: 120_000 });
+
+/** The world position of the vertex at a crease-pattern point, in the folded form. */
+async function whereIs(page: Page, point: Point2): Promise<[number, number, number]> {
+  const file = await page.evaluate(() => window.tsuru.exportFold());
+  const v = file.vertices_coords!.findIndex((c) => Math.hypot(c[0]! - point[0], c[1]! - point[1]) < 1e-9);
+  expect(v, `a vertex at ${point.join(', ')}`).toBeGreaterThanOrEqual(0);
+  return file.file_frames[0]!.vertices_coords![v] as [number, number, number];
+}
+
+const distance = (p: readonly number[], q: readonly number[]) => Math.hypot(p[0]! - q[0]!, p[1]! - q[1]!, (p[2] ?? 0) - (q[2] ?? 0));
+
+/** The four base creases: both diagonals and both midlines, each drawn as one line through every layer. */
+async function baseCreases(page: Page): Promise<void> {
+  await drawLine(page, [0, 0], [1, 1]);
+  await page.keyboard.press('c');
+  await drawLine(page, [1, 0], [0, 1]);
+  await page.keyboard.press('c');
+  await drawLine(page, [0.5, 0], [0.5, 1]);
+  await page.keyboard.press('c');
+  await drawLine(page, [0, 0.5], [1, 0.5]);
+  expect((await page.evaluate(() => window.tsuru.state())).faces).toBe(8);
+}
+
+test('with the four base creases, a corner dragged to the opposite corner folds along the diagonal', async ({ page }) => {
+  const log = await openTsuru(page);
+  await baseCreases(page);
+  // Pressed near the corner (1, 0), in the small triangle bounded by the other diagonal and a midline.
+  expect(Math.abs((await foldOnto(page, [0.92, 0.12], [0.12, 0.92]))!)).toBe(180);
+  const op = (await page.evaluate(() => window.tsuru.ops())).at(-1)!;
+  expect(op).toMatchObject({ kind: 'hingeFold', angle: 18000, layers: 'lifted' });
+  expect(distance(await whereIs(page, [1, 0]), [0, 1, 0])).toBeLessThan(1e-6);
+  const file = await page.evaluate(() => window.tsuru.exportFold());
+  expect(isFlat(file, 1e-6)).toBe(true);
+  expect(footprintArea(file)).toBeCloseTo(0.5, 6);
+  expect(layersAt(file, [0.3, 0.6])).toBe(2);
+  expect(log.errors).toEqual([]);
+});
+
+test('the same corner dragged up folds the lower half up along the midline instead', async ({ page }) => {
+  await openTsuru(page);
+  await baseCreases(page);
+  expect(Math.abs((await foldOnto(page, [0.92, 0.12], [0.92, 0.88]))!)).toBe(180);
+  expect(distance(await whereIs(page, [1, 0]), [1, 1, 0])).toBeLessThan(1e-6);
+  expect(distance(await whereIs(page, [0, 0]), [0, 1, 0])).toBeLessThan(1e-6);
+});
+
+/** The sheet folded in half (top onto bottom), then creased through both layers near the lower right corner. */
+async function bookFoldWithCornerCrease(page: Page): Promise<void> {
+  await drawLine(page, [0, 0.5], [1, 0.5]);
+  expect(Math.abs((await foldOnto(page, [0.5, 0.95], [0.5, 0.05]))!)).toBe(180);
+  await page.keyboard.press('c');
+  // The top layer's corner (1, 1) lies on the bottom layer's (1, 0): a line from (0.75, 0) to (1, 0.25) as
+  // seen, snapped to a quarter of the lower edge and the middle of the right one.
+  await drawLine(page, [0.75, 1], [1, 0.75], [2, 2]);
+  expect((await page.evaluate(() => window.tsuru.state())).faces).toBe(4);
+}
+
+test('a corner of a book-folded sheet: pressed on the top layer, the top layer turns alone', async ({ page }) => {
+  await openTsuru(page);
+  await bookFoldWithCornerCrease(page);
+  // Pressed on the top layer's corner, dragged straight in onto the sheet.
+  expect(Math.abs((await foldOnto(page, [0.97, 0.97], [0.78, 0.78]))!)).toBe(180);
+  expect((await page.evaluate(() => window.tsuru.ops())).at(-1)).toMatchObject({ kind: 'hingeFold', layers: 'lifted' });
+  // (Where the corner lands depends on the line drawn by hand; which layers turn is the point here.)
+  expect(distance(await whereIs(page, [1, 1]), [0.75, 0.25, 0])).toBeLessThan(1e-3);
+  expect(distance(await whereIs(page, [1, 0]), [1, 0, 0])).toBeLessThan(1e-6); // the layer below stays
+});
+
+test('with Ctrl held at the press, every layer at the corner turns', async ({ page }) => {
+  await openTsuru(page);
+  await bookFoldWithCornerCrease(page);
+  const corner = await screenOf(page, [0.97, 0.97]);
+  const onto = await screenOf(page, [0.78, 0.78]);
+  await page.mouse.move(corner[0], corner[1]);
+  await page.keyboard.down('Control');
+  await page.mouse.down();
+  await page.keyboard.up('Control');
+  await page.mouse.move(onto[0], onto[1], { steps: 12 });
+  await page.mouse.up();
+  await settle(page);
+  expect((await page.evaluate(() => window.tsuru.ops())).at(-1)).toMatchObject({ kind: 'hingeFold', layers: 'all' });
+  expect(distance(await whereIs(page, [1, 1]), [0.75, 0.25, 0])).toBeLessThan(1e-3);
+  expect(distance(await whereIs(page, [1, 0]), await whereIs(page, [1, 1]))).toBeLessThan(1e-6);
+  await expect(page.locator('#steps')).toContainText('all layers');
+});
+
+test('turn over: the model turns as diagrams do, is a step, and a fold towards the viewer is then still a valley fold', async ({ page }) => {
+  await openTsuru(page);
+  await drawLine(page, [0, 0.5], [1, 0.5]);
+  await page.getByRole('button', { name: 'Turn over' }).click();
+  await settle(page);
+  // The corner (0, 0) is now on the right, the paper's back towards the viewer.
+  expect(distance(await whereIs(page, [0, 0]), [1, 0, 0])).toBeLessThan(1e-6);
+  const faces = await page.evaluate(() => window.tsuru.faces());
+  for (const face of faces) expect(face.normal[2]).toBeCloseTo(-1, 6);
+  await expect(page.locator('#steps')).toContainText('Turn over');
+  // From this side too, a drag straight down folds the top half towards the viewer.
+  expect(Math.abs((await foldOnto(page, [0.5, 0.95], [0.5, 0.05]))!)).toBe(180);
+  expect((await page.evaluate(() => window.tsuru.ops())).map((op) => op.kind)).toEqual(['crease', 'turnOver', 'hingeFold']);
+  expect((await page.evaluate(() => window.tsuru.ops())).at(-1)).toMatchObject({ angle: 18000 });
+  await expect(page.locator('#steps')).toContainText('Valley fold');
+  // The O key turns it back; undo three times is the square again.
+  await page.keyboard.press('o');
+  await settle(page);
+  expect(distance(await whereIs(page, [0, 0]), [0, 0, 0])).toBeLessThan(1e-6);
+  for (let k = 0; k < 4; k++) {
+    await page.keyboard.press('Control+z');
+    await settle(page);
+  }
+  expect(await page.evaluate(() => window.tsuru.state())).toMatchObject({ faces: 1, operations: 0 });
+});
