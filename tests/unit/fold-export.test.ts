@@ -194,7 +194,7 @@ describe('toFold: step names', () => {
       expect(file.edges_foldAngle![e]).toBeCloseTo(-180, 0);
       for (const v of file.edges_vertices![e]!) expect(file.vertices_coords![v]![0]).toBe(0.5);
     }
-    expect(file.file_frames[3]!.faces_vertices!.length).toBeGreaterThan(file.file_frames[2]!.faces_vertices!.length);
+    expect(file.file_frames.slice(1).map((frame) => frame.faces_vertices!.length)).toEqual([2, 2, 3]);
   });
 
   it('a fresh sheet is one boundary square and no steps', () => {

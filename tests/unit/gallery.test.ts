@@ -129,14 +129,14 @@ describe('the gallery', () => {
   it('the crane passes through a sound square base and bird base', () => {
     const json: unknown = JSON.parse(readFileSync(new URL('../../public/gallery/crane.json', import.meta.url), 'utf8'));
     const steps = parseGallerySequence(json).steps;
-    const upTo = (caption: RegExp) => {
+    const upTo = (caption: RegExp, step: number) => {
       const end = steps.findIndex((s) => caption.test(s.caption));
-      expect(end).toBeGreaterThan(0);
+      expect(end).toBe(step);
       return replayed(steps.slice(0, end + 1).map((s) => s.operation));
     };
     const r = Math.SQRT1_2;
     // The square base: a quarter of the sheet, four layers, flat.
-    const square = upTo(/square base/);
+    const square = upTo(/square base/, 4);
     expect(hullAreaXY(square)).toBeCloseTo(0.25, 9);
     expect(layersAt(square, 0.3, 0.1)).toBe(4);
     expect(maekawaFailures(square)).toEqual([]);
@@ -146,7 +146,7 @@ describe('the gallery', () => {
     // tips (the sheet's side away), as wide as the kite folds leave it
     // (tan 22.5° either side at half height); flat, and a flat fold at every
     // vertex (Maekawa).
-    const bird = upTo(/bird base/);
+    const bird = upTo(/bird base/, 9);
     const pos = bird.positionsF64();
     for (let v = 0; v < pos.length / 3; v++) expect(Math.abs(pos[3 * v + 2]!)).toBeLessThan(1e-9);
     expect(hullAreaXY(bird)).toBeCloseTo((1 * 2 * 0.5 * Math.tan(Math.PI / 8)) / 2, 5);

@@ -240,7 +240,7 @@ describe('PaperSession', () => {
     const post = workers[0]!.posted.find((p) => p.message.kind === 'modelsOf')!;
     expect(post.transfer).toHaveLength(2);
     structuredClone(post.transfer, { transfer: post.transfer as ArrayBuffer[] });
-    expect(session.history!.entries.every((e) => e.after.length > 0)).toBe(true);
+    expect(session.history!.entries.map((e) => Array.from(e.after))).toEqual([[0, 1], [0, 1, 2]]);
   });
 
   it('an operation that changed nothing is not logged', async () => {

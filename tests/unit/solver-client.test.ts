@@ -38,10 +38,10 @@ describe('SolverClient', () => {
   it('rejects a request the worker refused, naming the request', async () => {
     const worker = new FakeWorker();
     const client = new SolverClient(worker);
-    const pending = client.request({ kind: 'beginRotation', face: 0, edge: 9 });
+    const pending = client.request({ kind: 'beginHingeRotation', face: 0, edge: 9, layers: 'lifted', upward: true });
     worker.emit({ kind: 'error', id: worker.posted[0]!.message.id, ok: false, reason: 'not-an-axis', message: 'not a crease' });
     await expect(pending).rejects.toThrow(SolverRequestError);
-    await expect(pending).rejects.toThrow('beginRotation: not a crease');
+    await expect(pending).rejects.toThrow('beginHingeRotation: not a crease');
     await expect(pending).rejects.toMatchObject({ reason: 'not-an-axis', solverMessage: 'not a crease' });
     expect(client.isAlive).toBe(true);
   });

@@ -88,8 +88,6 @@ export type SolverRequest =
   | { kind: 'load'; id: number; /** null: a fresh unit square. */ snapshot: Uint8Array | null }
   | { kind: 'snapshot'; id: number }
   | { kind: 'apply'; id: number; operation: PaperOperation }
-  | { kind: 'axisFor'; id: number; face: number; point: Vec3 }
-  | { kind: 'beginRotation'; id: number; face: number; edge: number }
   | {
       kind: 'hinges';
       id: number;
@@ -163,8 +161,6 @@ export interface ResponsePayloads {
     /** What the operation log records, a log of one operation's bytes (null: nothing changed). */
     recorded: Uint8Array | null;
   };
-  axisFor: { /** A crease edge handle, or −1 when the face has no crease to rotate about. */ edge: number };
-  beginRotation: Record<string, never>;
   hinges: {
     /** Every line of creases the pressed face can turn about, with its flap. */
     hinges: Hinge[];
@@ -272,8 +268,6 @@ export function transferablesOf(message: SolverRequest | WorkerMessage): ArrayBu
       break;
     case 'hello':
     case 'replayProgress':
-    case 'axisFor':
-    case 'beginRotation':
     case 'hinges':
     case 'beginHingeRotation':
     case 'setRotation':

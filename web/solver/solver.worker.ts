@@ -182,15 +182,6 @@ function handle(request: SolverRequest): Payload<SolverRequestKind> {
       postModel();
       return { facesSplit, snapshot: p.snapshot(), recorded } satisfies Payload<'apply'>;
     }
-    case 'axisFor': {
-      return { edge: requirePaper().axisFor(request.face, request.point) } satisfies Payload<'axisFor'>;
-    }
-    case 'beginRotation': {
-      finishRelaxing();
-      requirePaper().beginRotation(request.face, request.edge);
-      postModel();
-      return {} satisfies Payload<'beginRotation'>;
-    }
     case 'hinges':
       return requirePaper().hinges(request.face, request.point) satisfies Payload<'hinges'>;
     case 'movingFaces':
