@@ -17,7 +17,7 @@
 // - the pointer moves Playwright delivered per second (one solver update per
 //   move at most).
 //
-// Goal (issue 4, reported, not enforced): no main-thread task over 16 ms,
+// Goal (reported, not enforced): no main-thread task over 16 ms,
 // ≥ 30 solved updates per second. Needs dist/ (scripts/bench.mjs builds it
 // first). Prints one JSON object as its last line (the bench contract).
 

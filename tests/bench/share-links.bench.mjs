@@ -1,5 +1,5 @@
 // How long a share link is for each gallery model: the whole sequence in the
-// fragment (web/sequence/share-link.ts). Goal (issue 5): the crane's link
+// fragment (web/sequence/share-link.ts). Goal: the crane's link
 // under 1,500 characters. Also the log's size before deflate and, as the
 // baseline in the same run, the same log as plain JSON in base64url (what a
 // link would be without the binary encoding and deflate). Prints one JSON

@@ -1,4 +1,4 @@
-// Solver benchmarks (issue 2), run by scripts/bench.mjs: prints a table on
+// Solver benchmarks, run by scripts/bench.mjs: prints a table on
 // stderr and one JSON object as the last line of stdout.
 //
 // - settle: a randomly creased sheet of about 32 / 512 / 2048 faces, one
