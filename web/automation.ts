@@ -9,7 +9,7 @@ import type { FoldingContext } from './interaction/folding-context';
 import type { PaperProbe } from './interaction/paper-probe';
 import type { TsuruKioskApi } from './kiosk/kiosk-api';
 import type { PaperSession } from './paper-session';
-import { faceLoops, faceNormals, locateOnSheet } from './render/paper-geometry';
+import { faceLoops, locateOnSheet } from './render/paper-geometry';
 import type { PaperScene } from './render/paper-scene';
 import type { SequencePlayer } from './sequence/player';
 import type { RecordedOperation } from './sequence/recorded-operation';
@@ -191,7 +191,7 @@ export function createAutomationApi(app: AutomationParts): TsuruApi {
     screenOf(point) {
       const model = session.model;
       if (!model) return null;
-      const located = locateOnSheet(model, model.positions, point, nearness);
+      const located = locateOnSheet(model, model, point, nearness);
       return located ? worldToCss(located.point) : null;
     },
     exportFold: () => app.files.exportFold(),
@@ -219,7 +219,7 @@ export function createAutomationApi(app: AutomationParts): TsuruApi {
       if (!model) return [];
       const p = model.positions;
       const cp = model.creasePatternPositions;
-      const normals = faceNormals(model, p);
+      const normals = model.faceNormals;
       return faceLoops(model.faceVertices).map((loop, id) => {
         const mean = (values: ArrayLike<number>, stride: number, axis: number) =>
           Array.from(loop).reduce((sum, v) => sum + values[v * stride + axis]!, 0) / loop.length;
@@ -246,7 +246,7 @@ export function createAutomationApi(app: AutomationParts): TsuruApi {
       apply: (operation) => session.apply(operation),
       faceAt(point) {
         const model = session.model;
-        return model ? (locateOnSheet(model, model.positions, point, nearness)?.face ?? null) : null;
+        return model ? (locateOnSheet(model, model, point, nearness)?.face ?? null) : null;
       },
       worldToScreen: (point) => worldToCss(point),
       previewCount: () => app.creasePattern.previewCount,

@@ -17,15 +17,15 @@ import { noOpenGesture, uncommittedGesture, type OpenGesture } from './session/o
 import { SolverConnection, type SpawnSolver } from './session/solver-connection';
 import { SolverCrashedError, type SolverCrash } from './solver/client';
 import type { Hinge, Layers } from './solver/paper';
-import type { ModelBuffers, PaperOperation, RelaxStatus, SolverEvent, Vec3 } from './solver/protocol';
+import type { ModelBuffers, PaperOperation, PaperPose, RelaxStatus, SolverEvent, Vec3 } from './solver/protocol';
 
 export type { HistoryState, SpawnSolver };
 
 export interface PaperSessionListener {
   /** New topology (or the first model). */
   onModel?: (model: ModelBuffers) => void;
-  /** New positions for the current topology. */
-  onPositions?: (positions: Float32Array) => void;
+  /** New positions for the current topology, with the solver's face normals for them. */
+  onPositions?: (pose: PaperPose) => void;
   onStatus?: (status: RelaxStatus) => void;
   /** The solver crashed; `restored` says whether the last committed state was brought back. */
   onCrash?: (crash: SolverCrash, restored: boolean) => void;
@@ -336,9 +336,12 @@ export class PaperSession {
         this.listener.onModel?.(event.model);
         break;
       case 'positions':
-        if (this.model) this.model.positions = event.positions;
+        if (this.model) {
+          this.model.positions = event.positions;
+          this.model.faceNormals = event.faceNormals;
+        }
         this.setStatus(event.status);
-        this.listener.onPositions?.(event.positions);
+        this.listener.onPositions?.({ positions: event.positions, faceNormals: event.faceNormals });
         break;
       case 'replayProgress':
         this.listener.onReplayProgress?.(event.done, event.total);

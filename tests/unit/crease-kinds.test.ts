@@ -21,7 +21,7 @@ function halfFolded(degrees: number) {
   const model = readModelBuffers(paper);
   paper.free();
   const crease = Array.from({ length: model.edgeCount }, (_, e) => e).find((e) => model.edges[e * 3 + 2] !== EdgeKind.boundary)!;
-  return { model, crease, kinds: creaseKindsFromPositions(model, edgeFaces(model), model.positions) };
+  return { model, crease, kinds: creaseKindsFromPositions(model, edgeFaces(model), model) };
 }
 
 describe('crease kinds from positions', () => {

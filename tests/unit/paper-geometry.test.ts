@@ -6,7 +6,6 @@ import {
   creaseSegments,
   edgeFaces,
   faceLoops,
-  faceNormals,
   layerGap,
   layerOffsets,
   locateOnSheet,
@@ -22,8 +21,8 @@ describe('on the fresh sheet', () => {
   const model = readModelBuffers(new Paper());
 
   it('faces face +z, and the sheet is drawn as separate triangles with that normal', () => {
-    expect(Array.from(faceNormals(model, model.positions))).toEqual([0, 0, 1]);
-    const { position, normal } = sheetTriangles(model, model.positions);
+    expect(Array.from(model.faceNormals)).toEqual([0, 0, 1]);
+    const { position, normal } = sheetTriangles(model, model);
     expect(position.length).toBe((model.triangles.length / 4) * 9);
     for (let i = 0; i < normal.length; i += 3) expect([normal[i], normal[i + 1], normal[i + 2]]).toEqual([0, 0, 1]);
   });
@@ -31,7 +30,7 @@ describe('on the fresh sheet', () => {
   it('every crease-pattern point inside the square is where it was drawn', () => {
     fc.assert(
       fc.property(unit, unit, (x, y) => {
-        const located = locateOnSheet(model, model.positions, [x, y]);
+        const located = locateOnSheet(model, model, [x, y]);
         expect(located).not.toBeNull();
         expect(located!.point[0]).toBeCloseTo(x, 6);
         expect(located!.point[1]).toBeCloseTo(y, 6);
@@ -43,15 +42,15 @@ describe('on the fresh sheet', () => {
   it('points off the sheet are not found', () => {
     fc.assert(
       fc.property(fc.double({ min: 1.001, max: 10, noNaN: true }), unit, (x, y) => {
-        expect(locateOnSheet(model, model.positions, [x, y])).toBeNull();
-        expect(locateOnSheet(model, model.positions, [y, -x])).toBeNull();
+        expect(locateOnSheet(model, model, [x, y])).toBeNull();
+        expect(locateOnSheet(model, model, [y, -x])).toBeNull();
       }),
     );
   });
 
   it('the boundary outline is four edges of length 1, each with one face', () => {
     const faces = edgeFaces(model);
-    const offsets = layerOffsets(model, faceNormals(model, model.positions));
+    const offsets = layerOffsets(model, model.faceNormals);
     const { lineDistance } = creaseSegments(model, faces, model.positions, offsets);
     for (let e = 0; e < model.edgeCount; e++) {
       expect(faces[e * 2]).toBe(0);
@@ -65,7 +64,7 @@ describe('on the fresh sheet', () => {
 describe('folded in half', () => {
   const paper = foldedInHalf(Paper);
   const model = readModelBuffers(paper);
-  const normals = faceNormals(model, model.positions);
+  const normals = model.faceNormals;
   const offsets = layerOffsets(model, normals);
 
   it('the two halves face opposite ways and are drawn apart in their layer order', () => {
@@ -90,7 +89,7 @@ describe('folded in half', () => {
   it('a point of the right half lands mirrored onto the left half, on its own layer', () => {
     fc.assert(
       fc.property(fc.double({ min: 0.51, max: 0.99, noNaN: true }), unit, (x, y) => {
-        const located = locateOnSheet(model, model.positions, [x, y])!;
+        const located = locateOnSheet(model, model, [x, y])!;
         expect(located.face).toBe(paper.faceAt(x, y));
         expect(located.point[0]).toBeCloseTo(1 - x, 3);
         expect(located.point[1]).toBeCloseTo(y, 3);
@@ -100,8 +99,8 @@ describe('folded in half', () => {
   });
 
   it('a point on the fold is reported on the face nearest the viewer', () => {
-    const fromAbove = locateOnSheet(model, model.positions, [0.5, 0.5], (p) => p[2])!;
-    const fromBelow = locateOnSheet(model, model.positions, [0.5, 0.5], (p) => -p[2])!;
+    const fromAbove = locateOnSheet(model, model, [0.5, 0.5], (p) => p[2])!;
+    const fromBelow = locateOnSheet(model, model, [0.5, 0.5], (p) => -p[2])!;
     expect(fromAbove.face).not.toBe(fromBelow.face);
     expect(fromAbove.point[2]).toBeGreaterThan(fromBelow.point[2]);
   });

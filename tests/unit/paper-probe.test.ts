@@ -26,7 +26,7 @@ function diagonalFold() {
 
 function sourceFor(model: ReturnType<typeof diagonalFold>['model'], eyeZ: number): ProbeSource & { sheetVersion: number } {
   const geometry = new BufferGeometry();
-  const sheet = sheetTriangles(model, model.positions);
+  const sheet = sheetTriangles(model, model);
   geometry.setAttribute('position', new BufferAttribute(sheet.position, 3));
   const meshes = [new Mesh(geometry, new MeshBasicMaterial({ side: FrontSide })), new Mesh(geometry, new MeshBasicMaterial({ side: BackSide }))];
   const camera = new PerspectiveCamera(40, 1, 0.05, 50);
@@ -34,7 +34,7 @@ function sourceFor(model: ReturnType<typeof diagonalFold>['model'], eyeZ: number
   camera.up.set(0, 1, 0);
   camera.lookAt(0.5, 0.5, 0);
   camera.updateMatrixWorld();
-  return { camera, sheetMeshes: meshes, current: { model, positions: model.positions }, viewVersion: 0, sheetVersion: 0, viewSize: () => ({ width: 400, height: 400 }) };
+  return { camera, sheetMeshes: meshes, current: { model, positions: model.positions, faceNormals: model.faceNormals }, viewVersion: 0, sheetVersion: 0, viewSize: () => ({ width: 400, height: 400 }) };
 }
 
 const cpKey = (p: readonly [number, number]) => p.map((x) => x.toFixed(3)).join(',');

@@ -100,6 +100,10 @@ describe('the WASM Paper', () => {
     expect(faces.filter(([, g]) => g === NO_FACE)).toHaveLength(6);
     expect(faces.filter(([, g]) => g !== NO_FACE).map(([f, g]) => [f, g].sort())).toEqual([[0, 1]]);
     expect(Array.from(model.faceNormals)).toEqual([0, 0, 1, 0, 0, 1]);
+    // The normals of positions the paper is not at (a frame shown, not made): stood up on the x axis, (x, y, 0) → (x, 0, y), the fronts face −y.
+    const standing = model.positions.map((_, i) => (i % 3 === 1 ? 0 : i % 3 === 2 ? model.positions[i - 1]! : model.positions[i]!));
+    expect(Array.from(paper.faceNormalsOf(standing))).toEqual([0, -1, 0, 0, -1, 0]);
+    expect(() => paper.faceNormalsOf(new Float32Array(3))).toThrow(expect.objectContaining({ reason: 'bad-positions' }));
     paper.free();
   });
 

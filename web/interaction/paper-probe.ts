@@ -16,8 +16,8 @@
 
 import { BufferAttribute, Raycaster, Triangle, Vector2, Vector3, type Camera, type Mesh } from 'three';
 import { acceleratedRaycast, MeshBVH } from 'three-mesh-bvh';
-import type { ModelBuffers } from '../solver/protocol';
-import { edgeFaces, faceLoops, faceNormals, layerOffsets } from '../render/paper-geometry';
+import type { ModelBuffers, PaperPose } from '../solver/protocol';
+import { edgeFaces, faceLoops, layerOffsets } from '../render/paper-geometry';
 import type { Ray } from '../tools/rotation-angle';
 import type { ScreenGeometry, ScreenPoint, SnapEdge, SnapVertex } from '../tools/snapping';
 import type { PickHit } from '../tools/tool';
@@ -28,7 +28,7 @@ export interface ProbeSource {
   readonly camera: Camera;
   /** The sheet as drawn, triangle i of each mesh being entry i of `model.triangles`. */
   readonly sheetMeshes: readonly Mesh[];
-  readonly current: { model: ModelBuffers; positions: Float32Array } | null;
+  readonly current: ({ model: ModelBuffers } & PaperPose) | null;
   /** Changes whenever the positions, the model or the camera changed. */
   readonly viewVersion: number;
   /** Changes whenever the drawn sheet moved (positions or model), not with the camera. */
@@ -125,7 +125,7 @@ export class PaperProbe {
     if (!current) return { vertices: [], edges: [] };
     const version = this.source.viewVersion;
     if (this.cached && this.cached.version === version && this.cached.model === current.model) return this.cached.geometry;
-    const geometry = this.computeVisible(current.model, current.positions);
+    const geometry = this.computeVisible(current.model, current);
     this.cached = { version, model: current.model, geometry };
     return geometry;
   }
@@ -168,9 +168,9 @@ export class PaperProbe {
     return hit?.faceIndex !== undefined && hit.faceIndex !== null ? model.triangles[hit.faceIndex * 4 + 3]! : -1;
   }
 
-  private computeVisible(model: ModelBuffers, positions: Float32Array): ScreenGeometry {
+  private computeVisible(model: ModelBuffers, { positions, faceNormals }: PaperPose): ScreenGeometry {
     const loops = faceLoops(model.faceVertices);
-    const offsets = layerOffsets(model, faceNormals(model, positions));
+    const offsets = layerOffsets(model, faceNormals);
     const drawnAt = (vertex: number, face: number): Vec3 => [
       positions[vertex * 3]! + offsets[face * 3]!,
       positions[vertex * 3 + 1]! + offsets[face * 3 + 1]!,

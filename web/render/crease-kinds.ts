@@ -2,9 +2,9 @@
 // that the crease-pattern view can follow a fold while it is being made (the
 // solver's own assignment arrives with the next model, after the gesture).
 
-import type { ModelBuffers } from '../solver/protocol';
+import type { ModelBuffers, PaperPose } from '../solver/protocol';
 import { EdgeKind } from '../solver/protocol';
-import { faceLoops, faceNormals } from './paper-geometry';
+import { faceLoops } from './paper-geometry';
 
 /** Below this dihedral angle a crease counts as unfolded (the solver uses the same, 0.5°). */
 const flatAngleRadians = (0.5 * Math.PI) / 180;
@@ -20,11 +20,10 @@ const sideTolerance = 1e-3;
 export function creaseKindsFromPositions(
   model: Pick<ModelBuffers, 'edges' | 'faceVertices' | 'triangles' | 'faceCount'>,
   facesOfEdge: Int32Array,
-  positions: Float32Array,
+  { positions, faceNormals: normals }: PaperPose,
 ): Int8Array {
   const edgeCount = model.edges.length / 3;
   const kinds = new Int8Array(edgeCount);
-  const normals = faceNormals(model, positions);
   const loops = faceLoops(model.faceVertices);
   const centroid = (face: number, axis: number) => {
     const loop = loops[face]!;

@@ -3,7 +3,7 @@
 // No three.js here, so all of it runs headless in unit tests.
 
 import { faceLoops } from '../solver/model-buffers';
-import type { ModelBuffers } from '../solver/protocol';
+import type { ModelBuffers, PaperPose } from '../solver/protocol';
 
 export { faceLoops };
 
@@ -14,36 +14,6 @@ export { faceLoops };
  * at the camera's near plane; small enough to look like paper thickness.
  */
 export const layerGap = 4e-4;
-
-/** Per face: the unit normal of its front side, from its first triangle. */
-export function faceNormals(model: Pick<ModelBuffers, 'triangles' | 'faceCount'>, positions: Float32Array): Float32Array {
-  const normals = new Float32Array(model.faceCount * 3);
-  const seen = new Uint8Array(model.faceCount);
-  const t = model.triangles;
-  for (let i = 0; i < t.length; i += 4) {
-    const face = t[i + 3]!;
-    if (seen[face]) continue;
-    const a = t[i]! * 3;
-    const b = t[i + 1]! * 3;
-    const c = t[i + 2]! * 3;
-    const ux = positions[b]! - positions[a]!;
-    const uy = positions[b + 1]! - positions[a + 1]!;
-    const uz = positions[b + 2]! - positions[a + 2]!;
-    const vx = positions[c]! - positions[a]!;
-    const vy = positions[c + 1]! - positions[a + 1]!;
-    const vz = positions[c + 2]! - positions[a + 2]!;
-    const nx = uy * vz - uz * vy;
-    const ny = uz * vx - ux * vz;
-    const nz = ux * vy - uy * vx;
-    const length = Math.hypot(nx, ny, nz);
-    if (length === 0) continue; // degenerate sliver: try the face's next triangle
-    normals[face * 3] = nx / length;
-    normals[face * 3 + 1] = ny / length;
-    normals[face * 3 + 2] = nz / length;
-    seen[face] = 1;
-  }
-  return normals;
-}
 
 /**
  * Per face: the displacement that puts it at its layer. The solver's layer is
@@ -70,14 +40,13 @@ export function layerOffsets(
  */
 export function sheetTriangles(
   model: Pick<ModelBuffers, 'triangles' | 'faceCount' | 'faceLayers'>,
-  positions: Float32Array,
+  { positions, faceNormals: normals }: PaperPose,
   out?: { position: Float32Array; normal: Float32Array },
 ): { position: Float32Array; normal: Float32Array } {
   const t = model.triangles;
   const corners = (t.length / 4) * 3;
   const position = out && out.position.length === corners * 3 ? out.position : new Float32Array(corners * 3);
   const normal = out && out.normal.length === corners * 3 ? out.normal : new Float32Array(corners * 3);
-  const normals = faceNormals(model, positions);
   const offsets = layerOffsets(model, normals);
   let o = 0;
   for (let i = 0; i < t.length; i += 4) {
@@ -176,15 +145,14 @@ export interface PointOnSheet {
  */
 export function locateOnSheet(
   model: Pick<ModelBuffers, 'triangles' | 'creasePatternPositions' | 'faceLayers' | 'faceCount'>,
-  positions: Float32Array,
+  { positions, faceNormals }: PaperPose,
   [x, y]: readonly [number, number],
   nearness: (point: readonly [number, number, number]) => number = (p) => p[2],
 ): PointOnSheet | null {
   const tolerance = 1e-7;
   const cp = model.creasePatternPositions;
   const t = model.triangles;
-  const normals = faceNormals(model, positions);
-  const offsets = layerOffsets(model, normals);
+  const offsets = layerOffsets(model, faceNormals);
   let best: (PointOnSheet & { nearness: number }) | null = null;
   for (let i = 0; i < t.length; i += 4) {
     const face = t[i + 3]!;

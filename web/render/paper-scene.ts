@@ -32,11 +32,11 @@ import {
   WebGLRenderer,
 } from 'three';
 import { OrbitControls } from 'three/addons/controls/OrbitControls.js';
-import type { ModelBuffers } from '../solver/protocol';
+import type { ModelBuffers, PaperPose } from '../solver/protocol';
 import { backColorHex } from '../paper-colors';
 import { ndcToCss, topViewDistance } from './camera-view';
 import { createCreaseMaterial } from './crease-material';
-import { bounds, creaseSegments, edgeFaces, faceNormals, layerOffsets, sheetTriangles } from './paper-geometry';
+import { bounds, creaseSegments, edgeFaces, layerOffsets, sheetTriangles } from './paper-geometry';
 
 const fieldOfViewDegrees = 40;
 /** The middle of the unfolded sheet, which the start view looks at. */
@@ -104,7 +104,7 @@ export class PaperScene {
   positionFramesDrawn = 0;
   private positionsChanged = false;
   private model: ModelBuffers | null = null;
-  private positions: Float32Array = new Float32Array(0);
+  private drawnPose: PaperPose = { positions: new Float32Array(0), faceNormals: new Float32Array(0) };
   private animation: { cancel: () => void; done: Promise<void> } | null = null;
   private facesOfEdge: Int32Array = new Int32Array(0);
   private frameRequested = false;
@@ -179,9 +179,9 @@ export class PaperScene {
     this.requestRender();
   }
 
-  /** The model drawn now, and the positions (without layer offsets) it is drawn at. */
-  get current(): { model: ModelBuffers; positions: Float32Array } | null {
-    return this.model ? { model: this.model, positions: this.positions } : null;
+  /** The model drawn now, and the pose (positions without layer offsets, and their face normals) it is drawn at. */
+  get current(): ({ model: ModelBuffers } & PaperPose) | null {
+    return this.model ? { model: this.model, ...this.drawnPose } : null;
   }
 
   /** Adds an overlay object (the rotation disc) to the scene. */
@@ -197,14 +197,14 @@ export class PaperScene {
     const kinds = new Float32Array(model.edges.length / 3 * 2);
     for (let e = 0; e < model.edges.length / 3; e++) kinds[e * 2] = kinds[e * 2 + 1] = model.edges[e * 3 + 2]!;
     this.creaseGeometry.setAttribute('kind', new BufferAttribute(kinds, 1));
-    this.setPositions(model.positions, true);
+    this.setPositions(model, true);
   }
 
-  /** New positions for the current topology, as the solver relaxes. */
-  setPositions(positions: Float32Array, topologyChanged = false): void {
+  /** New positions (with their face normals) for the current topology, as the solver relaxes. */
+  setPositions({ positions, faceNormals }: PaperPose, topologyChanged = false): void {
     const model = this.model;
     if (!model) return;
-    this.positions = positions;
+    this.drawnPose = { positions, faceNormals };
     this.viewVersion++;
     this.sheetVersion++;
     this.positionsChanged = true;
@@ -213,7 +213,7 @@ export class PaperScene {
     const sheetNormal = this.sheetGeometry.getAttribute('normal') as BufferAttribute | undefined;
     const sheet = sheetTriangles(
       model,
-      positions,
+      this.drawnPose,
       sheetPosition && sheetNormal && !topologyChanged
         ? { position: sheetPosition.array as Float32Array, normal: sheetNormal.array as Float32Array }
         : undefined,
@@ -224,7 +224,7 @@ export class PaperScene {
     this.sheetGeometry.boundingSphere = null;
     this.sheetGeometry.boundingBox = null;
 
-    const offsets = layerOffsets(model, faceNormals(model, positions));
+    const offsets = layerOffsets(model, faceNormals);
     const creasePosition = this.creaseGeometry.getAttribute('position') as BufferAttribute | undefined;
     const creaseDistance = this.creaseGeometry.getAttribute('lineDistance') as BufferAttribute | undefined;
     const lines = creaseSegments(

@@ -4,10 +4,20 @@
 
 import type { Paper } from './paper';
 
-/** Everything needed to draw the paper; sent after every change of topology. */
-export interface ModelBuffers {
+/**
+ * Where the paper is: the vertex positions and, for exactly those positions,
+ * each face's front normal, both from the solver (the page computes no
+ * normals of its own). Sent with every `positions` event, and part of a model.
+ */
+export interface PaperPose {
   /** xyz per vertex handle (stride 3), world units, the unfolded sheet is [0,1]² at z = 0. */
   positions: Float32Array;
+  /** Per face, its unit front normal at `positions` (stride 3; zero for a degenerate face). */
+  faceNormals: Float32Array;
+}
+
+/** Everything needed to draw the paper; sent after every change of topology. */
+export interface ModelBuffers extends PaperPose {
   /** xy per vertex handle on the unfolded sheet (stride 2). */
   creasePatternPositions: Float32Array;
   /** a, b, c, face per triangle (stride 4); a fan of each convex face, CCW seen from the front. */
@@ -20,8 +30,6 @@ export interface ModelBuffers {
   foldAngles: Float32Array;
   /** [n, v0 … v(n−1), n, …]: each face's vertex loop, CCW in the crease pattern; read it with `faceLoops`. */
   faceVertices: Uint32Array;
-  /** Per face, its unit front normal when the model was read (stride 3). */
-  faceNormals: Float32Array;
   /** Per face: stacking offset in layer units along the face's own front normal (higher: further out front). */
   faceLayers: Int32Array;
   /** FOLD faceOrders [f, g, s] for every pair of stacked faces (stride 3). */

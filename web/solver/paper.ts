@@ -262,6 +262,10 @@ export class Paper {
   faceNormals(): Float32Array {
     return this.raw.faceNormals();
   }
+  /** Stride 3: each face's unit front normal, were the vertices at `positions` (stride 3, as `positions()`): a frame shown but not made. */
+  faceNormalsOf(positions: Float32Array): Float32Array {
+    return call(() => this.raw.faceNormalsOf(positions));
+  }
   faceLayers(): Int32Array {
     return this.raw.faceLayers();
   }

@@ -17,7 +17,7 @@ import type { Hinge, Layers } from './paper';
 
 // ------------------------------------------------------------------ model data
 
-export type { ModelBuffers } from './model-buffers';
+export type { ModelBuffers, PaperPose } from './model-buffers';
 
 /** The edge kinds of `ModelBuffers.edges`, as the solver numbers them. */
 export const EdgeKind = {
@@ -210,7 +210,7 @@ export interface SolverErrorResponse {
 
 export type SolverEvent =
   | { kind: 'model'; model: ModelBuffers; status: RelaxStatus }
-  | { kind: 'positions'; positions: Float32Array; status: RelaxStatus }
+  | { kind: 'positions'; /** With `faceNormals`: a `PaperPose`. */ positions: Float32Array; faceNormals: Float32Array; status: RelaxStatus }
   | {
       kind: 'settled';
       status: RelaxStatus;
@@ -240,7 +240,7 @@ export function transferablesOf(message: SolverRequest | WorkerMessage): ArrayBu
       else for (const model of message.models) buffers.push(...modelBuffersOf(model));
       break;
     case 'positions':
-      buffers.push(message.positions.buffer);
+      buffers.push(message.positions.buffer, message.faceNormals.buffer);
       break;
     case 'settled':
       if (message.snapshot) buffers.push(message.snapshot.buffer);

@@ -74,9 +74,14 @@ function statusOf(report: SettleReport): RelaxStatus {
   return { maxSpringError: report.maxError, settled: report.atRest, iterations: report.iterations, stuck: report.stuck };
 }
 
+/** The live paper's positions and the normals the solver gives for them. */
+function postPositions(p: Paper): void {
+  post({ kind: 'positions', positions: p.positions(), faceNormals: p.faceNormals(), status: { ...status } });
+}
+
 function postAtRest(p: Paper, report: SettleReport): void {
   status = statusOf(report);
-  post({ kind: 'positions', positions: p.positions(), status: { ...status } });
+  postPositions(p);
   // Mid-gesture states are not restore points: only a closed gesture is committed.
   post({ kind: 'settled', status: { ...status }, snapshot: p.gestureOpen ? null : p.snapshot() });
 }
@@ -107,7 +112,7 @@ function relaxSlice(): void {
       postAtRest(paper, report);
     } else {
       status = statusOf(report);
-      post({ kind: 'positions', positions: paper.positions(), status: { ...status } });
+      postPositions(paper);
       relaxTimer = setTimeout(relaxSlice, 0);
     }
   } catch (error) {
@@ -222,8 +227,9 @@ function handle(request: SolverRequest): Payload<SolverRequestKind> {
       return replay(request.log);
     case 'collapseFrame': {
       finishRelaxing();
-      const positions = requirePaper().collapseFrame(request.operation, request.t);
-      post({ kind: 'positions', positions, status: { ...status } });
+      const p = requirePaper();
+      const positions = p.collapseFrame(request.operation, request.t);
+      post({ kind: 'positions', positions, faceNormals: p.faceNormalsOf(positions), status: { ...status } });
       return {} satisfies Payload<'collapseFrame'>;
     }
     case 'beginFold': {

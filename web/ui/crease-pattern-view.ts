@@ -3,7 +3,7 @@
 // following the fold while it is made, and the fold line being drawn shown on
 // every layer it will cut. SVG, so it scales crisply and styles in CSS.
 
-import { EdgeKind, type ModelBuffers } from '../solver/protocol';
+import { EdgeKind, type ModelBuffers, type PaperPose } from '../solver/protocol';
 import { creaseKindsFromPositions } from '../render/crease-kinds';
 import { edgeFaces } from '../render/paper-geometry';
 
@@ -36,7 +36,7 @@ export class CreasePatternView {
   private lines: SVGLineElement[] = [];
   /** The kind each line shows: the solver's, or the last one the positions made clear. */
   private shown: Int8Array = new Int8Array(0);
-  private pendingPositions: Float32Array | null = null;
+  private pendingPose: PaperPose | null = null;
   private frame = 0;
 
   constructor(private readonly svg: SVGSVGElement) {
@@ -72,14 +72,14 @@ export class CreasePatternView {
   }
 
   /** New positions: crease kinds follow the fold as it is made (at most once a frame). */
-  setPositions(positions: Float32Array): void {
-    this.pendingPositions = positions;
+  setPositions(pose: PaperPose): void {
+    this.pendingPose = pose;
     if (this.frame) return;
     this.frame = requestAnimationFrame(() => {
       this.frame = 0;
-      const latest = this.pendingPositions;
-      this.pendingPositions = null;
-      if (latest && this.model && latest.length === this.model.vertexCount * 3) this.followFold(latest);
+      const latest = this.pendingPose;
+      this.pendingPose = null;
+      if (latest && this.model && latest.positions.length === this.model.vertexCount * 3) this.followFold(latest);
     });
   }
 
@@ -99,9 +99,9 @@ export class CreasePatternView {
     return this.previewGroup.childElementCount;
   }
 
-  private followFold(positions: Float32Array): void {
+  private followFold(pose: PaperPose): void {
     const model = this.model!;
-    const kinds = creaseKindsFromPositions(model, this.facesOfEdge, positions);
+    const kinds = creaseKindsFromPositions(model, this.facesOfEdge, pose);
     for (let e = 0; e < kinds.length; e++) {
       const kind = kinds[e]!;
       if (kind < 0 || kind === this.shown[e]) continue; // unclear (folded flat): keep what is shown

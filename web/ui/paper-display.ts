@@ -24,9 +24,9 @@ export function displayPaper(session: PaperSession, { scene, creasePattern, stat
   status.show(session.model, session.status);
   return {
     onModel: showModel,
-    onPositions: (positions) => {
-      scene.setPositions(positions);
-      creasePattern.setPositions(positions);
+    onPositions: (pose) => {
+      scene.setPositions(pose);
+      creasePattern.setPositions(pose);
     },
     onStatus: () => status.show(session.model, session.status),
   };

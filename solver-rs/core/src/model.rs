@@ -214,12 +214,24 @@ impl Paper {
     /// The face's front normal from its current 3D positions (Newell's method:
     /// robust for slightly non-planar loops; unit length, or zero if degenerate).
     pub fn face_normal(&self, f: FaceId) -> DVec3 {
+        self.face_normal_at(f, &self.pos)
+    }
+
+    /// Every face's front normal, were the vertices at `positions` (one per
+    /// vertex handle, as `pos`): the normals of a frame that is shown but not
+    /// made, such as a collapse part of the way through.
+    pub fn face_normals_at(&self, positions: &[DVec3]) -> Vec<DVec3> {
+        (0..self.faces.len() as FaceId).map(|f| self.face_normal_at(f, positions)).collect()
+    }
+
+    /// [`Paper::face_normal`] with the vertices at `positions`.
+    pub fn face_normal_at(&self, f: FaceId, positions: &[DVec3]) -> DVec3 {
         let face = &self.faces[f as usize];
         let n = face.vertices.len();
         let mut normal = DVec3::ZERO;
         for i in 0..n {
-            let p = self.pos[face.vertices[i] as usize];
-            let q = self.pos[face.vertices[(i + 1) % n] as usize];
+            let p = positions[face.vertices[i] as usize];
+            let q = positions[face.vertices[(i + 1) % n] as usize];
             normal += DVec3::new(
                 (p.y - q.y) * (p.z + q.z),
                 (p.z - q.z) * (p.x + q.x),
@@ -434,5 +446,20 @@ impl Paper {
     /// the model (all vertex pairs of each face).
     pub fn max_spring_error(&self) -> f64 {
         crate::springs::SpringNetwork::build(self).max_relative_error(&self.pos)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn face_normals_at_given_positions_are_those_of_the_sheet_moved_there() {
+        let paper = Paper::square();
+        assert_eq!(paper.face_normals_at(&paper.pos), vec![DVec3::Z]);
+        // Stood up on the x axis, (x, y, 0) → (x, 0, y): the front faces −y.
+        let standing: Vec<_> = paper.pos.iter().map(|p| DVec3::new(p.x, 0.0, p.y)).collect();
+        assert_eq!(paper.face_normals_at(&standing), vec![DVec3::NEG_Y]);
+        assert_eq!(paper.face_normal(0), DVec3::Z);
     }
 }

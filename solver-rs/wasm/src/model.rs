@@ -104,7 +104,20 @@ impl PaperHandle {
     #[wasm_bindgen(js_name = faceNormals)]
     pub fn face_normals(&self) -> Vec<f32> {
         let paper = &self.folding.sheet.paper;
-        crate::positions_f32(&(0..paper.faces.len() as u32).map(|f| paper.face_normal(f)).collect::<Vec<_>>())
+        crate::positions_f32(&paper.face_normals_at(&paper.pos))
+    }
+
+    /// Stride 3: each face's unit front normal were the vertices at
+    /// `positions` (stride 3, one per vertex handle, as `positions()` gives
+    /// them): the normals of a frame shown but not made (`collapseFrame`).
+    #[wasm_bindgen(js_name = faceNormalsOf)]
+    pub fn face_normals_of(&self, positions: &[f32]) -> Result<Vec<f32>, JsValue> {
+        let paper = &self.folding.sheet.paper;
+        if positions.len() != paper.pos.len() * 3 {
+            return Err(crate::fail("bad-positions", "faceNormalsOf: positions need three numbers per vertex"));
+        }
+        let points: Vec<_> = positions.chunks_exact(3).map(|p| glam::DVec3::new(p[0].into(), p[1].into(), p[2].into())).collect();
+        Ok(crate::positions_f32(&paper.face_normals_at(&points)))
     }
 
     /// One per face: the stacking offset in layer units along the face's own
