@@ -16,7 +16,7 @@ export interface PageCommandTargets {
   resetView(): void;
   /** Copies the share link (and says so). */
   share(): Promise<unknown>;
-  queue: CommandQueue;
+  queue: Pick<CommandQueue, 'run' | 'whenIdle'>;
 }
 
 /** Runs a command; resolves when it is done (for the instant ones, when the commands queued before it are). */
