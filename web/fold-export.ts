@@ -16,6 +16,7 @@
 // - The operation log rides along under `tsuru:ops`: Tsuru opens the file
 //   as that sequence (older files used `tsuru:operations`).
 
+import { OPS_KEY } from './sequence/fold-import';
 import { stepName } from './sequence/step-names';
 import type { RecordedOperation } from './sequence/recorded-operation';
 import { EdgeKind, type ModelBuffers } from './solver/protocol';
@@ -56,10 +57,6 @@ export interface FoldStep {
   model: ModelBuffers;
 }
 
-/** The key the operation log is written under. */
-export const OPS_KEY = 'tsuru:ops';
-/** The frame index (in `file_frames`) of the folded form; the steps follow it. */
-export const FOLDED_FORM_FRAME = 0;
 
 const assignmentOfKind: Record<EdgeKind, FoldAssignment> = {
   [EdgeKind.boundary]: 'B',

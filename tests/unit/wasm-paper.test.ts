@@ -6,6 +6,7 @@ import { faceLoops, readModelBuffers } from '../../web/solver/model-buffers';
 import { solverLimits } from '../../web/solver/paper';
 import { EdgeKind } from '../../web/solver/protocol';
 import { operationOf } from '../../web/sequence/share-link';
+import { MAX_PATTERN_EDGES } from '../../web/sequence/fold-import';
 import { foldedInHalf, loadSolver, relaxFully } from './support/real-wasm';
 
 const Paper = loadSolver();
@@ -109,6 +110,8 @@ describe('the WASM Paper', () => {
 
   it('exports the constants the solver owns', () => {
     expect(solverLimits()).toEqual({ NO_FACE: 0xffff_ffff, MAX_FACES: 20_001, MAX_PATTERN_SEGMENTS: 4_000, ANGLE_STEP_DEGREES: 0.01, SEGMENT_TOLERANCE: 1e-5 });
+    // The page opens crease patterns without the WASM: its cap must be the solver's.
+    expect(MAX_PATTERN_EDGES).toBe(solverLimits().MAX_PATTERN_SEGMENTS);
   });
 
   it('relaxation converges after a rotation is set live', () => {
