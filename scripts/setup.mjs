@@ -26,7 +26,7 @@ const bindingsDir = join(solverDir, 'wasm');
 /** Generated wasm-bindgen glue (git-ignored), imported by web/solver/solver.worker.ts. */
 export const wasmOutDir = join(repoRoot, 'web', 'solver-wasm');
 /** The glue's file stem: web/solver-wasm/solver.js, solver_bg.wasm, solver.d.ts. */
-export const wasmOutName = 'solver';
+const wasmOutName = 'solver';
 export const chromiumPath = process.env.TSURU_CHROMIUM ?? '/usr/bin/chromium';
 
 const cargoBin = join(process.env.CARGO_HOME ?? join(homedir(), '.cargo'), 'bin');
@@ -100,7 +100,7 @@ function ensureWasmTarget() {
 }
 
 /** The exact wasm-bindgen version the crate pins (`wasm-bindgen = "=0.2.x"`); the CLI must match it. */
-export function pinnedWasmBindgenVersion() {
+function pinnedWasmBindgenVersion() {
   const manifest = readFileSync(join(bindingsDir, 'Cargo.toml'), 'utf8');
   const match =
     manifest.match(/^\s*wasm-bindgen\s*=\s*"=?\s*([0-9][^"]*)"/m) ??

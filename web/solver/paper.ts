@@ -286,11 +286,6 @@ export class Paper {
     const p = this.raw.creasePatternPointOf(face, x, y, z);
     return p.length === 2 ? [p[0]!, p[1]!] : null;
   }
-  /** The world point of a crease-pattern point on `face`, or null when there is no such face. */
-  worldPointOf(face: number, [u, v]: Point2): Vec3 | null {
-    const p = this.raw.worldPointOf(face, u, v);
-    return p.length === 3 ? vec3(p) : null;
-  }
 
   // ---------------------------------------------------------------- springs
 
@@ -313,15 +308,11 @@ export class Paper {
 
   // ---------------------------------------------------------------- split (live, not recorded)
 
-  /** Creases every layer under a fold line seen in perspective; returns the faces split. */
-  splitPerspective(eye: Vec3, rayA: Vec3, rayB: Vec3): number {
-    return call(() => this.raw.splitPerspective(f64(eye), f64(rayA), f64(rayB)));
-  }
-  /** The same with an orthographic camera: the line's ends and the view direction. */
+  /** Creases every layer under a fold line seen with an orthographic camera (the line's ends and the view direction); returns the faces split. */
   splitOrthographic(a: Vec3, b: Vec3, view: Vec3): number {
     return call(() => this.raw.splitOrthographic(f64(a), f64(b), f64(view)));
   }
-  /** Stride 4: the crease-pattern segments `splitPerspective` would crease. */
+  /** Stride 4: the crease-pattern segments a fold line seen in perspective would crease. */
   previewPerspective(eye: Vec3, rayA: Vec3, rayB: Vec3): Float32Array {
     return call(() => this.raw.previewPerspective(f64(eye), f64(rayA), f64(rayB)));
   }
@@ -331,10 +322,6 @@ export class Paper {
   /** Creases along crease-pattern segments (stride 4); returns the faces split. */
   splitCreasePattern(segments: ArrayLike<number>): number {
     return call(() => this.raw.splitCreasePattern(f64(segments)));
-  }
-  /** Stride 4, f64: the segments of the creases the last split made. */
-  lastCreaseSegments(): Float64Array {
-    return this.raw.lastCreaseSegments();
   }
 
   // ---------------------------------------------------------------- sheet
@@ -393,9 +380,6 @@ export class Paper {
   /** Settles until at rest, at once. */
   settleFinish(): SettleReport {
     return settleReport(this.raw.settleFinish());
-  }
-  settleReport(): SettleReport {
-    return settleReport(this.raw.settleReport());
   }
   /** Settles in one go as a replay does between steps; whether it converged. */
   settleFully(): boolean {

@@ -87,14 +87,6 @@ impl Edge {
         self.faces[1] != NO_FACE
     }
 
-    pub fn other_vertex(&self, v: VertexId) -> VertexId {
-        if self.a == v {
-            self.b
-        } else {
-            self.a
-        }
-    }
-
     pub fn assignment(&self) -> Assignment {
         if !self.is_crease() {
             Assignment::Boundary
@@ -316,11 +308,6 @@ impl Paper {
     /// `cp_of_world`, None when there is no face `f`.
     pub fn checked_cp_of_world(&self, f: FaceId, world: DVec3) -> Option<DVec2> {
         ((f as usize) < self.faces.len()).then(|| self.cp_of_world(f, world))
-    }
-
-    /// `world_of_cp`, None when there is no face `f`.
-    pub fn checked_world_of_cp(&self, f: FaceId, point: DVec2) -> Option<DVec3> {
-        ((f as usize) < self.faces.len()).then(|| self.world_of_cp(f, point))
     }
 
     /// Stride 4: a, b, c, face — a fan over each convex face, counter-clockwise

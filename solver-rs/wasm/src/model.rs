@@ -152,12 +152,6 @@ impl PaperHandle {
         self.folding.sheet.paper.checked_cp_of_world(face, glam::DVec3::new(x, y, z)).map_or_else(Vec::new, |p| vec![p.x, p.y])
     }
 
-    /// [x, y, z]: the current world point of a crease-pattern point on `face` (empty: no such face).
-    #[wasm_bindgen(js_name = worldPointOf)]
-    pub fn world_point_of(&self, face: u32, u: f64, v: f64) -> Vec<f64> {
-        self.folding.sheet.paper.checked_world_of_cp(face, glam::DVec2::new(u, v)).map_or_else(Vec::new, |p| vec![p.x, p.y, p.z])
-    }
-
     /// Whether the crease-pattern point [u, v] lies on the segment
     /// [x0, y0, x1, y1]: the one such predicate, with the solver's tolerance.
     #[wasm_bindgen(js_name = onSegment)]

@@ -55,12 +55,6 @@ impl PaperHandle {
         SettleReport { report: self.folding.settle_finish() }
     }
 
-    /// Where settling is, without a call.
-    #[wasm_bindgen(js_name = settleReport)]
-    pub fn settle_report(&self) -> SettleReport {
-        SettleReport { report: self.folding.settle_report() }
-    }
-
     /// Settles in one go as a replay does between steps; whether it converged.
     #[wasm_bindgen(js_name = settleFully)]
     pub fn settle_fully(&mut self) -> bool {

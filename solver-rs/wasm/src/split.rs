@@ -18,28 +18,24 @@ pub(crate) fn orthographic(a: &[f64], b: &[f64], view: &[f64]) -> Result<Wedge, 
 
 #[wasm_bindgen(js_class = Paper)]
 impl PaperHandle {
-    /// Creases every layer under a fold line seen in perspective, live (not
-    /// recorded: `commitPerspective` records). Returns the faces split (0:
-    /// the line crossed no face edge to edge).
-    #[wasm_bindgen(js_name = splitPerspective)]
-    pub fn split_perspective(&mut self, eye: &[f64], ray_a: &[f64], ray_b: &[f64]) -> Result<u32, JsValue> {
-        self.folding.crease(&perspective(eye, ray_a, ray_b)?).map_err(crate::operation_error)
-    }
-
-    /// The same with an orthographic camera.
+    /// Creases every layer under a fold line seen with an orthographic
+    /// camera (the line's ends and the view direction), live (not recorded:
+    /// `commitOrthographic` records). Returns the faces split (0: the line
+    /// crossed no face edge to edge).
     #[wasm_bindgen(js_name = splitOrthographic)]
     pub fn split_orthographic(&mut self, a: &[f64], b: &[f64], view: &[f64]) -> Result<u32, JsValue> {
         self.folding.crease(&orthographic(a, b, view)?).map_err(crate::operation_error)
     }
 
     /// Stride 4: x0, y0, x1, y1 — the crease-pattern segments that
-    /// `splitPerspective` with these arguments would crease, without creasing.
+    /// a fold line seen in perspective would crease (`commitPerspective`),
+    /// without creasing.
     #[wasm_bindgen(js_name = previewPerspective)]
     pub fn preview_perspective(&self, eye: &[f64], ray_a: &[f64], ray_b: &[f64]) -> Result<Vec<f32>, JsValue> {
         Ok(self.preview(&perspective(eye, ray_a, ray_b)?))
     }
 
-    /// The same for `splitOrthographic`.
+    /// The same for a line seen with an orthographic camera (`splitOrthographic`).
     #[wasm_bindgen(js_name = previewOrthographic)]
     pub fn preview_orthographic(&self, a: &[f64], b: &[f64], view: &[f64]) -> Result<Vec<f32>, JsValue> {
         Ok(self.preview(&orthographic(a, b, view)?))
@@ -50,13 +46,6 @@ impl PaperHandle {
     #[wasm_bindgen(js_name = splitCreasePattern)]
     pub fn split_crease_pattern(&mut self, segments: &[f64]) -> Result<u32, JsValue> {
         self.folding.crease_along(&crate::segments_of(segments)).map_err(crate::operation_error)
-    }
-
-    /// Stride 4, f64: the crease-pattern segments of the creases the last
-    /// split made (one per face it split).
-    #[wasm_bindgen(js_name = lastCreaseSegments)]
-    pub fn last_crease_segments(&self) -> Vec<f64> {
-        self.folding.last_crease_segments().iter().flat_map(|[a, b]| [a.x, a.y, b.x, b.y]).collect()
     }
 }
 
