@@ -255,18 +255,19 @@ export class PaperSession {
   }
 
   /** Undoes the latest entry: its `before` snapshot is loaded, bit for bit. False when there is nothing to undo. */
-  async undo(): Promise<boolean> {
-    await this.connection.loaded;
-    const snapshot = this.history?.undo() ?? null;
-    if (!snapshot) return false;
-    await this.restore(snapshot);
-    return true;
+  undo(): Promise<boolean> {
+    return this.restoreFromHistory((history) => history.undo());
   }
 
   /** Redoes the latest undone entry. False when there is nothing to redo. */
-  async redo(): Promise<boolean> {
+  redo(): Promise<boolean> {
+    return this.restoreFromHistory((history) => history.redo());
+  }
+
+  /** Loads the snapshot the history moves to; false when it does not move. */
+  private async restoreFromHistory(move: (history: History) => Uint8Array | null): Promise<boolean> {
     await this.connection.loaded;
-    const snapshot = this.history?.redo() ?? null;
+    const snapshot = this.history ? move(this.history) : null;
     if (!snapshot) return false;
     await this.restore(snapshot);
     return true;

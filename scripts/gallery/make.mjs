@@ -58,10 +58,7 @@ const models = {
    */
   waterbomb() {
     const f = new Folder(t);
-    f.crease('Crease the diagonal', [0, 0], [1, 1]);
-    f.crease('Crease the other diagonal', [1, 0], [0, 1]);
-    f.crease('Crease the horizontal centre line', [0, 0.5], [1, 0.5]);
-    f.crease('Crease the vertical centre line', [0.5, 0], [0.5, 1]);
+    creaseDiagonalsAndCentreLines(f);
     f.collapse('Collapse: the sides fold in along the diagonals and the top half goes behind', [0.35, 0.15], [
       [0, 0, 1, 1, -180],
       [1, 0, 0, 1, -180],
@@ -90,10 +87,7 @@ const models = {
     const sideOf = ([a, b], c) => Math.sign((b[0] - a[0]) * (c[1] - a[1]) - (b[1] - a[1]) * (c[0] - a[0]));
     const deg = Math.PI / 180;
 
-    f.crease('Crease the diagonal', [0, 0], [1, 1]);
-    f.crease('Crease the other diagonal', [1, 0], [0, 1]);
-    f.crease('Crease the horizontal centre line', [0, 0.5], [1, 0.5]);
-    f.crease('Crease the vertical centre line', [0.5, 0], [0.5, 1]);
+    creaseDiagonalsAndCentreLines(f);
     f.collapse('Collapse into the square base: the other diagonal folds in, the centre lines behind', [0.4, 0.1], [
       [0, 0.5, 1, 0.5, -180],
       [0.5, 0, 0.5, 1, -180],
@@ -172,6 +166,14 @@ const models = {
     return f.sequence('crane', 'Crane (折鶴)');
   },
 };
+
+/** The four creases a waterbomb base and a square base are collapsed from. */
+function creaseDiagonalsAndCentreLines(f) {
+    f.crease('Crease the diagonal', [0, 0], [1, 1]);
+    f.crease('Crease the other diagonal', [1, 0], [0, 1]);
+    f.crease('Crease the horizontal centre line', [0, 0.5], [1, 0.5]);
+    f.crease('Crease the vertical centre line', [0.5, 0], [0.5, 1]);
+}
 
 /** The world (x, y) of the vertex at a crease-pattern corner. */
 function worldOfCorner(paper, u, v) {

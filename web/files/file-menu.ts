@@ -134,35 +134,18 @@ export function mountFileMenu(elements: FileMenuElements, deps: FileMenuDeps): F
     elements.input.value = ''; // the same file can be chosen again
     if (file) openFile(file).catch(failed('The file could not be opened'));
   });
-  elements.exportFold.addEventListener('click', () => {
-    closeMenu();
-    actions
-      .exportFold()
-      .then((fold) => download(new Blob([JSON.stringify(fold, null, 1)], { type: 'application/json' }), `${baseName}.fold`))
-      .catch(failed('The FOLD file could not be made'));
-  });
-  elements.exportSvg.addEventListener('click', () => {
-    closeMenu();
-    try {
-      download(new Blob([actions.exportSvg()], { type: 'image/svg+xml' }), `${baseName}-crease-pattern.svg`);
-    } catch (error) {
-      failed('The crease pattern could not be exported')(error);
-    }
-  });
-  elements.exportPng.addEventListener('click', () => {
-    closeMenu();
-    actions
-      .exportPng()
-      .then((png) => download(png, `${baseName}.png`))
-      .catch(failed('The picture could not be made'));
-  });
-  elements.exportVideo.addEventListener('click', () => {
-    closeMenu();
-    actions
-      .recordVideo()
-      .then((video) => download(video, `${baseName}.webm`))
-      .catch(failed('The video could not be recorded'));
-  });
+  /** An export item: closes the menu, makes the file and downloads it, or says what could not be made. */
+  const exportFrom = (item: HTMLElement, make: () => Blob | Promise<Blob>, fileName: string, failure: string) =>
+    item.addEventListener('click', () => {
+      closeMenu();
+      (async () => download(await make(), fileName))().catch(failed(failure));
+    });
+  const foldBlob = async () => new Blob([JSON.stringify(await actions.exportFold(), null, 1)], { type: 'application/json' });
+  exportFrom(elements.exportFold, foldBlob, `${baseName}.fold`, 'The FOLD file could not be made');
+  const svgBlob = () => new Blob([actions.exportSvg()], { type: 'image/svg+xml' });
+  exportFrom(elements.exportSvg, svgBlob, `${baseName}-crease-pattern.svg`, 'The crease pattern could not be exported');
+  exportFrom(elements.exportPng, () => actions.exportPng(), `${baseName}.png`, 'The picture could not be made');
+  exportFrom(elements.exportVideo, () => actions.recordVideo(), `${baseName}.webm`, 'The video could not be recorded');
   elements.menu.addEventListener('keydown', (event) => {
     if (event.key === 'Escape' && elements.menu.open) {
       event.stopPropagation();

@@ -112,24 +112,23 @@ export class History {
 
   /** The snapshot to load to undo the latest entry (a copy), or null. */
   undo(): Uint8Array | null {
-    const entry = this.done.pop();
-    if (!entry) return null;
-    this.undone.push(entry);
-    this.currentSnapshot = entry.before;
-    this.settling = false;
-    this.onChange(this);
-    return entry.before.slice();
+    return this.move(this.done, this.undone, 'before');
   }
 
   /** The snapshot to load to redo the latest undone entry (a copy), or null. */
   redo(): Uint8Array | null {
-    const entry = this.undone.pop();
+    return this.move(this.undone, this.done, 'after');
+  }
+
+  /** Moves the latest entry of `from` onto `to`; the state is then its `side` snapshot (a copy is returned). */
+  private move(from: HistoryEntry[], to: HistoryEntry[], side: 'before' | 'after'): Uint8Array | null {
+    const entry = from.pop();
     if (!entry) return null;
-    this.done.push(entry);
-    this.currentSnapshot = entry.after;
+    to.push(entry);
+    this.currentSnapshot = entry[side];
     this.settling = false;
     this.onChange(this);
-    return entry.after.slice();
+    return entry[side].slice();
   }
 
   /** Forgets everything, starting again from `initial` (a new sheet, a loaded file). */
