@@ -13,7 +13,8 @@ import { runPageCommand, type PageCommand } from './interaction/page-commands';
 import { PaperProbe, probeSourceOf } from './interaction/paper-probe';
 import { modelCentre, squashAlongView } from './interaction/squash';
 import type { AppHandle } from './kiosk/app-handle';
-import { element, fileMenuElements, stepListElements, toolbarElements } from './page-elements';
+import { element, fileMenuElements, stepListElements, toolbarElements, toolSettingsElements } from './page-elements';
+import { mountToolSettings } from './ui/tool-settings';
 import type { PaperSession } from './paper-session';
 import { PaperScene } from './render/paper-scene';
 import { FoldHoverView } from './render/fold-hover';
@@ -88,6 +89,7 @@ export function startApp(session: PaperSession, { kiosk = false }: AppOptions = 
     },
   });
   toolbar.showTool(manager.activeTool);
+  mountToolSettings(toolSettingsElements(), (key, value) => manager.setOption(key, value));
 
   // ---------------------------------------------------------------- the sequence
   const cancelGesture = async () => {

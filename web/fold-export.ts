@@ -18,7 +18,7 @@
 
 import { stepName } from './sequence/step-names';
 import type { RecordedOperation } from './sequence/recorded-operation';
-import { EdgeKind, type ModelBuffers } from './solver/protocol';
+import { DrawnKind, drawnKind, EdgeKind, type ModelBuffers } from './solver/protocol';
 import { faceLoops } from './render/paper-geometry';
 
 export type FoldAssignment = 'B' | 'M' | 'V' | 'F' | 'U';
@@ -61,11 +61,14 @@ export const OPS_KEY = 'tsuru:ops';
 /** The frame index (in `file_frames`) of the folded form; the steps follow it. */
 export const FOLDED_FORM_FRAME = 0;
 
-const assignmentOfKind: Record<EdgeKind, FoldAssignment> = {
-  [EdgeKind.boundary]: 'B',
-  [EdgeKind.flat]: 'F',
-  [EdgeKind.mountain]: 'M',
-  [EdgeKind.valley]: 'V',
+/** FOLD's assignment of each drawn kind: an unfolded precrease keeps its sense (at fold angle 0). */
+const assignmentOfKind: Record<DrawnKind, FoldAssignment> = {
+  [DrawnKind.boundary]: 'B',
+  [DrawnKind.flat]: 'F',
+  [DrawnKind.mountain]: 'M',
+  [DrawnKind.valley]: 'V',
+  [DrawnKind.valleyPrecrease]: 'V',
+  [DrawnKind.mountainPrecrease]: 'M',
 };
 
 /** Rounds away float32 noise (0.30000001192 → 0.3) so files diff and read cleanly. */
@@ -100,7 +103,7 @@ function topology(model: ModelBuffers): Required<Pick<FoldFrame, 'edges_vertices
   const angles: number[] = [];
   for (let e = 0; e < model.edges.length / 3; e++) {
     edgesVertices.push([model.edges[e * 3]!, model.edges[e * 3 + 1]!]);
-    const assignment = assignmentOfKind[model.edges[e * 3 + 2]! as EdgeKind] ?? 'U';
+    const assignment = assignmentOfKind[drawnKind(model, e)] ?? 'U';
     assignments.push(assignment);
     // FOLD: positive valley, negative mountain, 0 for flat and boundary, always written.
     angles.push(assignment === 'M' || assignment === 'V' ? tidy(model.foldAngles[e] ?? 0) : 0);
@@ -142,6 +145,7 @@ export function stepTitle(operation: RecordedOperation, after: ModelBuffers | nu
     case 'creasePattern':
     case 'collapse':
     case 'crease':
+    case 'precrease':
     case 'squash':
     case 'turnOver':
       return stepName(operation);

@@ -3,6 +3,7 @@
 
 import type { FileMenuElements } from './files/file-menu';
 import type { StepListElements } from './ui/step-list';
+import type { ToolSettingsElements } from './ui/tool-settings';
 import type { ToolbarElements } from './ui/toolbar';
 
 export function element<T extends Element>(id: string): T {
@@ -26,6 +27,10 @@ export function toolbarElements(): ToolbarElements {
       'reset-view': element('reset-view'),
     },
   };
+}
+
+export function toolSettingsElements(): ToolSettingsElements {
+  return { creaseSense: element('crease-sense'), foldLayers: element('fold-layers'), foldBehind: element('fold-behind') };
 }
 
 export function stepListElements(): StepListElements {

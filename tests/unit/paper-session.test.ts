@@ -14,6 +14,7 @@ function squareModel(): ModelBuffers {
     creasePatternPositions: new Float32Array([0, 0, 1, 0, 1, 1, 0, 1]),
     triangles: new Uint32Array([0, 1, 2, 0, 0, 2, 3, 0]),
     edges: new Uint32Array([0, 1, 0, 1, 2, 0, 2, 3, 0, 3, 0, 0]),
+    edgeSenses: new Int8Array(4),
     edgeFaces: new Uint32Array([0, 0xffff_ffff, 0, 0xffff_ffff, 0, 0xffff_ffff, 0, 0xffff_ffff]),
     foldAngles: new Float32Array(4),
     faceVertices: new Uint32Array([4, 0, 1, 2, 3]),

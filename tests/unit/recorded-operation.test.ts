@@ -68,6 +68,41 @@ describe('recorded operations', () => {
     for (const p of [live, replay]) p.free();
   });
 
+  it('a precrease keeps its sense as the viewer saw it, through the bytes the link writes', () => {
+    const live = new Paper();
+    const commit = live.commitOrthographic([0, 0, 5], [1, 1, 5], [0, 0, -1], 'mountain');
+    const recorded = operationOf(commit.recorded!);
+    expect(recorded).toEqual({ kind: 'precrease', segments: [0, 0, 1, 1], sense: 'mountain' });
+    // Unfolded, a mountain crease of the paper (seen from its front, as the viewer sees it here).
+    const crease = Array.from({ length: live.edgeCount() }, (_, e) => e).find((e) => live.edges()[3 * e + 2] !== 0)!;
+    expect(live.edges()[3 * crease + 2]).toBe(1); // flat
+    expect(live.edgeSenses()[crease]).toBe(-1);
+    const replay = new Paper();
+    expect(apply(replay, { kind: 'precrease', segments: [0, 0, 1, 1], sense: 'valley' })).toBe(1);
+    expect(Array.from(replay.edgeSenses()).filter((s) => s !== 0)).toEqual([1]);
+    for (const p of [live, replay]) p.free();
+  });
+
+  it('a hinge fold and a turn over, encoded by the link codec, replay in the solver', () => {
+    const paper = new Paper();
+    apply(paper, { kind: 'crease', segments: [0, 0.5, 1, 0.5] });
+    apply(paper, { kind: 'hingeFold', face: [0.5, 0.75], axis: [0.5, 0.5], angle: 18000, layers: 'lifted' });
+    paper.settleFully();
+    const p = paper.positionsF64();
+    const at = (u: number, v: number) => {
+      const cp = paper.creasePatternPositionsF64();
+      const k = Array.from({ length: paper.vertexCount() }, (_, i) => i).find((i) => cp[2 * i] === u && cp[2 * i + 1] === v)!;
+      return [p[3 * k]!, p[3 * k + 1]!, p[3 * k + 2]!];
+    };
+    // The upper half lies on the lower, towards the viewer: a valley fold as seen.
+    at(0, 1).forEach((x, k) => expect(x).toBeCloseTo([0, 0, 0][k]!, 12));
+    expect(Array.from(paper.foldAngles()).filter((a) => a !== 0)).toEqual([180]);
+    apply(paper, { kind: 'turnOver' });
+    const q = paper.positionsF64();
+    for (let v = 0; v < paper.vertexCount(); v++) expect(q[3 * v]).toBeCloseTo(1 - p[3 * v]!, 12);
+    paper.free();
+  });
+
   it('a fold replays bit-identically, and a positive angle is a valley fold', () => {
     const paper = new Paper();
     paper.splitOrthographic([0.5, -1, 5], [0.5, 2, 5], [0, 0, -1]);

@@ -4,7 +4,7 @@
 // Presentation attributes rather than CSS, so every SVG reader (Inkscape,
 // Illustrator, browsers, cutters) draws the same lines.
 
-import { EdgeKind, type ModelBuffers } from '../solver/protocol';
+import { DrawnKind, drawnKind, EdgeKind, type ModelBuffers } from '../solver/protocol';
 
 /** Sheet units to SVG user units: the sheet is 100 × 100, y up as in the crease pattern. */
 const unit = 100;
@@ -12,7 +12,7 @@ const unit = 100;
 const margin = 3;
 
 export interface LineStyle {
-  name: 'boundary' | 'flat' | 'mountain' | 'valley';
+  name: 'boundary' | 'flat' | 'mountain' | 'valley' | 'mountain precrease' | 'valley precrease';
   stroke: string;
   /** User units (the sheet is 100 wide). */
   width: number;
@@ -22,11 +22,13 @@ export interface LineStyle {
 }
 
 /** The diagram line style of each edge kind; the same values as `.cp-*` in web/style.css. */
-export const lineStyles: Record<EdgeKind, LineStyle> = {
-  [EdgeKind.boundary]: { name: 'boundary', stroke: '#29261f', width: 0.8, dash: null, opacity: 1 },
-  [EdgeKind.flat]: { name: 'flat', stroke: '#29261f', width: 0.4, dash: null, opacity: 0.3 },
-  [EdgeKind.valley]: { name: 'valley', stroke: '#1a3d8c', width: 0.6, dash: '3 1.8', opacity: 1 },
-  [EdgeKind.mountain]: { name: 'mountain', stroke: '#9a2420', width: 0.6, dash: '3 1.2 0.6 1.2', opacity: 1 },
+export const lineStyles: Record<DrawnKind, LineStyle> = {
+  [DrawnKind.boundary]: { name: 'boundary', stroke: '#29261f', width: 0.8, dash: null, opacity: 1 },
+  [DrawnKind.flat]: { name: 'flat', stroke: '#29261f', width: 0.4, dash: null, opacity: 0.3 },
+  [DrawnKind.valley]: { name: 'valley', stroke: '#1a3d8c', width: 0.6, dash: '3 1.8', opacity: 1 },
+  [DrawnKind.mountain]: { name: 'mountain', stroke: '#9a2420', width: 0.6, dash: '3 1.2 0.6 1.2', opacity: 1 },
+  [DrawnKind.valleyPrecrease]: { name: 'valley precrease', stroke: '#1a3d8c', width: 0.45, dash: '3 1.8', opacity: 0.5 },
+  [DrawnKind.mountainPrecrease]: { name: 'mountain precrease', stroke: '#9a2420', width: 0.45, dash: '3 1.2 0.6 1.2', opacity: 0.5 },
 };
 
 const coordinate = (value: number) => String(Number((value * unit).toFixed(4)));
@@ -45,7 +47,7 @@ export function creasePatternSvg(model: ModelBuffers, title = 'Crease pattern'):
   );
   const lines = order.map((e) => {
     const [a, b] = [model.edges[e * 3]!, model.edges[e * 3 + 1]!];
-    const style = lineStyles[model.edges[e * 3 + 2]! as EdgeKind];
+    const style = lineStyles[drawnKind(model, e)];
     const attributes = [
       `class="${style.name}"`,
       `x1="${coordinate(cp[a * 2]!)}"`,

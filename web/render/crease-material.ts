@@ -4,7 +4,7 @@
 // pattern is measured along each segment from its own start (`lineDistance`).
 
 import { ShaderMaterial } from 'three';
-import { EdgeKind } from '../solver/protocol';
+import { DrawnKind, EdgeKind } from '../solver/protocol';
 import { layerGap } from './paper-geometry';
 
 /** Dash pattern lengths, in sheet units (the sheet is 1 wide). */
@@ -48,10 +48,11 @@ const fragmentShader = /* glsl */ `
       color = vec4(0.16, 0.15, 0.14, 1.0);
     } else if (kind == ${EdgeKind.flat}) {
       color = vec4(0.25, 0.25, 0.25, 0.35);
-    } else if (kind == ${EdgeKind.valley}) {
+    } else if (kind == ${EdgeKind.valley} || kind == ${DrawnKind.valleyPrecrease}) {
       float m = mod(vLineDistance, valleyDash + valleyGap);
       if (m > valleyDash) discard;
-      color = vec4(0.10, 0.24, 0.55, 1.0);
+      // An unfolded precrease shows its sense, faintly.
+      color = kind == ${EdgeKind.valley} ? vec4(0.10, 0.24, 0.55, 1.0) : vec4(0.10, 0.24, 0.55, 0.45);
     } else {
       // dash, gap, dot, gap
       float period = mountainDash + 2.0 * mountainGap + mountainDot;
@@ -59,7 +60,7 @@ const fragmentShader = /* glsl */ `
       bool onDash = m < mountainDash;
       bool onDot = m > mountainDash + mountainGap && m < mountainDash + mountainGap + mountainDot;
       if (!onDash && !onDot) discard;
-      color = vec4(0.60, 0.14, 0.12, 1.0);
+      color = kind == ${EdgeKind.mountain} ? vec4(0.60, 0.14, 0.12, 1.0) : vec4(0.60, 0.14, 0.12, 0.45);
     }
     gl_FragColor = color;
   }

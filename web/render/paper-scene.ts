@@ -32,7 +32,7 @@ import {
   WebGLRenderer,
 } from 'three';
 import { OrbitControls } from 'three/addons/controls/OrbitControls.js';
-import type { ModelBuffers } from '../solver/protocol';
+import { drawnKind, type ModelBuffers } from '../solver/protocol';
 import { backColorHex } from '../paper-colors';
 import { ndcToCss, topViewDistance } from './camera-view';
 import { createCreaseMaterial } from './crease-material';
@@ -195,7 +195,7 @@ export class PaperScene {
     this.model = model;
     this.facesOfEdge = edgeFaces(model);
     const kinds = new Float32Array(model.edges.length / 3 * 2);
-    for (let e = 0; e < model.edges.length / 3; e++) kinds[e * 2] = kinds[e * 2 + 1] = model.edges[e * 3 + 2]!;
+    for (let e = 0; e < model.edges.length / 3; e++) kinds[e * 2] = kinds[e * 2 + 1] = drawnKind(model, e);
     this.creaseGeometry.setAttribute('kind', new BufferAttribute(kinds, 1));
     this.setPositions(model.positions, true);
   }

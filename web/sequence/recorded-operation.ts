@@ -96,6 +96,16 @@ export type RecordedOperation =
   | {
       /** The model turned over, as diagrams do (half a turn about the vertical). */
       kind: 'turnOver';
+    }
+  | {
+      /**
+       * A fold line made as paper is precreased (folded and unfolded): the
+       * segments as a `crease`'s, each crease keeping the sense as the viewer
+       * saw it.
+       */
+      kind: 'precrease';
+      segments: readonly number[];
+      sense: 'valley' | 'mountain';
     };
 
 /**

@@ -9,7 +9,7 @@
 // (crease-pattern coordinates × 2²⁰, angles in hundredths of a degree,
 // squash factors in thousandths): see `writeOperation`. Tags 0–2 (crease,
 // fold, squash) are the first links'; tags 3 (collapse), 4 (crease
-// pattern), 5 (hinge fold) and 6 (turn over) came later, so a link without
+// pattern), 5 (hinge fold), 6 (turn over) and 7 (precrease) came later, so a link without
 // them reads exactly as it always did.
 //
 // Decoding trusts nothing: a strict pattern and a length cap on the text, a
@@ -116,13 +116,14 @@ const operationSchema = v.variant('kind', [
     layers: v.picklist(foldLayersCodes),
   }),
   v.object({ kind: v.literal('turnOver') }),
+  v.object({ kind: v.literal('precrease'), segments, sense: v.picklist(['valley', 'mountain']) }),
 ]);
 
 const logSchema = v.pipe(
   v.array(operationSchema),
   v.maxLength(MAX_OPERATIONS),
   v.check(
-    (ops) => ops.reduce((n, op) => n + (op.kind === 'crease' || op.kind === 'creasePattern' || op.kind === 'collapse' ? op.segments.length / 4 : 0), 0) <= MAX_SEGMENTS,
+    (ops) => ops.reduce((n, op) => n + ('segments' in op ? op.segments.length / 4 : 0), 0) <= MAX_SEGMENTS,
     'too many creases',
   ),
   v.check((ops) => ops.every((op, k) => op.kind !== 'creasePattern' || k === 0), 'a crease pattern comes first'),
@@ -140,7 +141,7 @@ export function validateLog(value: unknown): RecordedOperation[] {
 /** The tag byte that starts each operation. */
 // Tags are never renumbered: a link keeps its meaning. New kinds get new tags
 // (format version 1 readers before a tag existed refuse it as invalid).
-const Tag = { Crease: 0, Fold: 1, Squash: 2, Collapse: 3, CreasePattern: 4, HingeFold: 5, TurnOver: 6 } as const;
+const Tag = { Crease: 0, Fold: 1, Squash: 2, Collapse: 3, CreasePattern: 4, HingeFold: 5, TurnOver: 6, Precrease: 7 } as const;
 
 class Writer {
   private bytes: number[] = [];
@@ -238,6 +239,12 @@ function writeOperation(w: Writer, op: RecordedOperation): void {
     case 'turnOver':
       w.varint(Tag.TurnOver);
       return;
+    case 'precrease':
+      w.varint(Tag.Precrease);
+      w.varint(op.segments.length / 4);
+      for (const x of op.segments) w.grid(x);
+      w.varint(op.sense === 'valley' ? 1 : 0);
+      return;
   }
 }
 
@@ -282,6 +289,12 @@ function readOperation(r: Reader): unknown {
       };
     case Tag.TurnOver:
       return { kind: 'turnOver' };
+    case Tag.Precrease: {
+      const n = r.count(MAX_SEGMENTS, 4);
+      const segments = Array.from({ length: 4 * n }, () => r.grid());
+      const sense = r.varint();
+      return { kind: 'precrease', segments, sense: sense === 1 ? 'valley' : sense === 0 ? 'mountain' : undefined };
+    }
     default:
       throw new ShareLinkError('invalid', `unknown operation ${tag}`);
   }

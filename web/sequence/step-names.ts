@@ -3,7 +3,7 @@
 
 import type { RecordedOperation } from './recorded-operation';
 
-export type StepName = 'Crease pattern' | 'Crease' | 'Valley fold' | 'Mountain fold' | 'Collapse' | 'Squash' | 'Turn over';
+export type StepName = 'Crease pattern' | 'Crease' | 'Valley crease' | 'Mountain crease' | 'Valley fold' | 'Mountain fold' | 'Collapse' | 'Squash' | 'Turn over';
 
 /**
  * A hand fold's recorded angle is as the viewer saw it: positive towards the
@@ -17,6 +17,8 @@ export function stepName(op: RecordedOperation): StepName {
       return 'Crease pattern';
     case 'crease':
       return 'Crease';
+    case 'precrease':
+      return op.sense === 'valley' ? 'Valley crease' : 'Mountain crease';
     case 'fold':
     case 'hingeFold':
       return op.angle >= 0 ? 'Valley fold' : 'Mountain fold';
@@ -36,7 +38,8 @@ export function stepDetail(op: RecordedOperation): string {
       const n = op.segments.length / 4;
       return n === 1 ? '1 crease' : `${n} creases`;
     }
-    case 'crease': {
+    case 'crease':
+    case 'precrease': {
       const n = op.segments.length / 4;
       return n === 1 ? '1 layer' : `${n} layers`;
     }

@@ -14,6 +14,8 @@ export interface ModelBuffers {
   triangles: Uint32Array;
   /** a, b, kind per edge (stride 3); kind is an `EdgeKind` (./protocol). */
   edges: Uint32Array;
+  /** Per edge: the sense its crease was made with (1 valley, −1 mountain, from the paper's front; 0 none). */
+  edgeSenses: Int8Array;
   /** The two faces of each edge (stride 2); the solver's `NO_FACE` in the second slot of a boundary edge. */
   edgeFaces: Uint32Array;
   /** Per edge, degrees: + valley, − mountain, 0 for boundary and flat creases. */
@@ -38,6 +40,7 @@ export function readModelBuffers(paper: Paper): ModelBuffers {
     creasePatternPositions: paper.creasePatternPositions(),
     triangles: paper.triangles(),
     edges: paper.edges(),
+    edgeSenses: paper.edgeSenses(),
     edgeFaces: paper.edgeFaces(),
     foldAngles: paper.foldAngles(),
     faceVertices: paper.faceVertices(),
@@ -69,6 +72,7 @@ export function modelBuffersOf(m: ModelBuffers): ArrayBufferLike[] {
     m.creasePatternPositions.buffer,
     m.triangles.buffer,
     m.edges.buffer,
+    m.edgeSenses.buffer,
     m.edgeFaces.buffer,
     m.foldAngles.buffer,
     m.faceVertices.buffer,

@@ -65,6 +65,10 @@ export interface Hinge {
  * (`lifted`), the flap alone, or every layer on its side of the line.
  */
 export type Layers = 'lifted' | 'flap' | 'all';
+
+/** A fold line made as paper is precreased, as the viewer sees it: a valley or a mountain crease. */
+export type CreaseSense = 'valley' | 'mountain';
+const senseCode = (sense: CreaseSense | undefined): number | undefined => (sense === undefined ? undefined : sense === 'valley' ? 1 : -1);
 const layerCodes: Record<Layers, number> = { lifted: 0, flap: 1, all: 2 };
 
 /**
@@ -247,6 +251,10 @@ export class Paper {
     return this.raw.edges();
   }
   /** Stride 2: the faces of each edge (`NO_FACE`: none). */
+  /** One per edge: the sense its crease was made with (1 valley, −1 mountain, from the paper's front; 0 none). */
+  edgeSenses(): Int8Array {
+    return this.raw.edgeSenses();
+  }
   edgeFaces(): Uint32Array {
     return this.raw.edgeFaces();
   }
@@ -405,11 +413,11 @@ export class Paper {
   // ---------------------------------------------------------------- recording
 
   /** Commits a fold line seen in perspective: recorded, the paper back to before, the record applied. */
-  commitPerspective(eye: Vec3, rayA: Vec3, rayB: Vec3): Commit {
-    return commit(call(() => this.raw.commitPerspective(f64(eye), f64(rayA), f64(rayB))));
+  commitPerspective(eye: Vec3, rayA: Vec3, rayB: Vec3, sense?: CreaseSense): Commit {
+    return commit(call(() => this.raw.commitPerspective(f64(eye), f64(rayA), f64(rayB), senseCode(sense))));
   }
-  commitOrthographic(a: Vec3, b: Vec3, view: Vec3): Commit {
-    return commit(call(() => this.raw.commitOrthographic(f64(a), f64(b), f64(view))));
+  commitOrthographic(a: Vec3, b: Vec3, view: Vec3, sense?: CreaseSense): Commit {
+    return commit(call(() => this.raw.commitOrthographic(f64(a), f64(b), f64(view), senseCode(sense))));
   }
   /** Commits a whole fold of `face` about `edge` by `angle` (the rotation gesture's sense). */
   commitRotate(face: number, edge: number, angle: number): Commit {

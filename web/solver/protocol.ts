@@ -13,7 +13,7 @@
 // encodes and decodes them; the worker hands them to the solver as they are.
 
 import { modelBuffersOf, type ModelBuffers } from './model-buffers';
-import type { Hinge, Layers } from './paper';
+import type { CreaseSense, Hinge, Layers } from './paper';
 
 // ------------------------------------------------------------------ model data
 
@@ -27,6 +27,21 @@ export const EdgeKind = {
   valley: 3,
 } as const;
 export type EdgeKind = (typeof EdgeKind)[keyof typeof EdgeKind];
+
+/**
+ * How a line is drawn: its `EdgeKind`, or for an unfolded crease made with a
+ * sense (a precrease) that sense, seen from the paper's front.
+ */
+export const DrawnKind = { ...EdgeKind, valleyPrecrease: 4, mountainPrecrease: 5 } as const;
+export type DrawnKind = (typeof DrawnKind)[keyof typeof DrawnKind];
+
+/** The drawn kind of edge `e` of a model. */
+export function drawnKind(model: Pick<ModelBuffers, 'edges' | 'edgeSenses'>, e: number): DrawnKind {
+  const kind = model.edges[e * 3 + 2]! as EdgeKind;
+  if (kind !== EdgeKind.flat) return kind;
+  const sense = model.edgeSenses[e]!;
+  return sense > 0 ? DrawnKind.valleyPrecrease : sense < 0 ? DrawnKind.mountainPrecrease : kind;
+}
 
 /** How far the spring relaxation has got. */
 export interface RelaxStatus {
@@ -62,6 +77,8 @@ export type PaperOperation =
       eye: Vec3;
       rayA: Vec3;
       rayB: Vec3;
+      /** A precrease of this sense, as the viewer sees it; none: a plain crease. */
+      sense?: CreaseSense;
     }
   | {
       kind: 'splitOrthographic';
@@ -69,6 +86,8 @@ export type PaperOperation =
       pointA: Vec3;
       pointB: Vec3;
       viewDirection: Vec3;
+      /** A precrease of this sense, as the viewer sees it; none: a plain crease. */
+      sense?: CreaseSense;
     }
   | { kind: 'rotate'; face: number; edge: number; angleRadians: number }
   | {

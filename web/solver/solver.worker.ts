@@ -121,9 +121,9 @@ function relaxSlice(): void {
 function commitOperation(p: Paper, operation: PaperOperation): Commit {
   switch (operation.kind) {
     case 'splitPerspective':
-      return p.commitPerspective(operation.eye, operation.rayA, operation.rayB);
+      return p.commitPerspective(operation.eye, operation.rayA, operation.rayB, operation.sense);
     case 'splitOrthographic':
-      return p.commitOrthographic(operation.pointA, operation.pointB, operation.viewDirection);
+      return p.commitOrthographic(operation.pointA, operation.pointB, operation.viewDirection, operation.sense);
     case 'rotate':
       return p.commitRotate(operation.face, operation.edge, operation.angleRadians);
     case 'squash':

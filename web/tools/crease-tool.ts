@@ -78,7 +78,8 @@ export class CreaseTool extends Tool<CreaseStateId> {
     const [ux, uy] = [(b.x - a.x) / length, (b.y - a.y) / length];
     const reach = (r: SnapResult, outwards: number): ScreenPoint =>
       r.guide.kind === 'free' ? { x: r.point.x + outwards * ux * freeEndReachPx, y: r.point.y + outwards * uy * freeEndReachPx } : r.point;
-    return splitOperation(this.ctx.ray(reach(start, -1)), this.ctx.ray(reach(end, 1)), this.ctx.isPerspective);
+    const sense = this.options.creaseSense === 'plain' ? undefined : this.options.creaseSense;
+    return splitOperation(this.ctx.ray(reach(start, -1)), this.ctx.ray(reach(end, 1)), this.ctx.isPerspective, sense);
   }
 
   /** Sends the split; the tool waits in `applying` for the answer. */

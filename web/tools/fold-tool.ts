@@ -160,7 +160,7 @@ export class FoldTool extends Tool<FoldStateId> {
     }
     this.hoverAsked = event;
     const layers = event[this.options.allLayersModifier] ? 'all' : this.options.foldLayers;
-    const upward = !event[this.options.foldBehindModifier];
+    const upward = !this.foldsBehind(event);
     const asked = event;
     const show = async () => {
       const { hinges, preferred } = await ctx.hinges(hit.face, hit.world);
@@ -227,7 +227,7 @@ export class FoldTool extends Tool<FoldStateId> {
       }
       flat = g.rawAngle >= 0 ? Math.PI : -Math.PI;
     } else {
-      const sign = event[this.options.foldBehindModifier] ? -g.side : g.side;
+      const sign = this.foldsBehind(event) ? -g.side : g.side;
       const hit = followPointer(disc, (p) => this.ctx.project(p), pointer, sign > 0 ? 0 : -Math.PI, sign > 0 ? Math.PI : 0, g.rawAngle);
       g.rawAngle = hit.angle;
       g.cursor = hit.point;

@@ -51,6 +51,12 @@ export class ToolManager {
     return this.active.state;
   }
 
+  /** Changes a setting of both tools (the toolbar's options: precrease sense, layers, folding behind). */
+  setOption<K extends keyof ToolOptions>(key: K, value: ToolOptions[K]): void {
+    this.crease.options[key] = value;
+    this.fold.options[key] = value;
+  }
+
   setTool(tool: ToolId, reason: ToolChangeReason = 'user'): void {
     if (tool === this.activeId) return;
     this.active.deactivate();

@@ -19,7 +19,7 @@
 import type { RecordedOperation } from '../sequence/recorded-operation';
 import type { PaperOperation } from '../solver/protocol';
 import type { FoldLayers } from '../sequence/recorded-operation';
-import type { Hinge } from '../solver/paper';
+import type { CreaseSense, Hinge } from '../solver/paper';
 import type { Disc, Ray } from './rotation-angle';
 import type { ScreenGeometry, ScreenPoint, SnapResult, Vec2 } from './snapping';
 import type { Vec3 } from './vec3';
@@ -214,6 +214,10 @@ export interface ToolOptions {
   allLayersModifier: Modifier;
   /** With several lines to fold about, the drag goes this far (CSS pixels) before its direction chooses one. */
   hingeChoicePx: number;
+  /** Folds go behind (mountain folds) without the modifier, and with it towards the viewer (a toggle for touch). */
+  foldBehind: boolean;
+  /** Fold lines are plain creases, or precreases of this sense as the viewer sees it (folded and unfolded). */
+  creaseSense: 'plain' | CreaseSense;
 }
 
 export const defaultToolOptions: ToolOptions = {
@@ -228,6 +232,8 @@ export const defaultToolOptions: ToolOptions = {
   foldLayers: 'lifted',
   allLayersModifier: 'ctrlKey',
   hingeChoicePx: 6,
+  foldBehind: false,
+  creaseSense: 'plain',
 };
 
 /** One state of a tool; every handler is optional. */
@@ -365,6 +371,11 @@ export abstract class Tool<TStateId extends string> {
   /** Whether snapping is on for this event (the modifier is not held). */
   snappingEnabled(event: Pick<ToolPointerEvent, Modifier>): boolean {
     return !event[this.options.snapOffModifier];
+  }
+
+  /** Whether a fold goes behind (a mountain fold as seen): the toggle, reversed while the modifier is held. */
+  foldsBehind(event: Pick<ToolPointerEvent, Modifier>): boolean {
+    return event[this.options.foldBehindModifier] !== this.options.foldBehind;
   }
 
   /** For states: stop following the pointer (a gesture that ended on its own). */

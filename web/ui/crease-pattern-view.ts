@@ -3,7 +3,7 @@
 // following the fold while it is made, and the fold line being drawn shown on
 // every layer it will cut. SVG, so it scales crisply and styles in CSS.
 
-import { EdgeKind, type ModelBuffers } from '../solver/protocol';
+import { DrawnKind, drawnKind, EdgeKind, type ModelBuffers } from '../solver/protocol';
 import { creaseKindsFromPositions } from '../render/crease-kinds';
 import { edgeFaces } from '../render/paper-geometry';
 
@@ -11,11 +11,13 @@ const svgNs = 'http://www.w3.org/2000/svg';
 /** Sheet units to SVG user units: the sheet is 100 × 100, y up as in the crease pattern. */
 const unit = 100;
 
-const kindClass: Record<EdgeKind, string> = {
-  [EdgeKind.boundary]: 'cp-boundary',
-  [EdgeKind.flat]: 'cp-flat',
-  [EdgeKind.mountain]: 'cp-mountain',
-  [EdgeKind.valley]: 'cp-valley',
+const kindClass: Record<DrawnKind, string> = {
+  [DrawnKind.boundary]: 'cp-boundary',
+  [DrawnKind.flat]: 'cp-flat',
+  [DrawnKind.mountain]: 'cp-mountain',
+  [DrawnKind.valley]: 'cp-valley',
+  [DrawnKind.valleyPrecrease]: 'cp-valley cp-precrease',
+  [DrawnKind.mountainPrecrease]: 'cp-mountain cp-precrease',
 };
 
 function line(className: string, x0: number, y0: number, x1: number, y1: number): SVGLineElement {
@@ -63,7 +65,7 @@ export class CreasePatternView {
     const elements: SVGLineElement[] = new Array<SVGLineElement>(edgeCount);
     for (const e of order) {
       const [a, b] = [model.edges[e * 3]!, model.edges[e * 3 + 1]!];
-      const kind = model.edges[e * 3 + 2]! as EdgeKind;
+      const kind = drawnKind(model, e);
       this.shown[e] = kind;
       elements[e] = line(kindClass[kind], cp[a * 2]!, cp[a * 2 + 1]!, cp[b * 2]!, cp[b * 2 + 1]!);
     }
@@ -103,10 +105,11 @@ export class CreasePatternView {
     const model = this.model!;
     const kinds = creaseKindsFromPositions(model, this.facesOfEdge, positions);
     for (let e = 0; e < kinds.length; e++) {
-      const kind = kinds[e]!;
+      // Unfolded, a precrease shows its sense.
+      const kind = kinds[e] === EdgeKind.flat ? drawnKind(model, e) : kinds[e]!;
       if (kind < 0 || kind === this.shown[e]) continue; // unclear (folded flat): keep what is shown
       this.shown[e] = kind;
-      this.lines[e]?.setAttribute('class', kindClass[kind as EdgeKind]);
+      this.lines[e]?.setAttribute('class', kindClass[kind as DrawnKind]);
     }
   }
 }

@@ -215,6 +215,7 @@ pub fn paper_from_crease_pattern(segments: &[[DVec2; 2]]) -> Result<Paper, Impor
             faces: [NO_FACE, NO_FACE],
             rest: cp[a as usize].distance(cp[b as usize]),
             fold_angle: 0.0,
+            sense: 0,
         });
     }
     for (f, face) in loops.iter().enumerate() {

@@ -80,6 +80,10 @@ pub struct Edge {
     /// [-π, π]. Kept between updates so that a flat fold (±π, where the
     /// dihedral alone is ambiguous) keeps the side it was folded to.
     pub fold_angle: f64,
+    /// The sense the crease was made with, as paper is precreased (folded
+    /// and unfolded): +1 valley, −1 mountain (seen from the paper's front),
+    /// 0 a crease made without one. Kept whatever the crease's angle now.
+    pub sense: i8,
 }
 
 impl Edge {
@@ -181,6 +185,7 @@ impl Paper {
             faces: [face, NO_FACE],
             rest,
             fold_angle: 0.0,
+            sense: 0,
         });
         (self.edges.len() - 1) as EdgeId
     }

@@ -57,6 +57,11 @@ pub enum Operation {
     /// The model turned over, as diagrams do (half a turn about the
     /// vertical line through its middle).
     TurnOver,
+    /// A fold line made as paper is precreased, folded and unfolded: one
+    /// segment per face it cut (as `Crease`), each crease given the sense
+    /// `valley` (towards the viewer) or not (a mountain crease) as the
+    /// viewer saw it.
+    Precrease { segments: Vec<GridSegment>, valley: bool },
 }
 
 /// JavaScript's `Math.round` (halves towards +∞), which the grid has always
@@ -103,6 +108,7 @@ mod tag {
     pub const CREASE_PATTERN: u64 = 4;
     pub const HINGE_FOLD: u64 = 5;
     pub const TURN_OVER: u64 = 6;
+    pub const PRECREASE: u64 = 7;
 }
 
 /// Why bytes are not a log.
@@ -241,6 +247,10 @@ fn write_operation(w: &mut Writer, op: &Operation) {
             w.varint(*layers);
         }
         Operation::TurnOver => w.varint(tag::TURN_OVER),
+        Operation::Precrease { segments: s, valley } => {
+            segments(w, tag::PRECREASE, s);
+            w.varint(u64::from(*valley));
+        }
     }
 }
 
@@ -272,6 +282,13 @@ fn read_operation(r: &mut Reader) -> Result<Operation, DecodeError> {
             layers: r.varint()?,
         }),
         tag::TURN_OVER => Ok(Operation::TurnOver),
+        tag::PRECREASE => {
+            let segments = r.segments()?;
+            match r.varint()? {
+                sense @ 0..=1 => Ok(Operation::Precrease { segments, valley: sense == 1 }),
+                other => Err(DecodeError::Invalid(format!("a crease of unknown sense {other}"))),
+            }
+        }
         other => Err(DecodeError::Invalid(format!("unknown operation {other}"))),
     }
 }
@@ -337,7 +354,7 @@ pub fn validate_log(ops: &[Operation]) -> Result<(), DecodeError> {
     let mut total_segments = 0;
     for (k, op) in ops.iter().enumerate() {
         match op {
-            Operation::CreasePattern { segments } | Operation::Crease { segments } => {
+            Operation::CreasePattern { segments } | Operation::Crease { segments } | Operation::Precrease { segments, .. } => {
                 if !segments_ok(segments) {
                     return invalid("a segment off the sheet");
                 }

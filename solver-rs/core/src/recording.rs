@@ -63,15 +63,19 @@ impl From<SheetError> for OperationError {
 
 /// The creases a split made, as a recorded fold line.
 pub fn record_crease(paper: &Paper, creases: &[EdgeId]) -> Operation {
-    let segments = creases
+    Operation::Crease { segments: grid_segments(paper, creases) }
+}
+
+/// The crease-pattern segments of creases, on the grid.
+fn grid_segments(paper: &Paper, creases: &[EdgeId]) -> Vec<GridSegment> {
+    creases
         .iter()
         .map(|&e| {
             let edge = &paper.edges[e as usize];
             let (a, b) = (paper.cp[edge.a as usize], paper.cp[edge.b as usize]);
             [to_grid(a.x), to_grid(a.y), to_grid(b.x), to_grid(b.y)]
         })
-        .collect();
-    Operation::Crease { segments }
+        .collect()
 }
 
 /// A fold of face `f` about its crease `e` by `angle` radians (right-handed
@@ -278,6 +282,11 @@ pub fn apply(sheet: &mut Sheet, op: &Operation) -> Result<Applied, OperationErro
             let creases = sheet.crease_along(&segments_of(segments))?;
             Ok(Applied { faces_split: creases.len() as u32, creases })
         }
+        Operation::Precrease { segments, valley } => {
+            let creases = sheet.crease_along(&segments_of(segments))?;
+            give_sense(&mut sheet.paper, &creases, *valley);
+            Ok(Applied { faces_split: creases.len() as u32, creases })
+        }
         &Operation::Fold { face, axis, angle } => {
             let fold = locate_fold(&sheet.paper, face, axis, angle)?;
             sheet.rotate_face(fold.face, fold.edge, fold.angle, FOLD_STEP)?;
@@ -309,6 +318,18 @@ pub fn apply(sheet: &mut Sheet, op: &Operation) -> Result<Applied, OperationErro
     }
 }
 
+/// Gives the creases the sense `valley` (or mountain) as seen from the
+/// viewer (+z): in the paper's own terms a valley seen is a valley of a
+/// face whose front faces the viewer, a mountain of one turned over.
+fn give_sense(paper: &mut Paper, creases: &[EdgeId], valley: bool) {
+    let seen: i8 = if valley { 1 } else { -1 };
+    for &e in creases {
+        let face = paper.edges[e as usize].faces[0];
+        let facing = if paper.face_normal(face).z < 0.0 { -1 } else { 1 };
+        paper.edges[e as usize].sense = seen * facing;
+    }
+}
+
 // ------------------------------------------------------------------ the live paper
 
 /// A gesture on the live paper, as the camera and the pointer made it.
@@ -316,6 +337,9 @@ pub fn apply(sheet: &mut Sheet, op: &Operation) -> Result<Applied, OperationErro
 pub enum Gesture {
     /// A fold line drawn through the camera (creases every layer under it).
     Crease(Wedge),
+    /// The same, precreased: every crease it makes gets the sense (valley:
+    /// towards the viewer) as seen.
+    Precrease { wedge: Wedge, valley: bool },
     /// Face `face` turned about its crease `edge` by `angle` (radians,
     /// right-handed about the edge's a → b).
     Rotate { face: FaceId, edge: EdgeId, angle: f64 },
@@ -326,6 +350,17 @@ pub enum Gesture {
     Collapse { face: DVec2, segments: Vec<[DVec2; 2]>, angles: Vec<f64> },
     /// The model turned over.
     TurnOver,
+}
+
+impl Gesture {
+    /// A fold line: plain (`sense` 0), or precreased as a valley (+1) or a
+    /// mountain (−1) crease, as the viewer sees it.
+    pub fn fold_line(wedge: Wedge, sense: i8) -> Gesture {
+        match sense {
+            0 => Gesture::Crease(wedge),
+            s => Gesture::Precrease { wedge, valley: s > 0 },
+        }
+    }
 }
 
 /// A committed gesture.
@@ -449,7 +484,7 @@ impl Folding {
     /// counted as a change for settling: a replay settles it fully).
     pub fn apply(&mut self, op: &Operation) -> Result<Applied, OperationError> {
         let applied = apply(&mut self.sheet, op)?;
-        if matches!(op, Operation::Crease { .. } | Operation::CreasePattern { .. }) {
+        if matches!(op, Operation::Crease { .. } | Operation::Precrease { .. } | Operation::CreasePattern { .. }) {
             self.last_creases.clone_from(&applied.creases);
         }
         Ok(applied)
@@ -462,6 +497,8 @@ impl Folding {
             Gesture::Crease(ref wedge) => {
                 (self.crease(wedge)? > 0).then(|| record_crease(&self.sheet.paper, &self.last_creases))
             }
+            Gesture::Precrease { ref wedge, valley } => (self.crease(wedge)? > 0)
+                .then(|| Operation::Precrease { segments: grid_segments(&self.sheet.paper, &self.last_creases), valley }),
             Gesture::Rotate { face, edge, angle } => Some(record_fold(&self.sheet.paper, face, edge, angle)?),
             Gesture::Squash { direction, point, factor } => Some(record_squash(direction, point, factor)),
             Gesture::Collapse { face, ref segments, ref angles } => Some(record_collapse(face, segments, angles)),

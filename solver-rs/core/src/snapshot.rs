@@ -3,15 +3,17 @@
 //!
 //! Layout (little endian): magic `TSRU`, format version u32, then counts
 //! (vertices, edges, faces) as u32; per vertex pos xyz f64 and cp xy f64; per
-//! edge a, b, face0, face1 u32 and fold angle f64; per face layer i32, the
-//! loop length u32, then the vertex and edge handles as u32.
+//! edge a, b, face0, face1 u32, fold angle f64 and (from version 2) the
+//! crease's sense i8; per face layer i32, the loop length u32, then the
+//! vertex and edge handles as u32. Version 1 snapshots (no senses) still
+//! decode, every crease without a sense.
 
 use glam::{DVec2, DVec3};
 
 use crate::model::{Edge, Face, Paper, NO_FACE};
 
 const MAGIC: &[u8; 4] = b"TSRU";
-const VERSION: u32 = 1;
+const VERSION: u32 = 2;
 
 pub fn encode(paper: &Paper) -> Vec<u8> {
     let mut out = Vec::with_capacity(16 + paper.pos.len() * 40 + paper.edges.len() * 24 + paper.faces.len() * 40);
@@ -29,6 +31,7 @@ pub fn encode(paper: &Paper) -> Vec<u8> {
             out.extend_from_slice(&n.to_le_bytes());
         }
         out.extend_from_slice(&e.fold_angle.to_le_bytes());
+        out.push(e.sense as u8);
     }
     for f in &paper.faces {
         out.extend_from_slice(&f.layer.to_le_bytes());
@@ -73,7 +76,7 @@ pub fn decode(bytes: &[u8]) -> Result<Paper, String> {
         return Err("not a Tsuru snapshot".into());
     }
     let version = r.u32()?;
-    if version != VERSION {
+    if !(1..=VERSION).contains(&version) {
         return Err(format!("unknown snapshot version {version}"));
     }
     let (nv, ne, nf) = (r.u32()? as usize, r.u32()? as usize, r.u32()? as usize);
@@ -94,11 +97,15 @@ pub fn decode(bytes: &[u8]) -> Result<Paper, String> {
     for _ in 0..ne {
         let (a, b, f0, f1) = (r.u32()?, r.u32()?, r.u32()?, r.u32()?);
         let fold_angle = r.f64()?;
+        let sense = if version >= 2 { r.take::<1>()?[0] as i8 } else { 0 };
+        if !(-1..=1).contains(&sense) {
+            return Err("snapshot crease has an unknown sense".into());
+        }
         if a as usize >= nv || b as usize >= nv || a == b || f0 as usize >= nf || (f1 != NO_FACE && f1 as usize >= nf) {
             return Err("snapshot edge refers outside the model".into());
         }
         let rest = paper.cp[a as usize].distance(paper.cp[b as usize]);
-        paper.edges.push(Edge { a, b, faces: [f0, f1], rest, fold_angle });
+        paper.edges.push(Edge { a, b, faces: [f0, f1], rest, fold_angle, sense });
     }
     for f in 0..nf {
         let layer = r.u32()? as i32;

@@ -250,6 +250,7 @@ pub(crate) fn split_edge(paper: &mut Paper, e: EdgeId, t: f64) -> VertexId {
     let tail = paper.push_edge(v, edge.b, edge.faces[0]);
     paper.edges[tail as usize].faces = edge.faces;
     paper.edges[tail as usize].fold_angle = edge.fold_angle;
+    paper.edges[tail as usize].sense = edge.sense;
     paper.edges[e as usize].b = v;
     paper.edges[e as usize].rest = paper.cp[a].distance(paper.cp[v as usize]);
     for f in edge.faces {

@@ -79,6 +79,13 @@ impl PaperHandle {
         self.folding.sheet.paper.edges.iter().flat_map(|e| [e.a, e.b, e.assignment().code()]).collect()
     }
 
+    /// One per edge: the sense a crease was made with (1 valley, −1
+    /// mountain, seen from the paper's front; 0 none or a boundary edge).
+    #[wasm_bindgen(js_name = edgeSenses)]
+    pub fn edge_senses(&self) -> Vec<i8> {
+        self.folding.sheet.paper.edges.iter().map(|e| e.sense).collect()
+    }
+
     /// Stride 2: the two faces of each edge (`Limits.NO_FACE` = none).
     #[wasm_bindgen(js_name = edgeFaces)]
     pub fn edge_faces(&self) -> Vec<u32> {

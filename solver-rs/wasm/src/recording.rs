@@ -54,14 +54,16 @@ impl PaperHandle {
     /// recorded on the live paper, the paper back to its state before, the
     /// recorded operation applied — what a replay gives.
     #[wasm_bindgen(js_name = commitPerspective)]
-    pub fn commit_perspective(&mut self, eye: &[f64], ray_a: &[f64], ray_b: &[f64]) -> Result<Commit, JsValue> {
-        self.commit(&Gesture::Crease(perspective(eye, ray_a, ray_b)?))
+    /// `sense`: none or 0 a plain crease, 1 a valley and −1 a mountain
+    /// precrease, as the viewer sees it.
+    pub fn commit_perspective(&mut self, eye: &[f64], ray_a: &[f64], ray_b: &[f64], sense: Option<i8>) -> Result<Commit, JsValue> {
+        self.commit(&Gesture::fold_line(perspective(eye, ray_a, ray_b)?, sense.unwrap_or(0)))
     }
 
     /// The same with an orthographic camera.
     #[wasm_bindgen(js_name = commitOrthographic)]
-    pub fn commit_orthographic(&mut self, a: &[f64], b: &[f64], view: &[f64]) -> Result<Commit, JsValue> {
-        self.commit(&Gesture::Crease(orthographic(a, b, view)?))
+    pub fn commit_orthographic(&mut self, a: &[f64], b: &[f64], view: &[f64], sense: Option<i8>) -> Result<Commit, JsValue> {
+        self.commit(&Gesture::fold_line(orthographic(a, b, view)?, sense.unwrap_or(0)))
     }
 
     /// Commits a whole fold of `face` about its crease `edge` by `angle`

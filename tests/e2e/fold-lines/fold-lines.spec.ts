@@ -122,3 +122,44 @@ test('turn over: the model turns as diagrams do, is a step, and a fold towards t
   }
   expect(await page.evaluate(() => window.tsuru.state())).toMatchObject({ faces: 1, operations: 0 });
 });
+
+test('precreases from the toolbar: valley and mountain creases stay flat and show and export their sense', async ({ page }) => {
+  const log = await openTsuru(page);
+  await page.locator('#crease-sense').selectOption('valley');
+  await drawLine(page, [0, 0], [1, 1]);
+  await page.keyboard.press('c');
+  await page.locator('#crease-sense').selectOption('mountain');
+  await drawLine(page, [1, 0], [0, 1]);
+  const ops = await page.evaluate(() => window.tsuru.ops());
+  expect(ops).toEqual([
+    { kind: 'precrease', segments: [0, 0, 1, 1], sense: 'valley' },
+    { kind: 'precrease', segments: expect.any(Array), sense: 'mountain' },
+  ]);
+  await expect(page.locator('#steps')).toContainText('Valley crease');
+  await expect(page.locator('#steps')).toContainText('Mountain crease');
+  // The paper is still flat; the crease pattern shows two valley and two mountain half-diagonals.
+  expect((await page.evaluate(() => window.tsuru.positions())).filter((_, i) => i % 3 === 2).every((z) => z === 0)).toBe(true);
+  await expect(page.locator('#crease-pattern line.cp-valley.cp-precrease')).toHaveCount(2);
+  await expect(page.locator('#crease-pattern line.cp-mountain.cp-precrease')).toHaveCount(2);
+  const file = await page.evaluate(() => window.tsuru.exportFold());
+  const creases = file.edges_assignment!.map((a, e) => [a, file.edges_foldAngle![e]] as const).filter(([a]) => a !== 'B');
+  expect(creases.map(([a]) => a).sort()).toEqual(['M', 'M', 'V', 'V']);
+  expect(creases.every(([, angle]) => angle === 0)).toBe(true);
+  expect(log.errors).toEqual([]);
+});
+
+test('for touch, the toolbar turns folds behind and takes all layers without modifier keys', async ({ page }) => {
+  await openTsuru(page);
+  await drawLine(page, [0, 0.5], [1, 0.5]);
+  await page.locator('#fold-behind').click();
+  await expect(page.locator('#fold-behind')).toHaveAttribute('aria-pressed', 'true');
+  expect(Math.abs((await foldOnto(page, [0.5, 0.95], [0.5, 0.05]))!)).toBe(180);
+  expect((await page.evaluate(() => window.tsuru.ops())).at(-1)).toMatchObject({ kind: 'hingeFold', angle: -18000 });
+  await page.locator('#fold-behind').click();
+  await page.keyboard.press('c');
+  await drawLine(page, [0.75, 0], [1, 0.25], [2, 2]);
+  await page.locator('#fold-layers').selectOption('all');
+  expect(Math.abs((await foldOnto(page, [0.97, 0.03], [0.78, 0.22]))!)).toBe(180);
+  expect((await page.evaluate(() => window.tsuru.ops())).at(-1)).toMatchObject({ kind: 'hingeFold', layers: 'all', angle: 18000 });
+  expect(distance(await whereIs(page, [1, 0]), await whereIs(page, [1, 1]))).toBeLessThan(1e-6);
+});

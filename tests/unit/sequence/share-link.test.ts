@@ -44,6 +44,17 @@ const operation: fc.Arbitrary<RecordedOperation> = fc.oneof(
         angles: fc.constant(creases.map(([, , , , a]) => a)),
       }),
     ),
+  fc.record({
+    kind: fc.constant('hingeFold' as const),
+    face: fc.tuple(gridUnit, gridUnit),
+    axis: fc.tuple(gridUnit, gridUnit),
+    angle: fc.integer({ min: -18000, max: 18000 }),
+    layers: fc.constantFrom('lifted' as const, 'flap' as const, 'all' as const),
+  }),
+  fc.constant({ kind: 'turnOver' as const }),
+  fc
+    .tuple(fc.array(fc.tuple(gridUnit, gridUnit, gridUnit, gridUnit), { minLength: 1, maxLength: 12 }), fc.constantFrom('valley' as const, 'mountain' as const))
+    .map(([segments, sense]) => ({ kind: 'precrease' as const, segments: segments.flat(), sense })),
 );
 const creasePattern: fc.Arbitrary<RecordedOperation> = fc
   .array(fc.tuple(gridUnit, gridUnit, gridUnit, gridUnit), { minLength: 1, maxLength: 12 })

@@ -94,7 +94,7 @@ export class FoldPressing extends ToolState<FoldTool> {
       this.tool.updateAngle(g.lastEvent); // moves made while the line was being found
       g.beginSent = true;
       const layers = g.press[options.allLayersModifier] ? 'all' : options.foldLayers;
-      const upward = !g.lastEvent[options.foldBehindModifier];
+      const upward = !this.tool.foldsBehind(g.lastEvent);
       await this.tool.track(ctx.beginRotation(g.hit.face, hinge.edge, layers, upward));
       if (!this.tool.isCurrent(g)) return; // cancelled meanwhile: abandon() has sent cancelRotation
       g.begun = true;
