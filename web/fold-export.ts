@@ -148,6 +148,7 @@ export function stepTitle(operation: RecordedOperation, after: ModelBuffers | nu
     case 'precrease':
     case 'squash':
     case 'turnOver':
+    case 'reverseFold':
       return stepName(operation);
     case 'hingeFold':
       // Named as the viewer saw it; a flap turned back flat is unfolded.

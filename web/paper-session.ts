@@ -165,6 +165,14 @@ export class PaperSession {
     await this.connection.loaded;
     return Array.from((await this.connection.request({ kind: 'movingFaces', face, edge, layers, upward })).faces);
   }
+  /** Plans a reverse fold of the tip of `face`'s flap beyond the line of its crease `edge`; throws when it cannot be made. */
+  async planReverseFold(face: number, edge: number, side: 'inside' | 'outside'): Promise<Extract<RecordedOperation, { kind: 'reverseFold' }>> {
+    await this.connection.loaded;
+    const { operation } = await this.connection.request({ kind: 'planReverseFold', face, edge, outside: side === 'outside' });
+    const planned = operationOf(operation);
+    if (planned.kind !== 'reverseFold') throw new Error(`the solver planned a ${planned.kind}`);
+    return planned;
+  }
   async beginHingeRotation(face: number, edge: number, layers: Layers, upward: boolean): Promise<void> {
     await this.connection.loaded;
     await this.connection.request({ kind: 'beginHingeRotation', face, edge, layers, upward });
@@ -236,13 +244,13 @@ export class PaperSession {
   }
 
   /** Shows the paper `t` (0–1) of the way through a recorded collapse, without making it (an animation frame). */
-  async collapseFrame(operation: Extract<RecordedOperation, { kind: 'collapse' }>, t: number): Promise<void> {
+  async collapseFrame(operation: Extract<RecordedOperation, { kind: 'collapse' | 'reverseFold' }>, t: number): Promise<void> {
     await this.connection.loaded;
     await this.connection.request({ kind: 'collapseFrame', operation: operationBytes(operation), t });
   }
 
   /** Opens a recorded fold as a rotation gesture, to animate it with `setRotation`; resolves to the angle it turns by. */
-  async beginFold(operation: Extract<RecordedOperation, { kind: 'fold' }>): Promise<number> {
+  async beginFold(operation: Extract<RecordedOperation, { kind: 'fold' | 'hingeFold' }>): Promise<number> {
     await this.connection.loaded;
     return (await this.connection.request({ kind: 'beginFold', operation: operationBytes(operation) })).angleRadians;
   }

@@ -12,7 +12,7 @@ import type { RotationDisc } from '../render/rotation-disc';
 import type { FoldHoverView } from '../render/fold-hover';
 import { pointOnDisc, type Ray } from '../tools/rotation-angle';
 import type { ScreenGeometry, ScreenPoint } from '../tools/snapping';
-import type { CommittedGesture, CreaseGuides, FoldHover, PickHit, RotationDiscView, ToolContext, ToolId } from '../tools/tool';
+import type { CommittedGesture, CompoundFold, CreaseGuides, FoldHover, PickHit, RotationDiscView, ToolContext, ToolId } from '../tools/tool';
 import type { CreasePatternView } from '../ui/crease-pattern-view';
 import type { GuidesOverlay } from '../ui/guides-overlay';
 import type { Notice } from '../ui/notice';
@@ -88,6 +88,13 @@ export class FoldingContext implements ToolContext {
   }
   movingFaces(face: number, edge: number, layers: FoldLayers, upward: boolean): Promise<readonly number[]> {
     return this.session.movingFaces(face, edge, layers, upward);
+  }
+  planFold(face: number, edge: number, kind: CompoundFold): Promise<RecordedOperation> {
+    return this.session.planReverseFold(face, edge, kind === 'insideReverse' ? 'inside' : 'outside');
+  }
+  previewFold(operation: RecordedOperation, t: number): Promise<void> {
+    if (operation.kind !== 'reverseFold' && operation.kind !== 'collapse') return Promise.reject(new Error(`no preview of a ${operation.kind}`));
+    return this.session.collapseFrame(operation, t);
   }
   beginRotation(face: number, edge: number, layers: FoldLayers, upward: boolean): Promise<void> {
     return this.session.beginHingeRotation(face, edge, layers, upward);

@@ -19,9 +19,9 @@ export interface PlayerHistory {
 export interface PlayerSession {
   readonly history: PlayerHistory | null;
   gotoStep(n: number): Promise<void>;
-  beginFold(operation: Extract<RecordedOperation, { kind: 'fold' }>): Promise<number>;
+  beginFold(operation: Extract<RecordedOperation, { kind: 'fold' | 'hingeFold' }>): Promise<number>;
   setRotation(angleRadians: number): Promise<void>;
-  collapseFrame(operation: Extract<RecordedOperation, { kind: 'collapse' }>, t: number): Promise<void>;
+  collapseFrame(operation: Extract<RecordedOperation, { kind: 'collapse' | 'reverseFold' }>, t: number): Promise<void>;
 }
 
 export const playerDef = {
@@ -152,17 +152,17 @@ export class SequencePlayer {
   private async animateStep(target: number, token: number, hurry: number): Promise<void> {
     const forward = target > this.position;
     const op = this.session.history?.allEntries[(forward ? target : this.position) - 1]?.operation;
-    if (!op || (op.kind !== 'fold' && op.kind !== 'collapse')) return;
+    if (!op || !['fold', 'hingeFold', 'collapse', 'reverseFold'].includes(op.kind)) return;
     // Backwards, the fold is made again from the step before it and turned back.
     if (!forward) await this.session.gotoStep(target);
     if (token !== this.moveToken) return;
     let show: (turned: number) => Promise<void>;
-    if (op.kind === 'fold') {
+    if (op.kind === 'fold' || op.kind === 'hingeFold') {
       const angle = await this.session.beginFold(op);
       show = (turned) => this.session.setRotation(angle * turned);
-    } else {
+    } else if (op.kind === 'collapse' || op.kind === 'reverseFold') {
       show = (turned) => this.session.collapseFrame(op, turned);
-    }
+    } else return;
     if (!forward) await show(1);
     const duration = playerDef.foldMs / this.speed / hurry;
     const frame = this.hooks.nextFrame ?? (() => new Promise<number>((resolve) => requestAnimationFrame(resolve)));

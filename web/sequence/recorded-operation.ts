@@ -106,6 +106,19 @@ export type RecordedOperation =
       kind: 'precrease';
       segments: readonly number[];
       sense: 'valley' | 'mountain';
+    }
+  | {
+      /**
+       * A reverse fold: the tip of the pressed face's flap beyond a line of
+       * creases mirrored across it, in between the flap's layers (inside) or
+       * round them (outside), its spine turning over.
+       */
+      kind: 'reverseFold';
+      /** A crease-pattern point inside the pressed face. */
+      face: Point2;
+      /** A crease-pattern point on a crease of the line. */
+      axis: Point2;
+      side: 'inside' | 'outside';
     };
 
 /**

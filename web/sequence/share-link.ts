@@ -9,7 +9,8 @@
 // (crease-pattern coordinates × 2²⁰, angles in hundredths of a degree,
 // squash factors in thousandths): see `writeOperation`. Tags 0–2 (crease,
 // fold, squash) are the first links'; tags 3 (collapse), 4 (crease
-// pattern), 5 (hinge fold), 6 (turn over) and 7 (precrease) came later, so a link without
+// pattern), 5 (hinge fold), 6 (turn over), 7 (precrease) and 8 (reverse
+// fold) came later, so a link without
 // them reads exactly as it always did.
 //
 // Decoding trusts nothing: a strict pattern and a length cap on the text, a
@@ -117,6 +118,7 @@ const operationSchema = v.variant('kind', [
   }),
   v.object({ kind: v.literal('turnOver') }),
   v.object({ kind: v.literal('precrease'), segments, sense: v.picklist(['valley', 'mountain']) }),
+  v.object({ kind: v.literal('reverseFold'), face: point2, axis: point2, side: v.picklist(['inside', 'outside']) }),
 ]);
 
 const logSchema = v.pipe(
@@ -141,7 +143,7 @@ export function validateLog(value: unknown): RecordedOperation[] {
 /** The tag byte that starts each operation. */
 // Tags are never renumbered: a link keeps its meaning. New kinds get new tags
 // (format version 1 readers before a tag existed refuse it as invalid).
-const Tag = { Crease: 0, Fold: 1, Squash: 2, Collapse: 3, CreasePattern: 4, HingeFold: 5, TurnOver: 6, Precrease: 7 } as const;
+const Tag = { Crease: 0, Fold: 1, Squash: 2, Collapse: 3, CreasePattern: 4, HingeFold: 5, TurnOver: 6, Precrease: 7, ReverseFold: 8 } as const;
 
 class Writer {
   private bytes: number[] = [];
@@ -245,6 +247,11 @@ function writeOperation(w: Writer, op: RecordedOperation): void {
       for (const x of op.segments) w.grid(x);
       w.varint(op.sense === 'valley' ? 1 : 0);
       return;
+    case 'reverseFold':
+      w.varint(Tag.ReverseFold);
+      for (const x of [...op.face, ...op.axis]) w.grid(x);
+      w.varint(op.side === 'outside' ? 1 : 0);
+      return;
   }
 }
 
@@ -289,6 +296,10 @@ function readOperation(r: Reader): unknown {
       };
     case Tag.TurnOver:
       return { kind: 'turnOver' };
+    case Tag.ReverseFold: {
+      const [face, axis, side] = [[r.grid(), r.grid()], [r.grid(), r.grid()], r.varint()];
+      return { kind: 'reverseFold', face, axis, side: side === 1 ? 'outside' : side === 0 ? 'inside' : undefined };
+    }
     case Tag.Precrease: {
       const n = r.count(MAX_SEGMENTS, 4);
       const segments = Array.from({ length: 4 * n }, () => r.grid());

@@ -3,7 +3,7 @@
 
 import type { RecordedOperation } from './recorded-operation';
 
-export type StepName = 'Crease pattern' | 'Crease' | 'Valley crease' | 'Mountain crease' | 'Valley fold' | 'Mountain fold' | 'Collapse' | 'Squash' | 'Turn over';
+export type StepName = 'Crease pattern' | 'Crease' | 'Valley crease' | 'Mountain crease' | 'Valley fold' | 'Mountain fold' | 'Collapse' | 'Squash' | 'Turn over' | 'Inside reverse fold' | 'Outside reverse fold';
 
 /**
  * A hand fold's recorded angle is as the viewer saw it: positive towards the
@@ -24,6 +24,8 @@ export function stepName(op: RecordedOperation): StepName {
       return op.angle >= 0 ? 'Valley fold' : 'Mountain fold';
     case 'turnOver':
       return 'Turn over';
+    case 'reverseFold':
+      return op.side === 'inside' ? 'Inside reverse fold' : 'Outside reverse fold';
     case 'collapse':
       return 'Collapse';
     case 'squash':
@@ -50,6 +52,7 @@ export function stepDetail(op: RecordedOperation): string {
       return `${Math.round(Math.abs(op.angle) / 100)}°${layers}`;
     }
     case 'turnOver':
+    case 'reverseFold':
       return '';
     case 'collapse': {
       const n = op.segments.length / 4;

@@ -439,6 +439,14 @@ export class Paper {
   recordFold(face: number, edge: number, angle: number): Uint8Array {
     return call(() => this.raw.recordFold(face, edge, angle));
   }
+  /** Plans a reverse fold of the tip of `face`'s flap beyond the line of its crease `edge`: the operation's bytes. */
+  planReverseFold(face: number, edge: number, outside: boolean): Uint8Array {
+    return call(() => this.raw.planReverseFold(face, edge, outside));
+  }
+  /** Commits an operation the solver planned (its bytes), as it is. */
+  commitOperation(operation: Uint8Array): Commit {
+    return commit(call(() => this.raw.commitOperation(operation)));
+  }
   /** Commits turning the model over (half a turn about the vertical line through its middle). */
   commitTurnOver(): Commit {
     return commit(call(() => this.raw.commitTurnOver()));

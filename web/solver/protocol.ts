@@ -97,7 +97,12 @@ export type PaperOperation =
       point: Vec3;
       factor: number;
     }
-  | { kind: 'turnOver' };
+  | { kind: 'turnOver' }
+  | {
+      kind: 'recorded';
+      /** An operation the solver planned (a compound fold), committed as it is: a log of one operation's bytes. */
+      operation: Uint8Array;
+    };
 
 // ------------------------------------------------------------------ requests
 
@@ -127,6 +132,14 @@ export type SolverRequest =
       upward: boolean;
     }
   | { kind: 'beginHingeRotation'; id: number; face: number; edge: number; layers: Layers; upward: boolean }
+  | {
+      kind: 'planReverseFold';
+      id: number;
+      /** The tip of `face`'s flap beyond the line of its hinge crease `edge`, inside or outside. */
+      face: number;
+      edge: number;
+      outside: boolean;
+    }
   | { kind: 'setRotation'; id: number; angleRadians: number }
   | { kind: 'endRotation'; id: number }
   | { kind: 'cancelRotation'; id: number }
@@ -192,6 +205,7 @@ export interface ResponsePayloads {
   };
   movingFaces: { /** Sorted face handles. */ faces: Uint32Array };
   beginHingeRotation: Record<string, never>;
+  planReverseFold: { /** The planned reverse fold, a log of one operation's bytes. */ operation: Uint8Array };
   setRotation: Record<string, never>;
   endRotation: { snapshot: Uint8Array; /** The fold, as the operation log records it (a log of one operation's bytes). */ recorded: Uint8Array };
   cancelRotation: Record<string, never>;
@@ -288,6 +302,9 @@ export function transferablesOf(message: SolverRequest | WorkerMessage): ArrayBu
       break;
     case 'movingFaces':
       if ('faces' in message) buffers.push(message.faces.buffer);
+      break;
+    case 'planReverseFold':
+      if ('operation' in message) buffers.push(message.operation.buffer);
       break;
     case 'hello':
     case 'replayProgress':

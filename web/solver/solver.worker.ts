@@ -130,6 +130,8 @@ function commitOperation(p: Paper, operation: PaperOperation): Commit {
       return p.commitSquash(operation.direction, operation.point, operation.factor);
     case 'turnOver':
       return p.commitTurnOver();
+    case 'recorded':
+      return p.commitOperation(operation.operation);
     default:
       return assertNever(operation);
   }
@@ -195,6 +197,8 @@ function handle(request: SolverRequest): Payload<SolverRequestKind> {
       return requirePaper().hinges(request.face, request.point) satisfies Payload<'hinges'>;
     case 'movingFaces':
       return { faces: requirePaper().movingFaces(request.face, request.edge, request.layers, request.upward) } satisfies Payload<'movingFaces'>;
+    case 'planReverseFold':
+      return { operation: requirePaper().planReverseFold(request.face, request.edge, request.outside) } satisfies Payload<'planReverseFold'>;
     case 'beginHingeRotation': {
       finishRelaxing();
       requirePaper().beginHingeRotation(request.face, request.edge, request.layers, request.upward);

@@ -13,9 +13,11 @@
 // in order, so the final setRotation, endRotation and cancelRotation are sent
 // without waiting.
 
+import type { RecordedOperation } from '../sequence/recorded-operation';
 import type { Hinge } from '../solver/paper';
 import type { PaperOperation } from '../solver/protocol';
 import { FoldCommitting } from './fold/committing';
+import { FoldCompounding } from './fold/compounding';
 import { FoldIdle } from './fold/idle';
 import { FoldPressing } from './fold/pressing';
 import { FoldRotating } from './fold/rotating';
@@ -36,7 +38,7 @@ import type { Vec3 } from './vec3';
 
 export { foldMessages } from './fold/messages';
 
-export type FoldStateId = 'idle' | 'pressing' | 'rotating' | 'committing';
+export type FoldStateId = 'idle' | 'pressing' | 'rotating' | 'committing' | 'compounding';
 
 /** Everything about the rotation in progress. */
 export interface FoldGesture {
@@ -77,6 +79,8 @@ export interface FoldGesture {
   preferred: number;
   /** The one chosen (by the drag when there are several), once chosen. */
   hinge: Hinge | null;
+  /** A compound fold the solver planned for that line (the tool's fold kind is not a plain fold). */
+  planned: RecordedOperation | null;
 }
 
 export class FoldTool extends Tool<FoldStateId> {
@@ -86,6 +90,7 @@ export class FoldTool extends Tool<FoldStateId> {
     pressing: new FoldPressing(this),
     rotating: new FoldRotating(this),
     committing: new FoldCommitting(this),
+    compounding: new FoldCompounding(this),
   };
 
   gesture: FoldGesture | null = null;
@@ -124,6 +129,7 @@ export class FoldTool extends Tool<FoldStateId> {
       hinges: null,
       preferred: -1,
       hinge: null,
+      planned: null,
     };
     return this.gesture;
   }

@@ -153,6 +153,14 @@ export interface ToolContext {
    * viewer (`upward`) or behind.
    */
   beginRotation(face: number, edge: number, layers: FoldLayers, upward: boolean): Promise<void>;
+  /**
+   * Plans a compound fold of the tip of `face`'s flap beyond the line of its
+   * hinge crease `edge` (a reverse fold, inside or outside): the operation to
+   * preview and commit; throws, saying why, when it cannot be made there.
+   */
+  planFold(face: number, edge: number, kind: CompoundFold): Promise<RecordedOperation>;
+  /** Shows the paper `t` (0–1) of the way through a planned compound fold, without making it (t = 0: as it is). */
+  previewFold(operation: RecordedOperation, t: number): Promise<void>;
   /** The faces that would turn so (for the highlight before a press); optional. */
   movingFaces?(face: number, edge: number, layers: FoldLayers, upward: boolean): Promise<readonly number[]>;
   setRotation(angleRadians: number): Promise<void>;
@@ -218,7 +226,14 @@ export interface ToolOptions {
   foldBehind: boolean;
   /** Fold lines are plain creases, or precreases of this sense as the viewer sees it (folded and unfolded). */
   creaseSense: 'plain' | CreaseSense;
+  /** What a drag of the Fold tool makes: a fold about the line, or a compound fold of the tip beyond it. */
+  foldKind: 'fold' | CompoundFold;
+  /** A compound fold is made when released past this share of its way (0–1); before, it goes back. */
+  compoundCommitShare: number;
 }
+
+/** The compound folds the Fold tool makes by one drag. */
+export type CompoundFold = 'insideReverse' | 'outsideReverse';
 
 export const defaultToolOptions: ToolOptions = {
   snapOffModifier: 'altKey',
@@ -234,6 +249,8 @@ export const defaultToolOptions: ToolOptions = {
   hingeChoicePx: 6,
   foldBehind: false,
   creaseSense: 'plain',
+  foldKind: 'fold',
+  compoundCommitShare: 0.5,
 };
 
 /** One state of a tool; every handler is optional. */

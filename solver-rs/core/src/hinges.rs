@@ -265,6 +265,8 @@ pub enum HingeError {
     /// A layer that would have to turn too (or that the fold would pass
     /// through) is held by paper that does not turn.
     Held(FaceId),
+    /// A reverse fold of a flap of one layer.
+    OneLayer,
 }
 
 impl HingeError {
@@ -272,6 +274,7 @@ impl HingeError {
         match self {
             HingeError::NotAHinge => "not-a-hinge",
             HingeError::Held(_) => "held",
+            HingeError::OneLayer => "one-layer",
         }
     }
 }
@@ -281,6 +284,7 @@ impl std::fmt::Display for HingeError {
         match self {
             HingeError::NotAHinge => f.write_str("the paper is joined across this line: nothing can turn about it"),
             HingeError::Held(_) => f.write_str("a layer in the way is joined to paper that does not fold: fold this flap alone, or all layers"),
+            HingeError::OneLayer => f.write_str("a reverse fold turns a point of two layers or more: this flap has one"),
         }
     }
 }
@@ -332,6 +336,62 @@ pub fn moving_faces(paper: &Paper, f: FaceId, line: &CreaseLine, layers: Layers,
     }
     moving.sort_unstable();
     Ok(moving)
+}
+
+
+
+
+/// A reverse fold of the tip of face `f`'s flap beyond `line`, as the
+/// creases it drives: the face that stays still, and each crease with the
+/// fold angle it goes to (radians, positive valley). Inside (`outside`
+/// false), the tip turns in between the layers of the flap; outside, it
+/// wraps round them. Either way every layer of the tip is mirrored across
+/// the line, so each crease of the line that bounds the tip folds flat, to
+/// the side the tip goes, and every folded crease inside the tip (the spine
+/// of the point) turns over: a mirror image swaps valley and mountain.
+pub fn reverse_fold_targets(paper: &Paper, f: FaceId, line: &CreaseLine, outside: bool) -> Result<(FaceId, Vec<(EdgeId, f64)>), HingeError> {
+    let pi = std::f64::consts::PI;
+    let tip = flap_about(paper, f, line).ok_or(HingeError::NotAHinge)?;
+    let in_tip = |g: FaceId| tip.binary_search(&g).is_ok();
+    // The creases of the line between the tip (t) and the rest of the flap (s).
+    let bounds: Vec<(EdgeId, FaceId, FaceId)> = line
+        .creases
+        .iter()
+        .filter_map(|&e| {
+            let [a, b] = paper.edges[e as usize].faces;
+            match (in_tip(a), b != NO_FACE && in_tip(b)) {
+                (true, false) if b != NO_FACE => Some((e, a, b)),
+                (false, true) => Some((e, b, a)),
+                _ => None,
+            }
+        })
+        .collect();
+    let Some(&(_, _, fixed)) = bounds.first() else { return Err(HingeError::NotAHinge) };
+    if bounds.len() < 2 {
+        return Err(HingeError::OneLayer);
+    }
+    // Heights in the stack, along the normal of the face that stays.
+    let up = paper.face_normal(fixed);
+    let height = |g: FaceId| f64::from(paper.faces[g as usize].layer) * paper.face_normal(g).dot(up).signum();
+    let mut targets = Vec::new();
+    for &(e, t, s) in &bounds {
+        // Where the tip's other layers at the line lie, seen from this one.
+        let others: Vec<f64> = bounds.iter().filter(|b| b.1 != t).map(|b| height(b.1)).collect();
+        let mean = others.iter().sum::<f64>() / others.len() as f64;
+        let inwards = (mean - height(t)).signum();
+        let towards = if outside { -inwards } else { inwards };
+        // Turning towards the side of s its front faces is a valley fold.
+        let front = paper.face_normal(s).dot(up).signum();
+        targets.push((e, if towards * front > 0.0 { pi } else { -pi }));
+    }
+    for (e, edge) in paper.edges.iter().enumerate() {
+        let e = e as EdgeId;
+        let [a, b] = edge.faces;
+        if b != NO_FACE && in_tip(a) && in_tip(b) && edge.fold_angle.abs() > 0.5 * pi {
+            targets.push((e, -crate::kinematics::snapped(edge.fold_angle)));
+        }
+    }
+    Ok((fixed, targets))
 }
 
 /// The crease whose crease-pattern segment passes through `point` (the

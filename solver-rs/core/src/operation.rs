@@ -62,6 +62,11 @@ pub enum Operation {
     /// `valley` (towards the viewer) or not (a mountain crease) as the
     /// viewer saw it.
     Precrease { segments: Vec<GridSegment>, valley: bool },
+    /// A reverse fold (`crate::hinges::reverse_fold_targets`): the tip of
+    /// the pressed face's flap beyond a line of creases turned in between
+    /// its layers, or round them (`outside`). `face` is a point inside the
+    /// pressed face, `axis` a point on a crease of the line.
+    ReverseFold { face: [i64; 2], axis: [i64; 2], outside: bool },
 }
 
 /// JavaScript's `Math.round` (halves towards +∞), which the grid has always
@@ -109,6 +114,7 @@ mod tag {
     pub const HINGE_FOLD: u64 = 5;
     pub const TURN_OVER: u64 = 6;
     pub const PRECREASE: u64 = 7;
+    pub const REVERSE_FOLD: u64 = 8;
 }
 
 /// Why bytes are not a log.
@@ -251,6 +257,11 @@ fn write_operation(w: &mut Writer, op: &Operation) {
             segments(w, tag::PRECREASE, s);
             w.varint(u64::from(*valley));
         }
+        Operation::ReverseFold { face, axis, outside } => {
+            w.varint(tag::REVERSE_FOLD);
+            face.iter().chain(axis).for_each(|&x| w.signed(x));
+            w.varint(u64::from(*outside));
+        }
     }
 }
 
@@ -282,6 +293,13 @@ fn read_operation(r: &mut Reader) -> Result<Operation, DecodeError> {
             layers: r.varint()?,
         }),
         tag::TURN_OVER => Ok(Operation::TurnOver),
+        tag::REVERSE_FOLD => {
+            let (face, axis) = (r.points()?, r.points()?);
+            match r.varint()? {
+                kind @ 0..=1 => Ok(Operation::ReverseFold { face, axis, outside: kind == 1 }),
+                other => Err(DecodeError::Invalid(format!("a reverse fold of unknown kind {other}"))),
+            }
+        }
         tag::PRECREASE => {
             let segments = r.segments()?;
             match r.varint()? {
@@ -395,6 +413,11 @@ pub fn validate_log(ops: &[Operation]) -> Result<(), DecodeError> {
                 }
             }
             Operation::TurnOver => {}
+            Operation::ReverseFold { face, axis, .. } => {
+                if !face.iter().chain(axis).all(unit) {
+                    return invalid("a reverse fold off the sheet");
+                }
+            }
         }
     }
     if total_segments > MAX_SEGMENTS {

@@ -13,7 +13,7 @@
 
 use glam::{DVec2, DVec3};
 
-use crate::hinges::{crease_at_cp, hinges_of, line_of, moving_faces, towards_viewer_sign, Hinge, Layers};
+use crate::hinges::{crease_at_cp, hinges_of, line_of, moving_faces, reverse_fold_targets, towards_viewer_sign, Hinge, Layers};
 use crate::import::paper_from_crease_pattern;
 use crate::kinematics::creases_on_segment;
 use crate::model::{EdgeId, FaceId, Paper};
@@ -139,6 +139,25 @@ pub fn record_hinge_fold(paper: &Paper, f: FaceId, e: EdgeId, angle: f64, layers
         angle: angle_steps(seen),
         layers: layers.code(),
     })
+}
+
+/// A reverse fold of the tip of face `f`'s flap beyond the line of crease
+/// `e`, as recorded: a point inside the face, one on the crease.
+pub fn record_reverse_fold(paper: &Paper, f: FaceId, e: EdgeId, outside: bool) -> Result<Operation, OperationError> {
+    let Operation::HingeFold { face, axis, .. } = record_hinge_fold(paper, f, e, 0.0, Layers::Flap)? else {
+        return Err(OperationError::new("not-there", "no such fold"));
+    };
+    Ok(Operation::ReverseFold { face, axis, outside })
+}
+
+/// A recorded reverse fold found again: the face that stays still and the
+/// creases it drives, with their angles (radians).
+pub fn locate_reverse_fold(paper: &Paper, face: [i64; 2], axis: [i64; 2], outside: bool) -> Result<(FaceId, Vec<(EdgeId, f64)>), OperationError> {
+    let not_there = || OperationError::new("not-there", "this reverse fold refers to paper that is not there");
+    let f = paper.face_at_cp(point_of(face)).ok_or_else(not_there)?;
+    let e = crease_at_cp(paper, point_of(axis)).ok_or_else(not_there)?;
+    let line = line_of(paper, e).ok_or_else(not_there)?;
+    reverse_fold_targets(paper, f, &line, outside).map_err(|e| OperationError::new(e.reason(), e.to_string()))
 }
 
 /// A recorded hinge fold found again: the pressed face, a crease of the
@@ -315,6 +334,11 @@ pub fn apply(sheet: &mut Sheet, op: &Operation) -> Result<Applied, OperationErro
             sheet.turn_over()?;
             Ok(Applied::default())
         }
+        &Operation::ReverseFold { face, axis, outside } => {
+            let (fixed, targets) = locate_reverse_fold(&sheet.paper, face, axis, outside)?;
+            sheet.fold_creases(fixed, &targets)?;
+            Ok(Applied::default())
+        }
     }
 }
 
@@ -350,6 +374,9 @@ pub enum Gesture {
     Collapse { face: DVec2, segments: Vec<[DVec2; 2]>, angles: Vec<f64> },
     /// The model turned over.
     TurnOver,
+    /// An operation the engine planned for the page (a compound fold: see
+    /// `Folding::plan_reverse_fold`), committed as it is.
+    Recorded(Operation),
 }
 
 impl Gesture {
@@ -503,6 +530,7 @@ impl Folding {
             Gesture::Squash { direction, point, factor } => Some(record_squash(direction, point, factor)),
             Gesture::Collapse { face, ref segments, ref angles } => Some(record_collapse(face, segments, angles)),
             Gesture::TurnOver => Some(Operation::TurnOver),
+            Gesture::Recorded(ref op) => Some(op.clone()),
         })
     }
 
@@ -619,15 +647,29 @@ impl Folding {
         Ok(true)
     }
 
-    /// The positions `t` (0–1) of the way through a recorded collapse,
-    /// without making it: a frame of its animation.
+    /// The positions `t` (0–1) of the way through a recorded collapse or
+    /// reverse fold, without making it: a frame of its animation (or of its
+    /// preview while the hand drags it).
     pub fn collapse_frame(&mut self, op: &Operation, t: f64) -> Result<Vec<DVec3>, OperationError> {
-        let Operation::Collapse { face, segments, angles } = op else {
-            return Err(OperationError::new("not-a-collapse", "the operation is not a collapse"));
+        let (f, targets) = match *op {
+            Operation::Collapse { face, ref segments, ref angles } => locate_collapse(&self.sheet.paper, face, segments, angles)?,
+            Operation::ReverseFold { face, axis, outside } => locate_reverse_fold(&self.sheet.paper, face, axis, outside)?,
+            _ => return Err(OperationError::new("not-a-collapse", "the operation is not a collapse")),
         };
         self.settle_finish();
-        let (f, targets) = locate_collapse(&self.sheet.paper, *face, segments, angles)?;
         Ok(self.sheet.collapse_frame(f, &targets, t)?)
+    }
+
+    /// Plans a reverse fold of the tip of face `face`'s flap beyond the line
+    /// of its hinge crease `edge` (inside, or `outside`): the operation to
+    /// preview with `collapse_frame` and commit as `Gesture::Recorded`.
+    /// Refused (nothing planned) when it cannot be made there.
+    pub fn plan_reverse_fold(&self, face: FaceId, edge: EdgeId, outside: bool) -> Result<Operation, OperationError> {
+        let op = record_reverse_fold(&self.sheet.paper, face, edge, outside)?;
+        if let Operation::ReverseFold { face, axis, outside } = op {
+            locate_reverse_fold(&self.sheet.paper, face, axis, outside)?;
+        }
+        Ok(op)
     }
 }
 

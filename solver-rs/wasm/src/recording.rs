@@ -80,6 +80,21 @@ impl PaperHandle {
         self.commit(&Gesture::Squash { direction: vec3(direction)?, point: vec3(point)?, factor })
     }
 
+    /// Commits an operation the engine planned (a compound fold, see
+    /// `planReverseFold`), as it is: a log of one operation's bytes.
+    #[wasm_bindgen(js_name = commitOperation)]
+    pub fn commit_operation(&mut self, operation: &[u8]) -> Result<Commit, JsValue> {
+        self.commit(&Gesture::Recorded(operation_of(operation)?))
+    }
+
+    /// Plans a reverse fold of the tip of face `face`'s flap beyond the line
+    /// of its hinge crease `edge` (inside, or `outside`): the operation's
+    /// bytes, to preview with `collapseFrame` and commit with `commitOperation`.
+    #[wasm_bindgen(js_name = planReverseFold)]
+    pub fn plan_reverse_fold(&self, face: u32, edge: u32, outside: bool) -> Result<Vec<u8>, JsValue> {
+        Ok(encode_operation(&self.folding.plan_reverse_fold(face, edge, outside).map_err(operation_error)?))
+    }
+
     /// Commits turning the model over (half a turn about the vertical line through its middle).
     #[wasm_bindgen(js_name = commitTurnOver)]
     pub fn commit_turn_over(&mut self) -> Result<Commit, JsValue> {

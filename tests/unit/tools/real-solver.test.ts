@@ -11,10 +11,10 @@ import { History } from '../../../web/history/history';
 import type { Hinge, Paper } from '../../../web/solver/paper';
 import type { PaperOperation } from '../../../web/solver/protocol';
 import type { FoldLayers, RecordedOperation } from '../../../web/sequence/recorded-operation';
-import { operationOf } from '../../../web/sequence/share-link';
+import { operationBytes, operationOf } from '../../../web/sequence/share-link';
 import type { Ray } from '../../../web/tools/rotation-angle';
 import type { ScreenGeometry, ScreenPoint } from '../../../web/tools/snapping';
-import type { CommittedGesture, CreaseGuides, PickHit, RotationDiscView, ToolContext, ToolId } from '../../../web/tools/tool';
+import type { CommittedGesture, CompoundFold, CreaseGuides, PickHit, RotationDiscView, ToolContext, ToolId } from '../../../web/tools/tool';
 import { ToolManager } from '../../../web/tools/tool-manager';
 import { add, cross, dot, normalize, rotateAbout, scale, sub, type Vec3 } from '../../../web/tools/vec3';
 import { loadSolver, relaxFully } from '../support/real-wasm';
@@ -99,6 +99,13 @@ class RealContext implements ToolContext {
   async hinges(face: number, w: Vec3): Promise<{ hinges: Hinge[]; preferred: number }> {
     return this.paper.hinges(face, w);
   }
+  async planFold(face: number, edge: number, kind: CompoundFold): Promise<RecordedOperation> {
+    return operationOf(this.paper.planReverseFold(face, edge, kind === 'outsideReverse'));
+  }
+  async previewFold(operation: RecordedOperation, t: number): Promise<void> {
+    this.previews.push(this.paper.collapseFrame(operationBytes(operation), t));
+  }
+  readonly previews: Float32Array[] = [];
   async beginRotation(face: number, edge: number, layers: FoldLayers, upward: boolean): Promise<void> {
     this.paper.beginHingeRotation(face, edge, layers, upward);
   }
@@ -113,6 +120,10 @@ class RealContext implements ToolContext {
     this.paper.cancelRotation();
   }
   async apply(operation: PaperOperation): Promise<{ facesSplit: number; snapshot: Uint8Array; recorded: RecordedOperation | null }> {
+    if (operation.kind === 'recorded') {
+      const { recorded } = this.paper.commitOperation(operation.operation);
+      return { facesSplit: 0, snapshot: this.paper.snapshot(), recorded: recorded && operationOf(recorded) };
+    }
     if (operation.kind !== 'splitOrthographic') throw new Error(`not used here: ${operation.kind}`);
     const { facesSplit, recorded } = this.paper.commitOrthographic(operation.pointA, operation.pointB, operation.viewDirection);
     return { facesSplit, snapshot: this.paper.snapshot(), recorded: recorded && operationOf(recorded) };
@@ -224,6 +235,69 @@ describe('the tools on the real solver', () => {
     expect(ctx.paper.positionsF64()).not.toEqual(before);
     manager.keyDown({ key: 'Escape' });
     await manager.whenIdle();
+    expect(ctx.paper.positionsF64()).toEqual(before);
+    ctx.paper.free();
+  });
+
+  it('an inside reverse fold by one drag: previewed on the way, made on release, the tip in between the layers', async () => {
+    // The square folded along its diagonal, creased through both layers across the point at (1, 1): x + y = 1.6.
+    const paper = new PaperClass();
+    for (const op of [
+      { kind: 'crease', segments: [0, 0, 1, 1] },
+      { kind: 'hingeFold', face: [0.75, 0.25], axis: [0.5, 0.5], angle: 18000, layers: 'lifted' },
+      { kind: 'crease', segments: [0.8, 0.8, 0.6, 1, 0.8, 0.8, 1, 0.6] },
+    ] as RecordedOperation[]) {
+      paper.apply(operationBytes(op));
+      paper.settleFully();
+    }
+    expect(paper.faceCount()).toBe(4);
+    const commits: RecordedOperation[] = [];
+    const ctx = new RealContext(paper, (operation) => commits.push(operation));
+    const manager = new ToolManager(ctx, { initialTool: 'fold' });
+    manager.setOption('foldKind', 'insideReverse');
+    // Pressed at the tip, dragged straight to where it goes: its mirror image across the line.
+    const press: Vec3 = [0.95, 0.97, 0];
+    const onto: Vec3 = [0.63, 0.65, 0];
+    manager.pointerDown(ctx.project(press));
+    await manager.whenIdle();
+    for (let k = 1; k <= 8; k++) {
+      manager.pointerMove(ctx.project(add(press, scale(sub(onto, press), k / 8))));
+      await manager.whenIdle();
+    }
+    expect(manager.state).toBe('fold.compounding');
+    // The preview went along, the paper itself untouched by it.
+    expect(ctx.previews.length).toBeGreaterThanOrEqual(2);
+    expect(ctx.paper.faceCount()).toBe(4);
+    manager.pointerUp(ctx.project(onto));
+    await manager.whenIdle();
+    expect(commits).toHaveLength(1);
+    expect(commits[0]).toMatchObject({ kind: 'reverseFold', side: 'inside' });
+    relaxFully(ctx.paper);
+    const cp = ctx.paper.creasePatternPositionsF64();
+    const p = ctx.paper.positionsF64();
+    const corner = Array.from({ length: ctx.paper.vertexCount() }, (_, v) => v).find((v) => cp[2 * v] === 1 && cp[2 * v + 1] === 1)!;
+    [0.6, 0.6, 0].forEach((x, k) => expect(p[3 * corner + k]!).toBeCloseTo(x, 5));
+    ctx.paper.free();
+  });
+
+  it('a reverse fold of one layer is refused, saying why, and the paper stays', async () => {
+    const paper = new PaperClass();
+    paper.apply(operationBytes({ kind: 'crease', segments: [0, 0.5, 1, 0.5] }));
+    paper.settleFully();
+    const before = paper.positionsF64().slice();
+    const ctx = new RealContext(paper, () => {
+      throw new Error('nothing should be committed');
+    });
+    const errors: unknown[] = [];
+    ctx.reportError = (error: unknown) => void errors.push(error);
+    const manager = new ToolManager(ctx, { initialTool: 'fold' });
+    manager.setOption('foldKind', 'outsideReverse');
+    manager.pointerDown(ctx.project([0.5, 0.9, 0]));
+    await manager.whenIdle();
+    manager.pointerMove(ctx.project([0.5, 0.3, 0]));
+    await manager.whenIdle();
+    expect(manager.state).toBe('fold.idle');
+    expect(String(errors[0])).toMatch(/two layers or more/);
     expect(ctx.paper.positionsF64()).toEqual(before);
     ctx.paper.free();
   });

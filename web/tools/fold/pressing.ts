@@ -92,6 +92,13 @@ export class FoldPressing extends ToolState<FoldTool> {
       Object.assign(g, { edge: hinge.edge, axisEnds: ends, axis });
       this.tool.setDisc(g, disc);
       this.tool.updateAngle(g.lastEvent); // moves made while the line was being found
+      if (options.foldKind !== 'fold') {
+        // A compound fold: planned by the solver, previewed along the drag, made on release.
+        g.planned = await this.tool.track(ctx.planFold(g.hit.face, hinge.edge, options.foldKind));
+        if (!this.tool.isCurrent(g)) return;
+        this.tool.transition('compounding'); // a release meanwhile is taken up there
+        return;
+      }
       g.beginSent = true;
       const layers = g.press[options.allLayersModifier] ? 'all' : options.foldLayers;
       const upward = !this.tool.foldsBehind(g.lastEvent);

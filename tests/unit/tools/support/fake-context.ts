@@ -5,12 +5,13 @@
 import type { RecordedOperation } from '../../../../web/sequence/recorded-operation';
 import type { PaperOperation, Vec3 } from '../../../../web/solver/protocol';
 import type { Hinge } from '../../../../web/solver/paper';
+import { operationOf } from '../../../../web/sequence/share-link';
 import type { FoldLayers } from '../../../../web/sequence/recorded-operation';
 import type { Ray } from '../../../../web/tools/rotation-angle';
 import type { ScreenGeometry, ScreenPoint } from '../../../../web/tools/snapping';
-import type { CommittedGesture, CreaseGuides, FoldHover, PickHit, RotationDiscView, ToolContext, ToolId } from '../../../../web/tools/tool';
+import type { CommittedGesture, CompoundFold, CreaseGuides, FoldHover, PickHit, RotationDiscView, ToolContext, ToolId } from '../../../../web/tools/tool';
 
-export type SolverCallKind = 'hinges' | 'movingFaces' | 'beginRotation' | 'setRotation' | 'endRotation' | 'cancelRotation' | 'apply';
+export type SolverCallKind = 'hinges' | 'movingFaces' | 'planFold' | 'previewFold' | 'beginRotation' | 'setRotation' | 'endRotation' | 'cancelRotation' | 'apply';
 
 export interface SolverCall {
   kind: SolverCallKind;
@@ -124,6 +125,17 @@ export class FakeContext implements ToolContext {
       return { hinges: [{ edge: this.axisAnswer, ends, flap: [face] }], preferred: 0 };
     });
   }
+  planFold(face: number, edge: number, kind: CompoundFold): Promise<RecordedOperation> {
+    return this.solver('planFold', [face, edge, kind], () => ({
+      kind: 'reverseFold' as const,
+      face: [face, 0] as const,
+      axis: [edge, 0] as const,
+      side: kind === 'insideReverse' ? ('inside' as const) : ('outside' as const),
+    }));
+  }
+  previewFold(operation: RecordedOperation, t: number): Promise<void> {
+    return this.solver('previewFold', [operation, t], () => undefined);
+  }
   movingFaces(face: number, edge: number, layers: FoldLayers, upward: boolean): Promise<readonly number[]> {
     return this.solver('movingFaces', [face, edge, layers, upward], () => [face]);
   }
@@ -148,9 +160,9 @@ export class FakeContext implements ToolContext {
   }
   apply(operation: PaperOperation): Promise<{ facesSplit: number; snapshot: Uint8Array; recorded: RecordedOperation | null }> {
     return this.solver('apply', [operation], () => ({
-      facesSplit: this.facesSplitAnswer,
+      facesSplit: operation.kind === 'recorded' ? 0 : this.facesSplitAnswer,
       snapshot: this.nextSnapshot(),
-      recorded: this.facesSplitAnswer > 0 ? fakeCreaseRecord(operation) : null,
+      recorded: operation.kind === 'recorded' ? operationOf(operation.operation) : this.facesSplitAnswer > 0 ? fakeCreaseRecord(operation) : null,
     }));
   }
 
