@@ -30,7 +30,7 @@ export function toolbarElements(): ToolbarElements {
 }
 
 export function toolSettingsElements(): ToolSettingsElements {
-  return { creaseSense: element('crease-sense'), foldLayers: element('fold-layers'), foldBehind: element('fold-behind') };
+  return { creaseSense: element('crease-sense'), foldLayers: element('fold-layers'), foldKind: element('fold-kind'), foldBehind: element('fold-behind') };
 }
 
 export function stepListElements(): StepListElements {

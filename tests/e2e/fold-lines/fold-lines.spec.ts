@@ -163,3 +163,25 @@ test('for touch, the toolbar turns folds behind and takes all layers without mod
   expect((await page.evaluate(() => window.tsuru.ops())).at(-1)).toMatchObject({ kind: 'hingeFold', layers: 'all', angle: 18000 });
   expect(distance(await whereIs(page, [1, 0]), await whereIs(page, [1, 1]))).toBeLessThan(1e-6);
 });
+
+test('an inside reverse fold of a point, by one drag from the toolbar, lands its tip between the layers', async ({ page }) => {
+  const log = await openTsuru(page);
+  // A point of two layers: the square folded along its diagonal.
+  await drawLine(page, [0, 0], [1, 1]);
+  expect(Math.abs((await foldOnto(page, [0.85, 0.15], [0.15, 0.85]))!)).toBe(180);
+  // A line across the point at (1, 1), through both layers: from the spine's quarter point to the top edge's.
+  await page.keyboard.press('c');
+  await drawLine(page, [0.75, 0.75], [0.5, 1], [2, 2]);
+  expect((await page.evaluate(() => window.tsuru.state())).faces).toBe(4);
+  await page.locator('#fold-kind').selectOption('insideReverse');
+  // Pressed at the tip, dragged straight to where it goes: its mirror image across the line.
+  expect(Math.abs((await foldOnto(page, [0.97, 0.95], [0.53, 0.55]))!)).toBe(180);
+  const op = (await page.evaluate(() => window.tsuru.ops())).at(-1)!;
+  expect(op).toMatchObject({ kind: 'reverseFold', side: 'inside' });
+  await expect(page.locator('#steps')).toContainText('Inside reverse fold');
+  // The tip's corner lands on its mirror image across the line (drawn by hand, so to a pixel's width).
+  expect(distance(await whereIs(page, [1, 1]), [0.5, 0.5, 0])).toBeLessThan(1e-3);
+  const file = await page.evaluate(() => window.tsuru.exportFold());
+  expect(isFlat(file, 1e-6)).toBe(true);
+  expect(log.errors).toEqual([]);
+});

@@ -48,7 +48,8 @@ export async function foldOnto(page: Page, press: Point2, onto: Point2, options:
   if (options.shift) await page.keyboard.down('Shift');
   await page.mouse.down();
   await page.mouse.move(b[0], b[1], { steps: 12 });
-  await expect.poll(() => page.evaluate(() => window.tsuru.tool().state), { timeout: 20_000 }).toBe('fold.rotating');
+  // Turning (a fold), or previewing a compound fold.
+  await expect.poll(() => page.evaluate(() => window.tsuru.tool().state), { timeout: 20_000 }).toMatch(/^fold\.(rotating|compounding)$/);
   const snapped = await page.evaluate(() => window.tsuru.tool().disc?.snappedTo ?? null);
   await page.mouse.up();
   if (options.shift) await page.keyboard.up('Shift');

@@ -106,6 +106,8 @@ class RealContext implements ToolContext {
     this.previews.push(this.paper.collapseFrame(operationBytes(operation), t));
   }
   readonly previews: Float32Array[] = [];
+  /** Errors the tools report (none expected unless a test says so). */
+  reportError?: (error: unknown) => void;
   async beginRotation(face: number, edge: number, layers: FoldLayers, upward: boolean): Promise<void> {
     this.paper.beginHingeRotation(face, edge, layers, upward);
   }
