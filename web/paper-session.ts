@@ -165,6 +165,15 @@ export class PaperSession {
     await this.connection.loaded;
     return Array.from((await this.connection.request({ kind: 'movingFaces', face, edge, layers, upward })).faces);
   }
+  /** The collapses of the precreases that move the point `point` of `face`, and where each lands it. */
+  async planCollapses(face: number, point: Vec3): Promise<{ operation: Extract<RecordedOperation, { kind: 'collapse' }>; landing: Vec3 }[]> {
+    await this.connection.loaded;
+    const { plans } = await this.connection.request({ kind: 'planCollapses', face, point });
+    return plans.flatMap(({ operation, landing }) => {
+      const planned = operationOf(operation);
+      return planned.kind === 'collapse' ? [{ operation: planned, landing }] : [];
+    });
+  }
   /** Plans a reverse fold of the tip of `face`'s flap beyond the line of its crease `edge`; throws when it cannot be made. */
   async planReverseFold(face: number, edge: number, side: 'inside' | 'outside'): Promise<Extract<RecordedOperation, { kind: 'reverseFold' }>> {
     await this.connection.loaded;

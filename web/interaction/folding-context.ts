@@ -89,6 +89,9 @@ export class FoldingContext implements ToolContext {
   movingFaces(face: number, edge: number, layers: FoldLayers, upward: boolean): Promise<readonly number[]> {
     return this.session.movingFaces(face, edge, layers, upward);
   }
+  planCollapses(face: number, world: Vec3): Promise<{ operation: RecordedOperation; landing: Vec3 }[]> {
+    return this.session.planCollapses(face, world);
+  }
   planFold(face: number, edge: number, kind: CompoundFold): Promise<RecordedOperation> {
     return this.session.planReverseFold(face, edge, kind === 'insideReverse' ? 'inside' : 'outside');
   }

@@ -439,6 +439,13 @@ export class Paper {
   recordFold(face: number, edge: number, angle: number): Uint8Array {
     return call(() => this.raw.recordFold(face, edge, angle));
   }
+  /** The collapses of the precreases that move the world point `press` of `face`: each recorded collapse (bytes) and where it lands the press. */
+  planCollapses(face: number, press: Vec3): { operation: Uint8Array; landing: Vec3 }[] {
+    return read(call(() => this.raw.planCollapses(face, f64(press))), (plans) => {
+      const landings = plans.landings;
+      return Array.from({ length: plans.count }, (_, k) => ({ operation: plans.operation(k), landing: vec3(landings.subarray(3 * k, 3 * k + 3)) }));
+    });
+  }
   /** Plans a reverse fold of the tip of `face`'s flap beyond the line of its crease `edge`: the operation's bytes. */
   planReverseFold(face: number, edge: number, outside: boolean): Uint8Array {
     return call(() => this.raw.planReverseFold(face, edge, outside));

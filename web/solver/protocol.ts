@@ -133,6 +133,13 @@ export type SolverRequest =
     }
   | { kind: 'beginHingeRotation'; id: number; face: number; edge: number; layers: Layers; upward: boolean }
   | {
+      kind: 'planCollapses';
+      id: number;
+      /** The pressed face and the world point pressed on it. */
+      face: number;
+      point: Vec3;
+    }
+  | {
       kind: 'planReverseFold';
       id: number;
       /** The tip of `face`'s flap beyond the line of its hinge crease `edge`, inside or outside. */
@@ -205,6 +212,10 @@ export interface ResponsePayloads {
   };
   movingFaces: { /** Sorted face handles. */ faces: Uint32Array };
   beginHingeRotation: Record<string, never>;
+  planCollapses: {
+    /** Each collapse of the precreases that moves the press: its recorded operation (a log of one) and where it lands the press. */
+    plans: { operation: Uint8Array; landing: Vec3 }[];
+  };
   planReverseFold: { /** The planned reverse fold, a log of one operation's bytes. */ operation: Uint8Array };
   setRotation: Record<string, never>;
   endRotation: { snapshot: Uint8Array; /** The fold, as the operation log records it (a log of one operation's bytes). */ recorded: Uint8Array };
@@ -305,6 +316,9 @@ export function transferablesOf(message: SolverRequest | WorkerMessage): ArrayBu
       break;
     case 'planReverseFold':
       if ('operation' in message) buffers.push(message.operation.buffer);
+      break;
+    case 'planCollapses':
+      if ('plans' in message) buffers.push(...message.plans.map((plan) => plan.operation.buffer));
       break;
     case 'hello':
     case 'replayProgress':

@@ -197,6 +197,8 @@ function handle(request: SolverRequest): Payload<SolverRequestKind> {
       return requirePaper().hinges(request.face, request.point) satisfies Payload<'hinges'>;
     case 'movingFaces':
       return { faces: requirePaper().movingFaces(request.face, request.edge, request.layers, request.upward) } satisfies Payload<'movingFaces'>;
+    case 'planCollapses':
+      return { plans: requirePaper().planCollapses(request.face, request.point) } satisfies Payload<'planCollapses'>;
     case 'planReverseFold':
       return { operation: requirePaper().planReverseFold(request.face, request.edge, request.outside) } satisfies Payload<'planReverseFold'>;
     case 'beginHingeRotation': {

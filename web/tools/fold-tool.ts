@@ -81,6 +81,8 @@ export interface FoldGesture {
   hinge: Hinge | null;
   /** A compound fold the solver planned for that line (the tool's fold kind is not a plain fold). */
   planned: RecordedOperation | null;
+  /** For a collapse, where it lands the pressed point (its preview follows the pointer's way there). */
+  landing: Vec3 | null;
 }
 
 export class FoldTool extends Tool<FoldStateId> {
@@ -130,6 +132,7 @@ export class FoldTool extends Tool<FoldStateId> {
       preferred: -1,
       hinge: null,
       planned: null,
+      landing: null,
     };
     return this.gesture;
   }

@@ -21,14 +21,46 @@ export function mirrorAcross(point: Vec3, a: Vec3, b: Vec3): Vec3 | null {
   return sub(scale(foot, 2), point);
 }
 
-/** Cosines closer than this count as a tie, broken in favour of the nearer line. */
+/** Cosines closer than this count as a tie, broken in favour of the nearer landing. */
 const TIE = 0.02;
 
 /**
+ * Of things a drag could make, each landing the pressed point somewhere
+ * (`landingOf`, world space; null: nowhere), the one whose landing lies the
+ * way the drag goes on screen (the largest cosine between the drag and the
+ * point's way to its landing); among near ties, the nearest landing. Null
+ * when none lands anywhere, or the drag has no direction yet.
+ */
+export function chooseByLanding<T>(
+  items: readonly T[],
+  landingOf: (item: T) => Vec3 | null,
+  pressed: Vec3,
+  drag: { from: ScreenPoint; to: ScreenPoint },
+  project: (world: Vec3) => ScreenPoint,
+): T | null {
+  const dx = drag.to.x - drag.from.x;
+  const dy = drag.to.y - drag.from.y;
+  const dragLength = Math.hypot(dx, dy);
+  if (dragLength === 0) return null;
+  const at = project(pressed);
+  let best: { item: T; cosine: number; reach: number } | null = null;
+  for (const item of items) {
+    const world = landingOf(item);
+    if (!world) continue;
+    const landing = project(world);
+    const [mx, my] = [landing.x - at.x, landing.y - at.y];
+    const reach = Math.hypot(mx, my);
+    if (reach < 1e-9) continue;
+    const cosine = (mx * dx + my * dy) / (reach * dragLength);
+    const better = !best || cosine > best.cosine + TIE || (cosine > best.cosine - TIE && reach < best.reach);
+    if (better) best = { item, cosine, reach };
+  }
+  return best?.item ?? null;
+}
+
+/**
  * The hinge whose flat fold sends the pressed point the way the drag goes on
- * screen (the largest cosine between the drag and the point's way to its
- * mirror image); among near ties, the line nearest the press. Null when no
- * hinge is given, or the drag has no direction yet.
+ * screen: folded flat about a line, the point lands on its mirror image.
  */
 export function chooseHinge(
   hinges: readonly Hinge[],
@@ -36,22 +68,5 @@ export function chooseHinge(
   drag: { from: ScreenPoint; to: ScreenPoint },
   project: (world: Vec3) => ScreenPoint,
 ): Hinge | null {
-  const dx = drag.to.x - drag.from.x;
-  const dy = drag.to.y - drag.from.y;
-  const dragLength = Math.hypot(dx, dy);
-  if (dragLength === 0) return null;
-  const at = project(pressed);
-  let best: { hinge: Hinge; cosine: number; reach: number } | null = null;
-  for (const hinge of hinges) {
-    const mirror = mirrorAcross(pressed, hinge.ends[0], hinge.ends[1]);
-    if (!mirror) continue;
-    const landing = project(mirror);
-    const [mx, my] = [landing.x - at.x, landing.y - at.y];
-    const reach = Math.hypot(mx, my);
-    if (reach < 1e-9) continue;
-    const cosine = (mx * dx + my * dy) / (reach * dragLength);
-    const better = !best || cosine > best.cosine + TIE || (cosine > best.cosine - TIE && reach < best.reach);
-    if (better) best = { hinge, cosine, reach };
-  }
-  return best?.hinge ?? null;
+  return chooseByLanding(hinges, (hinge) => mirrorAcross(pressed, hinge.ends[0], hinge.ends[1]), pressed, drag, project);
 }

@@ -114,6 +114,7 @@ function withSuggestions(ctx: ToolContext, suggestTool: (tool: ToolId) => void):
     hinges: (face, world) => ctx.hinges(face, world),
     beginRotation: (face, edge, layers, upward) => ctx.beginRotation(face, edge, layers, upward),
     planFold: (face, edge, kind) => ctx.planFold(face, edge, kind),
+    planCollapses: (face, world) => ctx.planCollapses(face, world),
     previewFold: (operation, t) => ctx.previewFold(operation, t),
     movingFaces: ctx.movingFaces ? (face, edge, layers, upward) => ctx.movingFaces!(face, edge, layers, upward) : undefined,
     setRotation: (angle) => ctx.setRotation(angle),

@@ -159,6 +159,8 @@ export interface ToolContext {
    * preview and commit; throws, saying why, when it cannot be made there.
    */
   planFold(face: number, edge: number, kind: CompoundFold): Promise<RecordedOperation>;
+  /** The collapses of the sheet's precreases that move the pressed point, and where each lands it. */
+  planCollapses(face: number, world: Vec3): Promise<{ operation: RecordedOperation; landing: Vec3 }[]>;
   /** Shows the paper `t` (0–1) of the way through a planned compound fold, without making it (t = 0: as it is). */
   previewFold(operation: RecordedOperation, t: number): Promise<void>;
   /** The faces that would turn so (for the highlight before a press); optional. */
@@ -227,12 +229,12 @@ export interface ToolOptions {
   /** Fold lines are plain creases, or precreases of this sense as the viewer sees it (folded and unfolded). */
   creaseSense: 'plain' | CreaseSense;
   /** What a drag of the Fold tool makes: a fold about the line, or a compound fold of the tip beyond it. */
-  foldKind: 'fold' | CompoundFold;
+  foldKind: 'fold' | CompoundFold | 'collapse';
   /** A compound fold is made when released past this share of its way (0–1); before, it goes back. */
   compoundCommitShare: number;
 }
 
-/** The compound folds the Fold tool makes by one drag. */
+/** The compound folds the Fold tool makes by one drag about a line. */
 export type CompoundFold = 'insideReverse' | 'outsideReverse';
 
 export const defaultToolOptions: ToolOptions = {

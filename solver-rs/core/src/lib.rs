@@ -3,6 +3,7 @@
 //!
 //! glam and std only: the WebAssembly bindings are the crate `tsuru-wasm`.
 
+pub mod collapses;
 pub mod hinges;
 pub mod import;
 pub mod kinematics;

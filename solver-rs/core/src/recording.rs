@@ -660,6 +660,30 @@ impl Folding {
         Ok(self.sheet.collapse_frame(f, &targets, t)?)
     }
 
+    /// Plans the collapses of the sheet's precreases that move the point
+    /// `press` of face `face` (`crate::collapses`), each as the recorded
+    /// collapse to preview and commit, with where it lands the press.
+    pub fn plan_collapses(&self, face: FaceId, press: DVec3) -> Vec<(Operation, DVec3)> {
+        let paper = &self.sheet.paper;
+        crate::collapses::collapses(paper, face, press)
+            .into_iter()
+            .filter_map(|c| {
+                let fixed = paper.face_cp_centroid(c.fixed);
+                let inside = point_inside(paper, c.fixed, fixed)?;
+                let segments: Vec<[DVec2; 2]> = c
+                    .targets
+                    .iter()
+                    .map(|&(e, _)| {
+                        let edge = &paper.edges[e as usize];
+                        [paper.cp[edge.a as usize], paper.cp[edge.b as usize]]
+                    })
+                    .collect();
+                let angles: Vec<f64> = c.targets.iter().map(|t| t.1).collect();
+                Some((record_collapse(inside, &segments, &angles), c.landing))
+            })
+            .collect()
+    }
+
     /// Plans a reverse fold of the tip of face `face`'s flap beyond the line
     /// of its hinge crease `edge` (inside, or `outside`): the operation to
     /// preview with `collapse_frame` and commit as `Gesture::Recorded`.

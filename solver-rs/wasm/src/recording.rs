@@ -19,6 +19,29 @@ fn operation_of(bytes: &[u8]) -> Result<Operation, JsValue> {
     read_operation_bytes(bytes).map_err(decode_error)
 }
 
+/// Collapses planned for a press: operation k (a log of one) lands the
+/// press at `landings[3k..3k+3]`.
+#[wasm_bindgen]
+pub struct CollapsePlans {
+    operations: Vec<Vec<u8>>,
+    landings: Vec<f64>,
+}
+
+#[wasm_bindgen]
+impl CollapsePlans {
+    #[wasm_bindgen(getter)]
+    pub fn count(&self) -> u32 {
+        self.operations.len() as u32
+    }
+    pub fn operation(&self, k: u32) -> Vec<u8> {
+        self.operations.get(k as usize).cloned().unwrap_or_default()
+    }
+    #[wasm_bindgen(getter)]
+    pub fn landings(&self) -> Vec<f64> {
+        self.landings.clone()
+    }
+}
+
 /// A committed gesture.
 #[wasm_bindgen]
 pub struct Commit {
@@ -85,6 +108,19 @@ impl PaperHandle {
     #[wasm_bindgen(js_name = commitOperation)]
     pub fn commit_operation(&mut self, operation: &[u8]) -> Result<Commit, JsValue> {
         self.commit(&Gesture::Recorded(operation_of(operation)?))
+    }
+
+    /// Plans the collapses of the sheet's precreases that move the point
+    /// `press` (world) of face `face`: each a recorded collapse to preview
+    /// with `collapseFrame` and commit with `commitOperation`, with where it
+    /// lands the press.
+    #[wasm_bindgen(js_name = planCollapses)]
+    pub fn plan_collapses(&self, face: u32, press: &[f64]) -> Result<CollapsePlans, JsValue> {
+        let plans = self.folding.plan_collapses(face, vec3(press)?);
+        Ok(CollapsePlans {
+            operations: plans.iter().map(|(op, _)| encode_operation(op)).collect(),
+            landings: plans.iter().flat_map(|(_, p)| [p.x, p.y, p.z]).collect(),
+        })
     }
 
     /// Plans a reverse fold of the tip of face `face`'s flap beyond the line

@@ -100,7 +100,7 @@ test('with Ctrl held at the press, every layer at the corner turns', async ({ pa
 test('turn over: the model turns as diagrams do, is a step, and a fold towards the viewer is then still a valley fold', async ({ page }) => {
   await openTsuru(page);
   await drawLine(page, [0, 0.5], [1, 0.5]);
-  await page.getByRole('button', { name: 'Turn over' }).click();
+  await page.locator('#turn-over').click();
   await settle(page);
   // The corner (0, 0) is now on the right, the paper's back towards the viewer.
   expect(distance(await whereIs(page, [0, 0]), [1, 0, 0])).toBeLessThan(1e-6);
@@ -183,5 +183,38 @@ test('an inside reverse fold of a point, by one drag from the toolbar, lands its
   expect(distance(await whereIs(page, [1, 1]), [0.5, 0.5, 0])).toBeLessThan(1e-3);
   const file = await page.evaluate(() => window.tsuru.exportFold());
   expect(isFlat(file, 1e-6)).toBe(true);
+  expect(log.errors).toEqual([]);
+});
+
+test('the crane\'s first steps by mouse: precreases, turning over, and the preliminary base in one drag', async ({ page }) => {
+  const log = await openTsuru(page);
+  // 1. Valley-fold both diagonals and unfold (the white side up).
+  await page.locator('#crease-sense').selectOption('valley');
+  await drawLine(page, [0, 0], [1, 1]);
+  await page.keyboard.press('c');
+  await drawLine(page, [1, 0], [0, 1]);
+  // 2. Turn over; valley-fold in half both ways and unfold (mountains from the white side).
+  await page.locator('#turn-over').click();
+  await settle(page);
+  await page.keyboard.press('c');
+  await drawLine(page, [0.5, 0], [0.5, 1]);
+  await page.keyboard.press('c');
+  await drawLine(page, [0, 0.5], [1, 0.5]);
+  await page.locator('#turn-over').click();
+  await settle(page);
+  expect((await page.evaluate(() => window.tsuru.state())).faces).toBe(8);
+  // 3. Collapse: the corner (1, 1) taken straight down onto the corner (0, 0).
+  await page.locator('#fold-kind').selectOption('collapse');
+  await foldOnto(page, [0.95, 0.9], [0.1, 0.05]);
+  const op = (await page.evaluate(() => window.tsuru.ops())).at(-1)!;
+  expect(op.kind).toBe('collapse');
+  await expect(page.locator('#steps')).toContainText('Collapse');
+  for (const corner of [[0, 0], [1, 0], [1, 1], [0, 1]] as const) {
+    expect(distance(await whereIs(page, corner), [0, 0, 0])).toBeLessThan(1e-6);
+  }
+  expect(distance(await whereIs(page, [0.5, 0.5]), [0.5, 0.5, 0])).toBeLessThan(1e-6);
+  const file = await page.evaluate(() => window.tsuru.exportFold());
+  expect(isFlat(file, 1e-6)).toBe(true);
+  expect(footprintArea(file)).toBeCloseTo(0.25, 6);
   expect(log.errors).toEqual([]);
 });

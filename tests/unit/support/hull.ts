@@ -2,7 +2,9 @@
 // for footprint checks in the unit and end-to-end tests alike.
 
 export function convexHullArea(points: readonly (readonly [number, number])[]): number {
-  const sorted = [...points].sort((a, b) => a[0] - b[0] || a[1] - b[1]);
+  // On a 1e-9 grid first: rounding noise (−1e-16 for 0) must not reorder the points along a side.
+  const grid = (x: number) => Math.round(x * 1e9) / 1e9;
+  const sorted = points.map(([x, y]) => [grid(x), grid(y)] as const).sort((a, b) => a[0] - b[0] || a[1] - b[1]);
   const turn = (o: readonly number[], a: readonly number[], b: readonly number[]) =>
     (a[0]! - o[0]!) * (b[1]! - o[1]!) - (a[1]! - o[1]!) * (b[0]! - o[0]!);
   const half = (list: readonly (readonly [number, number])[]) => {

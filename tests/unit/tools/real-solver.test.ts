@@ -102,6 +102,9 @@ class RealContext implements ToolContext {
   async planFold(face: number, edge: number, kind: CompoundFold): Promise<RecordedOperation> {
     return operationOf(this.paper.planReverseFold(face, edge, kind === 'outsideReverse'));
   }
+  async planCollapses(face: number, world: Vec3): Promise<{ operation: RecordedOperation; landing: Vec3 }[]> {
+    return this.paper.planCollapses(face, world).map(({ operation, landing }) => ({ operation: operationOf(operation), landing }));
+  }
   async previewFold(operation: RecordedOperation, t: number): Promise<void> {
     this.previews.push(this.paper.collapseFrame(operationBytes(operation), t));
   }
@@ -301,6 +304,49 @@ describe('the tools on the real solver', () => {
     expect(manager.state).toBe('fold.idle');
     expect(String(errors[0])).toMatch(/two layers or more/);
     expect(ctx.paper.positionsF64()).toEqual(before);
+    ctx.paper.free();
+  });
+
+  it('a preliminary base collapses from four precreases by one drag of a corner onto the opposite one', async () => {
+    const paper = new PaperClass();
+    for (const op of [
+      { kind: 'precrease', segments: [0, 0, 1, 1], sense: 'valley' },
+      { kind: 'precrease', segments: [1, 0, 0.5, 0.5, 0.5, 0.5, 0, 1], sense: 'valley' },
+      { kind: 'precrease', segments: [0.5, 0, 0.5, 0.5, 0.5, 0.5, 0.5, 1], sense: 'mountain' },
+      { kind: 'precrease', segments: [0, 0.5, 0.5, 0.5, 0.5, 0.5, 1, 0.5], sense: 'mountain' },
+    ] as RecordedOperation[]) {
+      paper.apply(operationBytes(op));
+      paper.settleFully();
+    }
+    expect(paper.faceCount()).toBe(8);
+    const commits: RecordedOperation[] = [];
+    const ctx = new RealContext(paper, (operation) => commits.push(operation));
+    const manager = new ToolManager(ctx, { initialTool: 'fold' });
+    manager.setOption('foldKind', 'collapse');
+    const press: Vec3 = [0.95, 0.9, 0];
+    const onto: Vec3 = [0.1, 0.05, 0];
+    manager.pointerDown(ctx.project(press));
+    await manager.whenIdle();
+    for (let k = 1; k <= 8; k++) {
+      manager.pointerMove(ctx.project(add(press, scale(sub(onto, press), k / 8))));
+      await manager.whenIdle();
+    }
+    expect(manager.state).toBe('fold.compounding');
+    manager.pointerUp(ctx.project(onto));
+    await manager.whenIdle();
+    expect(commits).toHaveLength(1);
+    const collapse = commits[0]!;
+    expect(collapse.kind).toBe('collapse');
+    if (collapse.kind !== 'collapse') throw new Error('not a collapse');
+    expect(collapse.angles).toHaveLength(6);
+    relaxFully(ctx.paper);
+    const cp = ctx.paper.creasePatternPositionsF64();
+    const p = ctx.paper.positionsF64();
+    for (let v = 0; v < ctx.paper.vertexCount(); v++) {
+      const corner = (cp[2 * v] === 0 || cp[2 * v] === 1) && (cp[2 * v + 1] === 0 || cp[2 * v + 1] === 1);
+      if (corner) [0, 0, 0].forEach((x, k) => expect(p[3 * v + k]!).toBeCloseTo(x, 6));
+    }
+    expect(ctx.paper.maxSpringError()).toBeLessThan(1e-6);
     ctx.paper.free();
   });
 });

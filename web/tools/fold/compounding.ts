@@ -1,8 +1,9 @@
-// Fold tool, compounding: a compound fold (a reverse fold) planned by the
-// solver for the line the drag chose, previewed as the drag goes: the
-// pointer's angle on the disc, from 0 to a half turn, is how far along the
-// fold the paper is shown (the solver's frames, the springs bending the
-// paper between). Released past `compoundCommitShare` of the way it is made
+// Fold tool, compounding: a compound fold planned by the solver — a reverse
+// fold for the line the drag chose, or a collapse of the precreases — is
+// previewed as the drag goes: the pointer's angle on the disc over a half
+// turn, or for a collapse how far it has gone towards where the pressed
+// point lands, is how far along the fold the paper is shown (the solver's
+// frames, the springs bending the paper between). Released past `compoundCommitShare` of the way it is made
 // (one recorded operation); before, the paper goes back. Escape goes back.
 //
 // Frames are coalesced as rotations are: one request in flight, the latest
@@ -26,6 +27,8 @@ export class FoldCompounding extends ToolState<FoldTool> {
 
   override onPointerMove(event: ToolPointerEvent): void {
     this.tool.updateAngle(event);
+    const g = this.tool.gesture;
+    if (g) g.lastEvent = event;
     this.send();
   }
 
@@ -64,10 +67,24 @@ export class FoldCompounding extends ToolState<FoldTool> {
     this.goBack();
   }
 
-  /** How far along the fold the pointer asks for (0–1). */
+  /**
+   * How far along the fold the pointer asks for (0–1): for a collapse, how
+   * far the pointer has gone on screen towards where the pressed point
+   * lands; for a reverse fold, the angle on the disc over a half turn.
+   */
   private share(): number {
     const g = this.tool.gesture;
-    return g ? Math.min(1, Math.abs(g.angle) / Math.PI) : 0;
+    if (!g) return 0;
+    if (g.landing) {
+      const { ctx } = this.tool;
+      const [from, to] = [ctx.project(g.hit.world), ctx.project(g.landing)];
+      const [wx, wy] = [to.x - from.x, to.y - from.y];
+      const length = wx * wx + wy * wy;
+      if (length === 0) return 0;
+      const along = ((g.lastEvent.x - from.x) * wx + (g.lastEvent.y - from.y) * wy) / length;
+      return Math.min(1, Math.max(0, along));
+    }
+    return Math.min(1, Math.abs(g.angle) / Math.PI);
   }
 
   private send(): void {

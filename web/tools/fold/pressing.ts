@@ -6,7 +6,9 @@
 // quick drag is lost; a release before any line is chosen folds nothing.
 
 import type { FoldGesture, FoldTool } from '../fold-tool';
-import { chooseHinge } from '../hinge-choice';
+import { chooseByLanding, chooseHinge } from '../hinge-choice';
+import type { RecordedOperation } from '../../sequence/recorded-operation';
+import type { Vec3 } from '../vec3';
 import { axisThrough, discFor } from '../rotation-angle';
 import { ToolState, type ToolPointerEvent } from '../tool';
 import { foldMessages } from './messages';
@@ -15,9 +17,14 @@ import type { Hinge } from '../../solver/paper';
 export class FoldPressing extends ToolState<FoldTool> {
   readonly id = 'pressing';
 
+  /** The collapses planned for the press (the Fold tool collapsing), until one is chosen. */
+  private collapses: { operation: RecordedOperation; landing: Vec3 }[] | null = null;
+
   override onEnter(): void {
     const g = this.tool.gesture;
-    if (g) void this.findHinges(g);
+    this.collapses = null;
+    if (g && this.tool.options.foldKind === 'collapse') void this.findCollapses(g);
+    else if (g) void this.findHinges(g);
   }
 
   override onPointerMove(event: ToolPointerEvent): void {
@@ -62,8 +69,38 @@ export class FoldPressing extends ToolState<FoldTool> {
     }
   }
 
-  /** Chooses the line once it can be told (one line, or a drag long enough), and begins. */
+  private async findCollapses(g: FoldGesture): Promise<void> {
+    const { ctx } = this.tool;
+    try {
+      const collapses = await this.tool.track(ctx.planCollapses(g.hit.face, g.hit.world));
+      if (!this.tool.isCurrent(g)) return;
+      if (collapses.length === 0) {
+        ctx.message(foldMessages.nothingToCollapse);
+        this.tool.releasePointer();
+        this.tool.finish();
+        return;
+      }
+      this.collapses = collapses;
+      this.chooseWhenReady(g);
+    } catch (error) {
+      if (this.tool.isCurrent(g)) this.tool.fail(error);
+    }
+  }
+
+  /** Chooses the line (or the collapse) once it can be told (one, or a drag long enough), and begins. */
   private chooseWhenReady(g: FoldGesture): void {
+    if (this.collapses && !g.planned) {
+      const collapses = this.collapses;
+      const drag = { from: { x: g.press.x, y: g.press.y }, to: { x: g.lastEvent.x, y: g.lastEvent.y } };
+      const far = Math.hypot(drag.to.x - drag.from.x, drag.to.y - drag.from.y) >= this.tool.options.hingeChoicePx;
+      const chosen = collapses.length === 1 ? collapses[0] : far ? chooseByLanding(collapses, (c) => c.landing, g.hit.world, drag, (p) => this.tool.ctx.project(p)) : null;
+      if (chosen) {
+        g.planned = chosen.operation;
+        g.landing = chosen.landing;
+        this.tool.transition('compounding');
+      } else if (g.released) this.tool.finish();
+      return;
+    }
     if (!g.hinges || g.hinge) return;
     const { ctx, options } = this.tool;
     const drag = { from: { x: g.press.x, y: g.press.y }, to: { x: g.lastEvent.x, y: g.lastEvent.y } };
@@ -92,9 +129,10 @@ export class FoldPressing extends ToolState<FoldTool> {
       Object.assign(g, { edge: hinge.edge, axisEnds: ends, axis });
       this.tool.setDisc(g, disc);
       this.tool.updateAngle(g.lastEvent); // moves made while the line was being found
-      if (options.foldKind !== 'fold') {
+      const kind = options.foldKind;
+      if (kind === 'insideReverse' || kind === 'outsideReverse') {
         // A compound fold: planned by the solver, previewed along the drag, made on release.
-        g.planned = await this.tool.track(ctx.planFold(g.hit.face, hinge.edge, options.foldKind));
+        g.planned = await this.tool.track(ctx.planFold(g.hit.face, hinge.edge, kind));
         if (!this.tool.isCurrent(g)) return;
         this.tool.transition('compounding'); // a release meanwhile is taken up there
         return;

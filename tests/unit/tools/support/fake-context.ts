@@ -11,7 +11,7 @@ import type { Ray } from '../../../../web/tools/rotation-angle';
 import type { ScreenGeometry, ScreenPoint } from '../../../../web/tools/snapping';
 import type { CommittedGesture, CompoundFold, CreaseGuides, FoldHover, PickHit, RotationDiscView, ToolContext, ToolId } from '../../../../web/tools/tool';
 
-export type SolverCallKind = 'hinges' | 'movingFaces' | 'planFold' | 'previewFold' | 'beginRotation' | 'setRotation' | 'endRotation' | 'cancelRotation' | 'apply';
+export type SolverCallKind = 'hinges' | 'movingFaces' | 'planFold' | 'planCollapses' | 'previewFold' | 'beginRotation' | 'setRotation' | 'endRotation' | 'cancelRotation' | 'apply';
 
 export interface SolverCall {
   kind: SolverCallKind;
@@ -132,6 +132,11 @@ export class FakeContext implements ToolContext {
       axis: [edge, 0] as const,
       side: kind === 'insideReverse' ? ('inside' as const) : ('outside' as const),
     }));
+  }
+  /** What the scripted solver plans for a collapse: none unless a test says. */
+  collapsesAnswer: { operation: RecordedOperation; landing: Vec3 }[] = [];
+  planCollapses(face: number, world: Vec3): Promise<{ operation: RecordedOperation; landing: Vec3 }[]> {
+    return this.solver('planCollapses', [face, world], () => this.collapsesAnswer);
   }
   previewFold(operation: RecordedOperation, t: number): Promise<void> {
     return this.solver('previewFold', [operation, t], () => undefined);
