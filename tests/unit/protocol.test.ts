@@ -10,8 +10,11 @@ describe('transferablesOf', () => {
     const paper = new Paper();
     const model = readModelBuffers(paper);
     const buffers = transferablesOf({ kind: 'model', model, status: { maxSpringError: 0, settled: true, iterations: 0 } });
-    expect(buffers).toHaveLength(10);
-    expect(new Set(buffers).size).toBe(10);
+    // One buffer per typed array of the model (11 today), each once.
+    const arrays = Object.values(model).filter((value) => ArrayBuffer.isView(value)).length;
+    expect(arrays).toBe(11);
+    expect(buffers).toHaveLength(arrays);
+    expect(new Set(buffers).size).toBe(arrays);
     // The glue copies out of WASM memory: transferring these cannot detach the module's memory.
     for (const buffer of buffers) expect(buffer.byteLength).toBeLessThan(64 * 1024);
     const before = paper.positions();
@@ -33,7 +36,7 @@ describe('transferablesOf', () => {
     const [a, b] = [paper.snapshot(), paper.snapshot()];
     expect(transferablesOf({ kind: 'modelsOf', id: 3, snapshots: [a, b] })).toEqual([a.buffer, b.buffer]);
     const models = [readModelBuffers(paper), readModelBuffers(paper)];
-    expect(transferablesOf({ kind: 'modelsOf', id: 3, ok: true, models })).toHaveLength(20);
+    expect(transferablesOf({ kind: 'modelsOf', id: 3, ok: true, models })).toHaveLength(22);
     const log = new Uint8Array([0]);
     expect(transferablesOf({ kind: 'replay', id: 5, log })).toEqual([log.buffer]);
     const fold = new Uint8Array([1, 1, 0, 0, 0, 0, 0]);

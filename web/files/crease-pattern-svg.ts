@@ -12,7 +12,7 @@ const unit = 100;
 const margin = 3;
 
 export interface LineStyle {
-  name: 'boundary' | 'flat' | 'mountain' | 'valley' | 'mountain precrease' | 'valley precrease';
+  name: 'boundary' | 'flat' | 'mountain' | 'valley' | 'mountain-precrease' | 'valley-precrease';
   stroke: string;
   /** User units (the sheet is 100 wide). */
   width: number;
@@ -27,8 +27,8 @@ export const lineStyles: Record<DrawnKind, LineStyle> = {
   [DrawnKind.flat]: { name: 'flat', stroke: '#29261f', width: 0.4, dash: null, opacity: 0.3 },
   [DrawnKind.valley]: { name: 'valley', stroke: '#1a3d8c', width: 0.6, dash: '3 1.8', opacity: 1 },
   [DrawnKind.mountain]: { name: 'mountain', stroke: '#9a2420', width: 0.6, dash: '3 1.2 0.6 1.2', opacity: 1 },
-  [DrawnKind.valleyPrecrease]: { name: 'valley precrease', stroke: '#1a3d8c', width: 0.45, dash: '3 1.8', opacity: 0.5 },
-  [DrawnKind.mountainPrecrease]: { name: 'mountain precrease', stroke: '#9a2420', width: 0.45, dash: '3 1.2 0.6 1.2', opacity: 0.5 },
+  [DrawnKind.valleyPrecrease]: { name: 'valley-precrease', stroke: '#1a3d8c', width: 0.45, dash: '3 1.8', opacity: 0.5 },
+  [DrawnKind.mountainPrecrease]: { name: 'mountain-precrease', stroke: '#9a2420', width: 0.45, dash: '3 1.2 0.6 1.2', opacity: 0.5 },
 };
 
 const coordinate = (value: number) => String(Number((value * unit).toFixed(4)));

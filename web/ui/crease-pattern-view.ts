@@ -16,8 +16,8 @@ const kindClass: Record<DrawnKind, string> = {
   [DrawnKind.flat]: 'cp-flat',
   [DrawnKind.mountain]: 'cp-mountain',
   [DrawnKind.valley]: 'cp-valley',
-  [DrawnKind.valleyPrecrease]: 'cp-valley cp-precrease',
-  [DrawnKind.mountainPrecrease]: 'cp-mountain cp-precrease',
+  [DrawnKind.valleyPrecrease]: 'cp-valley-precrease',
+  [DrawnKind.mountainPrecrease]: 'cp-mountain-precrease',
 };
 
 function line(className: string, x0: number, y0: number, x1: number, y1: number): SVGLineElement {

@@ -139,8 +139,8 @@ test('precreases from the toolbar: valley and mountain creases stay flat and sho
   await expect(page.locator('#steps')).toContainText('Mountain crease');
   // The paper is still flat; the crease pattern shows two valley and two mountain half-diagonals.
   expect((await page.evaluate(() => window.tsuru.positions())).filter((_, i) => i % 3 === 2).every((z) => z === 0)).toBe(true);
-  await expect(page.locator('#crease-pattern line.cp-valley.cp-precrease')).toHaveCount(2);
-  await expect(page.locator('#crease-pattern line.cp-mountain.cp-precrease')).toHaveCount(2);
+  await expect(page.locator('#crease-pattern line.cp-valley-precrease')).toHaveCount(2);
+  await expect(page.locator('#crease-pattern line.cp-mountain-precrease')).toHaveCount(2);
   const file = await page.evaluate(() => window.tsuru.exportFold());
   const creases = file.edges_assignment!.map((a, e) => [a, file.edges_foldAngle![e]] as const).filter(([a]) => a !== 'B');
   expect(creases.map(([a]) => a).sort()).toEqual(['M', 'M', 'V', 'V']);
