@@ -12,7 +12,7 @@ import { mountPageControls } from './interaction/page-controls';
 import { PaperProbe, probeSourceOf } from './interaction/paper-probe';
 import { modelCentre, squashAlongView } from './interaction/squash';
 import type { AppHandle } from './kiosk/app-handle';
-import { element, fileMenuElements, stepListElements, toolbarElements } from './page-elements';
+import { element, fileMenuElements, stepListElements, toolbarElements, toolSettingsElements } from './page-elements';
 import type { PaperSession } from './paper-session';
 import { PaperScene } from './render/paper-scene';
 import { FoldHoverView } from './render/fold-hover';
@@ -63,7 +63,7 @@ export function startApp(session: PaperSession, { kiosk = false }: AppOptions = 
     mayCommit: () => (kiosk ? Promise.resolve(true) : sequences.mayDropLaterSteps()),
   });
   const controls = mountPageControls({
-    toolbar: toolbarElements(), view: element('view'), canvas, stage: element('stage'),
+    toolbar: toolbarElements(), toolSettings: toolSettingsElements(), view: element('view'), canvas, stage: element('stage'),
     helpDialog: element<HTMLDialogElement>('help-dialog'), folding, notice,
     resetView: () => scene.resetView(),
     share: () => sequences.share(),

@@ -1,4 +1,4 @@
-// The page's controls: the toolbar, the keys and the panels they open (help,
+// The page's controls: the toolbar (with the tools' settings), the keys and the panels they open (help,
 // the crease pattern beside the paper), wired to the tool manager and the
 // command queue. What each command does is runPageCommand's
 // (./page-commands); the DOM events' way to the tools is wireInput's
@@ -10,6 +10,7 @@ import { ToolManager } from '../tools/tool-manager';
 import { CreasePatternToggle } from '../ui/crease-pattern-toggle';
 import { HelpOverlay } from '../ui/help-overlay';
 import type { Notice } from '../ui/notice';
+import { mountToolSettings, type ToolSettingsElements } from '../ui/tool-settings';
 import { Toolbar, type ToolbarElements } from '../ui/toolbar';
 import type { CommandQueue } from './command-queue';
 import { wireInput } from './input-wiring';
@@ -17,6 +18,8 @@ import { runPageCommand, type PageCommand } from './page-commands';
 
 export interface PageControlsParts {
   toolbar: ToolbarElements;
+  /** The tools' settings on the toolbar (crease sense, layers, what a fold makes, behind). */
+  toolSettings: ToolSettingsElements;
   /** The element around the canvas: pointer events are taken in its capture phase. */
   view: HTMLElement;
   canvas: HTMLCanvasElement;
@@ -58,6 +61,7 @@ export function mountPageControls(parts: PageControlsParts): PageControls {
     },
   });
   toolbar.showTool(manager.activeTool);
+  mountToolSettings(parts.toolSettings, (key, value) => manager.setOption(key, value));
 
   const creasePatternPanel = new CreasePatternToggle(parts.stage, toolbar, window.innerWidth);
   const run = (command: PageCommand) =>

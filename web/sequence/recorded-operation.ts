@@ -96,6 +96,29 @@ export type RecordedOperation =
   | {
       /** The model turned over, as diagrams do (half a turn about the vertical). */
       kind: 'turnOver';
+    }
+  | {
+      /**
+       * A fold line made as paper is precreased (folded and unfolded): the
+       * segments as a `crease`'s, each crease keeping the sense as the viewer
+       * saw it.
+       */
+      kind: 'precrease';
+      segments: readonly number[];
+      sense: 'valley' | 'mountain';
+    }
+  | {
+      /**
+       * A reverse fold: the tip of the pressed face's flap beyond a line of
+       * creases mirrored across it, in between the flap's layers (inside) or
+       * round them (outside), its spine turning over.
+       */
+      kind: 'reverseFold';
+      /** A crease-pattern point inside the pressed face. */
+      face: Point2;
+      /** A crease-pattern point on a crease of the line. */
+      axis: Point2;
+      side: 'inside' | 'outside';
     };
 
 /**

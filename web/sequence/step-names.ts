@@ -3,7 +3,7 @@
 
 import type { RecordedOperation } from './recorded-operation';
 
-export type StepName = 'Crease pattern' | 'Crease' | 'Valley fold' | 'Mountain fold' | 'Collapse' | 'Squash' | 'Turn over';
+export type StepName = 'Crease pattern' | 'Crease' | 'Valley crease' | 'Mountain crease' | 'Valley fold' | 'Mountain fold' | 'Collapse' | 'Squash' | 'Turn over' | 'Inside reverse fold' | 'Outside reverse fold';
 
 /**
  * A hand fold's recorded angle is as the viewer saw it: positive towards the
@@ -17,11 +17,15 @@ export function stepName(op: RecordedOperation): StepName {
       return 'Crease pattern';
     case 'crease':
       return 'Crease';
+    case 'precrease':
+      return op.sense === 'valley' ? 'Valley crease' : 'Mountain crease';
     case 'fold':
     case 'hingeFold':
       return op.angle >= 0 ? 'Valley fold' : 'Mountain fold';
     case 'turnOver':
       return 'Turn over';
+    case 'reverseFold':
+      return op.side === 'inside' ? 'Inside reverse fold' : 'Outside reverse fold';
     case 'collapse':
       return 'Collapse';
     case 'squash':
@@ -36,7 +40,8 @@ export function stepDetail(op: RecordedOperation): string {
       const n = op.segments.length / 4;
       return n === 1 ? '1 crease' : `${n} creases`;
     }
-    case 'crease': {
+    case 'crease':
+    case 'precrease': {
       const n = op.segments.length / 4;
       return n === 1 ? '1 layer' : `${n} layers`;
     }
@@ -47,6 +52,7 @@ export function stepDetail(op: RecordedOperation): string {
       return `${Math.round(Math.abs(op.angle) / 100)}°${layers}`;
     }
     case 'turnOver':
+    case 'reverseFold':
       return '';
     case 'collapse': {
       const n = op.segments.length / 4;

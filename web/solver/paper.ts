@@ -65,6 +65,10 @@ export interface Hinge {
  * (`lifted`), the flap alone, or every layer on its side of the line.
  */
 export type Layers = 'lifted' | 'flap' | 'all';
+
+/** A fold line made as paper is precreased, as the viewer sees it: a valley or a mountain crease. */
+export type CreaseSense = 'valley' | 'mountain';
+const senseCode = (sense: CreaseSense | undefined): number | undefined => (sense === undefined ? undefined : sense === 'valley' ? 1 : -1);
 const layerCodes: Record<Layers, number> = { lifted: 0, flap: 1, all: 2 };
 
 /**
@@ -247,6 +251,10 @@ export class Paper {
     return this.raw.edges();
   }
   /** Stride 2: the faces of each edge (`NO_FACE`: none). */
+  /** One per edge: the sense its crease was made with (1 valley, −1 mountain, from the paper's front; 0 none). */
+  edgeSenses(): Int8Array {
+    return this.raw.edgeSenses();
+  }
   edgeFaces(): Uint32Array {
     return this.raw.edgeFaces();
   }
@@ -393,11 +401,11 @@ export class Paper {
   // ---------------------------------------------------------------- recording
 
   /** Commits a fold line seen in perspective: recorded, the paper back to before, the record applied. */
-  commitPerspective(eye: Vec3, rayA: Vec3, rayB: Vec3): Commit {
-    return commit(call(() => this.raw.commitPerspective(f64(eye), f64(rayA), f64(rayB))));
+  commitPerspective(eye: Vec3, rayA: Vec3, rayB: Vec3, sense?: CreaseSense): Commit {
+    return commit(call(() => this.raw.commitPerspective(f64(eye), f64(rayA), f64(rayB), senseCode(sense))));
   }
-  commitOrthographic(a: Vec3, b: Vec3, view: Vec3): Commit {
-    return commit(call(() => this.raw.commitOrthographic(f64(a), f64(b), f64(view))));
+  commitOrthographic(a: Vec3, b: Vec3, view: Vec3, sense?: CreaseSense): Commit {
+    return commit(call(() => this.raw.commitOrthographic(f64(a), f64(b), f64(view), senseCode(sense))));
   }
   /** Commits a whole fold of `face` about `edge` by `angle` (the rotation gesture's sense). */
   commitRotate(face: number, edge: number, angle: number): Commit {
@@ -418,6 +426,21 @@ export class Paper {
   /** The fold `commitRotate` would record, without making it. */
   recordFold(face: number, edge: number, angle: number): Uint8Array {
     return call(() => this.raw.recordFold(face, edge, angle));
+  }
+  /** The collapses of the precreases that move the world point `press` of `face`: each recorded collapse (bytes) and where it lands the press. */
+  planCollapses(face: number, press: Vec3): { operation: Uint8Array; landing: Vec3 }[] {
+    return read(call(() => this.raw.planCollapses(face, f64(press))), (plans) => {
+      const landings = plans.landings;
+      return Array.from({ length: plans.count }, (_, k) => ({ operation: plans.operation(k), landing: vec3(landings.subarray(3 * k, 3 * k + 3)) }));
+    });
+  }
+  /** Plans a reverse fold of the tip of `face`'s flap beyond the line of its crease `edge`: the operation's bytes. */
+  planReverseFold(face: number, edge: number, outside: boolean): Uint8Array {
+    return call(() => this.raw.planReverseFold(face, edge, outside));
+  }
+  /** Commits an operation the solver planned (its bytes), as it is. */
+  commitOperation(operation: Uint8Array): Commit {
+    return commit(call(() => this.raw.commitOperation(operation)));
   }
   /** Commits turning the model over (half a turn about the vertical line through its middle). */
   commitTurnOver(): Commit {

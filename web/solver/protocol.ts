@@ -13,7 +13,7 @@
 // encodes and decodes them; the worker hands them to the solver as they are.
 
 import { modelBuffersOf, type ModelBuffers } from './model-buffers';
-import type { Hinge, Layers } from './paper';
+import type { CreaseSense, Hinge, Layers } from './paper';
 
 // ------------------------------------------------------------------ model data
 
@@ -27,6 +27,21 @@ export const EdgeKind = {
   valley: 3,
 } as const;
 export type EdgeKind = (typeof EdgeKind)[keyof typeof EdgeKind];
+
+/**
+ * How a line is drawn: its `EdgeKind`, or for an unfolded crease made with a
+ * sense (a precrease) that sense, seen from the paper's front.
+ */
+export const DrawnKind = { ...EdgeKind, valleyPrecrease: 4, mountainPrecrease: 5 } as const;
+export type DrawnKind = (typeof DrawnKind)[keyof typeof DrawnKind];
+
+/** The drawn kind of edge `e` of a model. */
+export function drawnKind(model: Pick<ModelBuffers, 'edges' | 'edgeSenses'>, e: number): DrawnKind {
+  const kind = model.edges[e * 3 + 2]! as EdgeKind;
+  if (kind !== EdgeKind.flat) return kind;
+  const sense = model.edgeSenses[e]!;
+  return sense > 0 ? DrawnKind.valleyPrecrease : sense < 0 ? DrawnKind.mountainPrecrease : kind;
+}
 
 /** How far the spring relaxation has got. */
 export interface RelaxStatus {
@@ -62,6 +77,8 @@ export type PaperOperation =
       eye: Vec3;
       rayA: Vec3;
       rayB: Vec3;
+      /** A precrease of this sense, as the viewer sees it; none: a plain crease. */
+      sense?: CreaseSense;
     }
   | {
       kind: 'splitOrthographic';
@@ -69,6 +86,8 @@ export type PaperOperation =
       pointA: Vec3;
       pointB: Vec3;
       viewDirection: Vec3;
+      /** A precrease of this sense, as the viewer sees it; none: a plain crease. */
+      sense?: CreaseSense;
     }
   | { kind: 'rotate'; face: number; edge: number; angleRadians: number }
   | {
@@ -78,7 +97,12 @@ export type PaperOperation =
       point: Vec3;
       factor: number;
     }
-  | { kind: 'turnOver' };
+  | { kind: 'turnOver' }
+  | {
+      kind: 'recorded';
+      /** An operation the solver planned (a compound fold), committed as it is: a log of one operation's bytes. */
+      operation: Uint8Array;
+    };
 
 // ------------------------------------------------------------------ requests
 
@@ -106,6 +130,21 @@ export type SolverRequest =
       upward: boolean;
     }
   | { kind: 'beginHingeRotation'; id: number; face: number; edge: number; layers: Layers; upward: boolean }
+  | {
+      kind: 'planCollapses';
+      id: number;
+      /** The pressed face and the world point pressed on it. */
+      face: number;
+      point: Vec3;
+    }
+  | {
+      kind: 'planReverseFold';
+      id: number;
+      /** The tip of `face`'s flap beyond the line of its hinge crease `edge`, inside or outside. */
+      face: number;
+      edge: number;
+      outside: boolean;
+    }
   | { kind: 'setRotation'; id: number; angleRadians: number }
   | { kind: 'endRotation'; id: number }
   | { kind: 'cancelRotation'; id: number }
@@ -169,6 +208,11 @@ export interface ResponsePayloads {
   };
   movingFaces: { /** Sorted face handles. */ faces: Uint32Array };
   beginHingeRotation: Record<string, never>;
+  planCollapses: {
+    /** Each collapse of the precreases that moves the press: its recorded operation (a log of one) and where it lands the press. */
+    plans: { operation: Uint8Array; landing: Vec3 }[];
+  };
+  planReverseFold: { /** The planned reverse fold, a log of one operation's bytes. */ operation: Uint8Array };
   setRotation: Record<string, never>;
   endRotation: { snapshot: Uint8Array; /** The fold, as the operation log records it (a log of one operation's bytes). */ recorded: Uint8Array };
   cancelRotation: Record<string, never>;
@@ -265,6 +309,12 @@ export function transferablesOf(message: SolverRequest | WorkerMessage): ArrayBu
       break;
     case 'movingFaces':
       if ('faces' in message) buffers.push(message.faces.buffer);
+      break;
+    case 'planReverseFold':
+      if ('operation' in message) buffers.push(message.operation.buffer);
+      break;
+    case 'planCollapses':
+      if ('plans' in message) buffers.push(...message.plans.map((plan) => plan.operation.buffer));
       break;
     case 'hello':
     case 'replayProgress':

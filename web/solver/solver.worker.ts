@@ -126,15 +126,17 @@ function relaxSlice(): void {
 function commitOperation(p: Paper, operation: PaperOperation): Commit {
   switch (operation.kind) {
     case 'splitPerspective':
-      return p.commitPerspective(operation.eye, operation.rayA, operation.rayB);
+      return p.commitPerspective(operation.eye, operation.rayA, operation.rayB, operation.sense);
     case 'splitOrthographic':
-      return p.commitOrthographic(operation.pointA, operation.pointB, operation.viewDirection);
+      return p.commitOrthographic(operation.pointA, operation.pointB, operation.viewDirection, operation.sense);
     case 'rotate':
       return p.commitRotate(operation.face, operation.edge, operation.angleRadians);
     case 'squash':
       return p.commitSquash(operation.direction, operation.point, operation.factor);
     case 'turnOver':
       return p.commitTurnOver();
+    case 'recorded':
+      return p.commitOperation(operation.operation);
     default:
       return assertNever(operation);
   }
@@ -191,6 +193,10 @@ function handle(request: SolverRequest): Payload<SolverRequestKind> {
       return requirePaper().hinges(request.face, request.point) satisfies Payload<'hinges'>;
     case 'movingFaces':
       return { faces: requirePaper().movingFaces(request.face, request.edge, request.layers, request.upward) } satisfies Payload<'movingFaces'>;
+    case 'planCollapses':
+      return { plans: requirePaper().planCollapses(request.face, request.point) } satisfies Payload<'planCollapses'>;
+    case 'planReverseFold':
+      return { operation: requirePaper().planReverseFold(request.face, request.edge, request.outside) } satisfies Payload<'planReverseFold'>;
     case 'beginHingeRotation': {
       finishRelaxing();
       requirePaper().beginHingeRotation(request.face, request.edge, request.layers, request.upward);

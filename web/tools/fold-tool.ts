@@ -13,9 +13,11 @@
 // in order, so the final setRotation, endRotation and cancelRotation are sent
 // without waiting.
 
+import type { RecordedOperation } from '../sequence/recorded-operation';
 import type { Hinge } from '../solver/paper';
 import type { PaperOperation } from '../solver/protocol';
 import { FoldCommitting } from './fold/committing';
+import { FoldCompounding } from './fold/compounding';
 import { FoldIdle } from './fold/idle';
 import { FoldPressing } from './fold/pressing';
 import { FoldRotating } from './fold/rotating';
@@ -36,7 +38,7 @@ import type { Vec3 } from './vec3';
 
 export { foldMessages } from './fold/messages';
 
-export type FoldStateId = 'idle' | 'pressing' | 'rotating' | 'committing';
+export type FoldStateId = 'idle' | 'pressing' | 'rotating' | 'committing' | 'compounding';
 
 /** Everything about the rotation in progress. */
 export interface FoldGesture {
@@ -77,6 +79,10 @@ export interface FoldGesture {
   preferred: number;
   /** The one chosen (by the drag when there are several), once chosen. */
   hinge: Hinge | null;
+  /** A compound fold the solver planned for that line (the tool's fold kind is not a plain fold). */
+  planned: RecordedOperation | null;
+  /** For a collapse, where it lands the pressed point (its preview follows the pointer's way there). */
+  landing: Vec3 | null;
 }
 
 export class FoldTool extends Tool<FoldStateId> {
@@ -86,6 +92,7 @@ export class FoldTool extends Tool<FoldStateId> {
     pressing: new FoldPressing(this),
     rotating: new FoldRotating(this),
     committing: new FoldCommitting(this),
+    compounding: new FoldCompounding(this),
   };
 
   gesture: FoldGesture | null = null;
@@ -124,6 +131,8 @@ export class FoldTool extends Tool<FoldStateId> {
       hinges: null,
       preferred: -1,
       hinge: null,
+      planned: null,
+      landing: null,
     };
     return this.gesture;
   }
@@ -160,7 +169,7 @@ export class FoldTool extends Tool<FoldStateId> {
     }
     this.hoverAsked = event;
     const layers = event[this.options.allLayersModifier] ? 'all' : this.options.foldLayers;
-    const upward = !event[this.options.foldBehindModifier];
+    const upward = !this.foldsBehind(event);
     const asked = event;
     const show = async () => {
       const { hinges, preferred } = await ctx.hinges(hit.face, hit.world);
@@ -227,7 +236,7 @@ export class FoldTool extends Tool<FoldStateId> {
       }
       flat = g.rawAngle >= 0 ? Math.PI : -Math.PI;
     } else {
-      const sign = event[this.options.foldBehindModifier] ? -g.side : g.side;
+      const sign = this.foldsBehind(event) ? -g.side : g.side;
       const hit = followPointer(disc, (p) => this.ctx.project(p), pointer, sign > 0 ? 0 : -Math.PI, sign > 0 ? Math.PI : 0, g.rawAngle);
       g.rawAngle = hit.angle;
       g.cursor = hit.point;

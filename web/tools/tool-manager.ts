@@ -51,6 +51,12 @@ export class ToolManager {
     return this.active.state;
   }
 
+  /** Changes a setting of both tools (the toolbar's options: precrease sense, layers, folding behind). */
+  setOption<K extends keyof ToolOptions>(key: K, value: ToolOptions[K]): void {
+    this.crease.options[key] = value;
+    this.fold.options[key] = value;
+  }
+
   setTool(tool: ToolId, reason: ToolChangeReason = 'user'): void {
     if (tool === this.activeId) return;
     this.active.deactivate();
@@ -107,6 +113,9 @@ function withSuggestions(ctx: ToolContext, suggestTool: (tool: ToolId) => void):
     edgeEndpoints: (edge) => ctx.edgeEndpoints(edge),
     hinges: (face, world) => ctx.hinges(face, world),
     beginRotation: (face, edge, layers, upward) => ctx.beginRotation(face, edge, layers, upward),
+    planFold: (face, edge, kind) => ctx.planFold(face, edge, kind),
+    planCollapses: (face, world) => ctx.planCollapses(face, world),
+    previewFold: (operation, t) => ctx.previewFold(operation, t),
     movingFaces: ctx.movingFaces ? (face, edge, layers, upward) => ctx.movingFaces!(face, edge, layers, upward) : undefined,
     setRotation: (angle) => ctx.setRotation(angle),
     endRotation: () => ctx.endRotation(),

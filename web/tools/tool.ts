@@ -19,7 +19,7 @@
 import type { RecordedOperation } from '../sequence/recorded-operation';
 import type { PaperOperation } from '../solver/protocol';
 import type { FoldLayers } from '../sequence/recorded-operation';
-import type { Hinge } from '../solver/paper';
+import type { CreaseSense, Hinge } from '../solver/paper';
 import type { Disc, Ray } from './rotation-angle';
 import type { ScreenGeometry, ScreenPoint, SnapResult, Vec2 } from './snapping';
 import type { Vec3 } from './vec3';
@@ -153,6 +153,16 @@ export interface ToolContext {
    * viewer (`upward`) or behind.
    */
   beginRotation(face: number, edge: number, layers: FoldLayers, upward: boolean): Promise<void>;
+  /**
+   * Plans a compound fold of the tip of `face`'s flap beyond the line of its
+   * hinge crease `edge` (a reverse fold, inside or outside): the operation to
+   * preview and commit; throws, saying why, when it cannot be made there.
+   */
+  planFold(face: number, edge: number, kind: CompoundFold): Promise<RecordedOperation>;
+  /** The collapses of the sheet's precreases that move the pressed point, and where each lands it. */
+  planCollapses(face: number, world: Vec3): Promise<{ operation: RecordedOperation; landing: Vec3 }[]>;
+  /** Shows the paper `t` (0–1) of the way through a planned compound fold, without making it (t = 0: as it is). */
+  previewFold(operation: RecordedOperation, t: number): Promise<void>;
   /** The faces that would turn so (for the highlight before a press); optional. */
   movingFaces?(face: number, edge: number, layers: FoldLayers, upward: boolean): Promise<readonly number[]>;
   setRotation(angleRadians: number): Promise<void>;
@@ -214,7 +224,18 @@ export interface ToolOptions {
   allLayersModifier: Modifier;
   /** With several lines to fold about, the drag goes this far (CSS pixels) before its direction chooses one. */
   hingeChoicePx: number;
+  /** Folds go behind (mountain folds) without the modifier, and with it towards the viewer (a toggle for touch). */
+  foldBehind: boolean;
+  /** Fold lines are plain creases, or precreases of this sense as the viewer sees it (folded and unfolded). */
+  creaseSense: 'plain' | CreaseSense;
+  /** What a drag of the Fold tool makes: a fold about the line, or a compound fold of the tip beyond it. */
+  foldKind: 'fold' | CompoundFold | 'collapse';
+  /** A compound fold is made when released past this share of its way (0–1); before, it goes back. */
+  compoundCommitShare: number;
 }
+
+/** The compound folds the Fold tool makes by one drag about a line. */
+export type CompoundFold = 'insideReverse' | 'outsideReverse';
 
 export const defaultToolOptions: ToolOptions = {
   snapOffModifier: 'altKey',
@@ -228,6 +249,10 @@ export const defaultToolOptions: ToolOptions = {
   foldLayers: 'lifted',
   allLayersModifier: 'ctrlKey',
   hingeChoicePx: 6,
+  foldBehind: false,
+  creaseSense: 'plain',
+  foldKind: 'fold',
+  compoundCommitShare: 0.5,
 };
 
 /** One state of a tool; every handler is optional. */
@@ -365,6 +390,11 @@ export abstract class Tool<TStateId extends string> {
   /** Whether snapping is on for this event (the modifier is not held). */
   snappingEnabled(event: Pick<ToolPointerEvent, Modifier>): boolean {
     return !event[this.options.snapOffModifier];
+  }
+
+  /** Whether a fold goes behind (a mountain fold as seen): the toggle, reversed while the modifier is held. */
+  foldsBehind(event: Pick<ToolPointerEvent, Modifier>): boolean {
+    return event[this.options.foldBehindModifier] !== this.options.foldBehind;
   }
 
   /** For states: stop following the pointer (a gesture that ended on its own). */

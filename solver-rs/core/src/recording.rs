@@ -13,7 +13,7 @@
 
 use glam::{DVec2, DVec3};
 
-use crate::hinges::{crease_at_cp, hinges_of, line_of, moving_faces, towards_viewer_sign, Hinge, Layers};
+use crate::hinges::{crease_at_cp, hinges_of, line_of, moving_faces, reverse_fold_targets, towards_viewer_sign, Hinge, Layers};
 use crate::import::paper_from_crease_pattern;
 use crate::kinematics::creases_on_segment;
 use crate::model::{EdgeId, FaceId, Paper};
@@ -63,15 +63,19 @@ impl From<SheetError> for OperationError {
 
 /// The creases a split made, as a recorded fold line.
 pub fn record_crease(paper: &Paper, creases: &[EdgeId]) -> Operation {
-    let segments = creases
+    Operation::Crease { segments: grid_segments(paper, creases) }
+}
+
+/// The crease-pattern segments of creases, on the grid.
+fn grid_segments(paper: &Paper, creases: &[EdgeId]) -> Vec<GridSegment> {
+    creases
         .iter()
         .map(|&e| {
             let edge = &paper.edges[e as usize];
             let (a, b) = (paper.cp[edge.a as usize], paper.cp[edge.b as usize]);
             [to_grid(a.x), to_grid(a.y), to_grid(b.x), to_grid(b.y)]
         })
-        .collect();
-    Operation::Crease { segments }
+        .collect()
 }
 
 /// A fold of face `f` about its crease `e` by `angle` radians (right-handed
@@ -137,6 +141,25 @@ pub fn record_hinge_fold(paper: &Paper, f: FaceId, e: EdgeId, angle: f64, layers
     })
 }
 
+/// A reverse fold of the tip of face `f`'s flap beyond the line of crease
+/// `e`, as recorded: a point inside the face, one on the crease.
+pub fn record_reverse_fold(paper: &Paper, f: FaceId, e: EdgeId, outside: bool) -> Result<Operation, OperationError> {
+    let Operation::HingeFold { face, axis, .. } = record_hinge_fold(paper, f, e, 0.0, Layers::Flap)? else {
+        return Err(OperationError::new("not-there", "no such fold"));
+    };
+    Ok(Operation::ReverseFold { face, axis, outside })
+}
+
+/// A recorded reverse fold found again: the face that stays still and the
+/// creases it drives, with their angles (radians).
+pub fn locate_reverse_fold(paper: &Paper, face: [i64; 2], axis: [i64; 2], outside: bool) -> Result<(FaceId, Vec<(EdgeId, f64)>), OperationError> {
+    let not_there = || OperationError::new("not-there", "this reverse fold refers to paper that is not there");
+    let f = paper.face_at_cp(point_of(face)).ok_or_else(not_there)?;
+    let e = crease_at_cp(paper, point_of(axis)).ok_or_else(not_there)?;
+    let line = line_of(paper, e).ok_or_else(not_there)?;
+    reverse_fold_targets(paper, f, &line, outside).map_err(|e| OperationError::new(e.reason(), e.to_string()))
+}
+
 /// A recorded hinge fold found again: the pressed face, a crease of the
 /// line, the angle in the rotation gesture's sense, and the faces that turn.
 #[derive(Clone, Debug, PartialEq)]
@@ -176,13 +199,6 @@ pub fn record_collapse(face: DVec2, segments: &[[DVec2; 2]], angles: &[f64]) -> 
         face: [to_grid(face.x), to_grid(face.y)],
         segments: segments.iter().map(|[p, q]| [to_grid(p.x), to_grid(p.y), to_grid(q.x), to_grid(q.y)]).collect(),
         angles: angles.iter().map(|&a| angle_steps(a)).collect(),
-    }
-}
-
-/// A crease pattern from a file, as the first step of a log.
-pub fn record_crease_pattern(segments: &[[DVec2; 2]]) -> Operation {
-    Operation::CreasePattern {
-        segments: segments.iter().map(|[p, q]| [to_grid(p.x), to_grid(p.y), to_grid(q.x), to_grid(q.y)]).collect(),
     }
 }
 
@@ -278,6 +294,11 @@ pub fn apply(sheet: &mut Sheet, op: &Operation) -> Result<Applied, OperationErro
             let creases = sheet.crease_along(&segments_of(segments))?;
             Ok(Applied { faces_split: creases.len() as u32, creases })
         }
+        Operation::Precrease { segments, valley } => {
+            let creases = sheet.crease_along(&segments_of(segments))?;
+            give_sense(&mut sheet.paper, &creases, *valley);
+            Ok(Applied { faces_split: creases.len() as u32, creases })
+        }
         &Operation::Fold { face, axis, angle } => {
             let fold = locate_fold(&sheet.paper, face, axis, angle)?;
             sheet.rotate_face(fold.face, fold.edge, fold.angle, FOLD_STEP)?;
@@ -306,6 +327,23 @@ pub fn apply(sheet: &mut Sheet, op: &Operation) -> Result<Applied, OperationErro
             sheet.turn_over()?;
             Ok(Applied::default())
         }
+        &Operation::ReverseFold { face, axis, outside } => {
+            let (fixed, targets) = locate_reverse_fold(&sheet.paper, face, axis, outside)?;
+            sheet.fold_creases(fixed, &targets)?;
+            Ok(Applied::default())
+        }
+    }
+}
+
+/// Gives the creases the sense `valley` (or mountain) as seen from the
+/// viewer (+z): in the paper's own terms a valley seen is a valley of a
+/// face whose front faces the viewer, a mountain of one turned over.
+fn give_sense(paper: &mut Paper, creases: &[EdgeId], valley: bool) {
+    let seen: i8 = if valley { 1 } else { -1 };
+    for &e in creases {
+        let face = paper.edges[e as usize].faces[0];
+        let facing = if paper.face_normal(face).z < 0.0 { -1 } else { 1 };
+        paper.edges[e as usize].sense = seen * facing;
     }
 }
 
@@ -316,6 +354,9 @@ pub fn apply(sheet: &mut Sheet, op: &Operation) -> Result<Applied, OperationErro
 pub enum Gesture {
     /// A fold line drawn through the camera (creases every layer under it).
     Crease(Wedge),
+    /// The same, precreased: every crease it makes gets the sense (valley:
+    /// towards the viewer) as seen.
+    Precrease { wedge: Wedge, valley: bool },
     /// Face `face` turned about its crease `edge` by `angle` (radians,
     /// right-handed about the edge's a → b).
     Rotate { face: FaceId, edge: EdgeId, angle: f64 },
@@ -326,6 +367,20 @@ pub enum Gesture {
     Collapse { face: DVec2, segments: Vec<[DVec2; 2]>, angles: Vec<f64> },
     /// The model turned over.
     TurnOver,
+    /// An operation the engine planned for the page (a compound fold: see
+    /// `Folding::plan_reverse_fold`), committed as it is.
+    Recorded(Operation),
+}
+
+impl Gesture {
+    /// A fold line: plain (`sense` 0), or precreased as a valley (+1) or a
+    /// mountain (−1) crease, as the viewer sees it.
+    pub fn fold_line(wedge: Wedge, sense: i8) -> Gesture {
+        match sense {
+            0 => Gesture::Crease(wedge),
+            s => Gesture::Precrease { wedge, valley: s > 0 },
+        }
+    }
 }
 
 /// A committed gesture.
@@ -428,18 +483,6 @@ impl Folding {
         Ok(self.last_creases.len() as u32)
     }
 
-    /// The crease-pattern segments of the creases the last split made.
-    pub fn last_crease_segments(&self) -> Vec<[DVec2; 2]> {
-        let paper = &self.sheet.paper;
-        self.last_creases
-            .iter()
-            .map(|&e| {
-                let edge = &paper.edges[e as usize];
-                [paper.cp[edge.a as usize], paper.cp[edge.b as usize]]
-            })
-            .collect()
-    }
-
     /// Records a fold without making it (what `commit` would record).
     pub fn record_fold(&self, face: FaceId, edge: EdgeId, angle: f64) -> Result<Operation, OperationError> {
         record_fold(&self.sheet.paper, face, edge, angle)
@@ -449,7 +492,7 @@ impl Folding {
     /// counted as a change for settling: a replay settles it fully).
     pub fn apply(&mut self, op: &Operation) -> Result<Applied, OperationError> {
         let applied = apply(&mut self.sheet, op)?;
-        if matches!(op, Operation::Crease { .. } | Operation::CreasePattern { .. }) {
+        if matches!(op, Operation::Crease { .. } | Operation::Precrease { .. } | Operation::CreasePattern { .. }) {
             self.last_creases.clone_from(&applied.creases);
         }
         Ok(applied)
@@ -462,10 +505,13 @@ impl Folding {
             Gesture::Crease(ref wedge) => {
                 (self.crease(wedge)? > 0).then(|| record_crease(&self.sheet.paper, &self.last_creases))
             }
+            Gesture::Precrease { ref wedge, valley } => (self.crease(wedge)? > 0)
+                .then(|| Operation::Precrease { segments: grid_segments(&self.sheet.paper, &self.last_creases), valley }),
             Gesture::Rotate { face, edge, angle } => Some(record_fold(&self.sheet.paper, face, edge, angle)?),
             Gesture::Squash { direction, point, factor } => Some(record_squash(direction, point, factor)),
             Gesture::Collapse { face, ref segments, ref angles } => Some(record_collapse(face, segments, angles)),
             Gesture::TurnOver => Some(Operation::TurnOver),
+            Gesture::Recorded(ref op) => Some(op.clone()),
         })
     }
 
@@ -582,15 +628,53 @@ impl Folding {
         Ok(true)
     }
 
-    /// The positions `t` (0–1) of the way through a recorded collapse,
-    /// without making it: a frame of its animation.
+    /// The positions `t` (0–1) of the way through a recorded collapse or
+    /// reverse fold, without making it: a frame of its animation (or of its
+    /// preview while the hand drags it).
     pub fn collapse_frame(&mut self, op: &Operation, t: f64) -> Result<Vec<DVec3>, OperationError> {
-        let Operation::Collapse { face, segments, angles } = op else {
-            return Err(OperationError::new("not-a-collapse", "the operation is not a collapse"));
+        let (f, targets) = match *op {
+            Operation::Collapse { face, ref segments, ref angles } => locate_collapse(&self.sheet.paper, face, segments, angles)?,
+            Operation::ReverseFold { face, axis, outside } => locate_reverse_fold(&self.sheet.paper, face, axis, outside)?,
+            _ => return Err(OperationError::new("not-a-collapse", "the operation is not a collapse")),
         };
         self.settle_finish();
-        let (f, targets) = locate_collapse(&self.sheet.paper, *face, segments, angles)?;
         Ok(self.sheet.collapse_frame(f, &targets, t)?)
+    }
+
+    /// Plans the collapses of the sheet's precreases that move the point
+    /// `press` of face `face` (`crate::collapses`), each as the recorded
+    /// collapse to preview and commit, with where it lands the press.
+    pub fn plan_collapses(&self, face: FaceId, press: DVec3) -> Vec<(Operation, DVec3)> {
+        let paper = &self.sheet.paper;
+        crate::collapses::collapses(paper, face, press)
+            .into_iter()
+            .filter_map(|c| {
+                let fixed = paper.face_cp_centroid(c.fixed);
+                let inside = point_inside(paper, c.fixed, fixed)?;
+                let segments: Vec<[DVec2; 2]> = c
+                    .targets
+                    .iter()
+                    .map(|&(e, _)| {
+                        let edge = &paper.edges[e as usize];
+                        [paper.cp[edge.a as usize], paper.cp[edge.b as usize]]
+                    })
+                    .collect();
+                let angles: Vec<f64> = c.targets.iter().map(|t| t.1).collect();
+                Some((record_collapse(inside, &segments, &angles), c.landing))
+            })
+            .collect()
+    }
+
+    /// Plans a reverse fold of the tip of face `face`'s flap beyond the line
+    /// of its hinge crease `edge` (inside, or `outside`): the operation to
+    /// preview with `collapse_frame` and commit as `Gesture::Recorded`.
+    /// Refused (nothing planned) when it cannot be made there.
+    pub fn plan_reverse_fold(&self, face: FaceId, edge: EdgeId, outside: bool) -> Result<Operation, OperationError> {
+        let op = record_reverse_fold(&self.sheet.paper, face, edge, outside)?;
+        if let Operation::ReverseFold { face, axis, outside } = op {
+            locate_reverse_fold(&self.sheet.paper, face, axis, outside)?;
+        }
+        Ok(op)
     }
 }
 

@@ -19,6 +19,29 @@ fn operation_of(bytes: &[u8]) -> Result<Operation, JsValue> {
     read_operation_bytes(bytes).map_err(decode_error)
 }
 
+/// Collapses planned for a press: operation k (a log of one) lands the
+/// press at `landings[3k..3k+3]`.
+#[wasm_bindgen]
+pub struct CollapsePlans {
+    operations: Vec<Vec<u8>>,
+    landings: Vec<f64>,
+}
+
+#[wasm_bindgen]
+impl CollapsePlans {
+    #[wasm_bindgen(getter)]
+    pub fn count(&self) -> u32 {
+        self.operations.len() as u32
+    }
+    pub fn operation(&self, k: u32) -> Vec<u8> {
+        self.operations.get(k as usize).cloned().unwrap_or_default()
+    }
+    #[wasm_bindgen(getter)]
+    pub fn landings(&self) -> Vec<f64> {
+        self.landings.clone()
+    }
+}
+
 /// A committed gesture.
 #[wasm_bindgen]
 pub struct Commit {
@@ -54,14 +77,16 @@ impl PaperHandle {
     /// recorded on the live paper, the paper back to its state before, the
     /// recorded operation applied — what a replay gives.
     #[wasm_bindgen(js_name = commitPerspective)]
-    pub fn commit_perspective(&mut self, eye: &[f64], ray_a: &[f64], ray_b: &[f64]) -> Result<Commit, JsValue> {
-        self.commit(&Gesture::Crease(perspective(eye, ray_a, ray_b)?))
+    /// `sense`: none or 0 a plain crease, 1 a valley and −1 a mountain
+    /// precrease, as the viewer sees it.
+    pub fn commit_perspective(&mut self, eye: &[f64], ray_a: &[f64], ray_b: &[f64], sense: Option<i8>) -> Result<Commit, JsValue> {
+        self.commit(&Gesture::fold_line(perspective(eye, ray_a, ray_b)?, sense.unwrap_or(0)))
     }
 
     /// The same with an orthographic camera.
     #[wasm_bindgen(js_name = commitOrthographic)]
-    pub fn commit_orthographic(&mut self, a: &[f64], b: &[f64], view: &[f64]) -> Result<Commit, JsValue> {
-        self.commit(&Gesture::Crease(orthographic(a, b, view)?))
+    pub fn commit_orthographic(&mut self, a: &[f64], b: &[f64], view: &[f64], sense: Option<i8>) -> Result<Commit, JsValue> {
+        self.commit(&Gesture::fold_line(orthographic(a, b, view)?, sense.unwrap_or(0)))
     }
 
     /// Commits a whole fold of `face` about its crease `edge` by `angle`
@@ -76,6 +101,34 @@ impl PaperHandle {
     #[wasm_bindgen(js_name = commitSquash)]
     pub fn commit_squash(&mut self, direction: &[f64], point: &[f64], factor: f64) -> Result<Commit, JsValue> {
         self.commit(&Gesture::Squash { direction: vec3(direction)?, point: vec3(point)?, factor })
+    }
+
+    /// Commits an operation the engine planned (a compound fold, see
+    /// `planReverseFold`), as it is: a log of one operation's bytes.
+    #[wasm_bindgen(js_name = commitOperation)]
+    pub fn commit_operation(&mut self, operation: &[u8]) -> Result<Commit, JsValue> {
+        self.commit(&Gesture::Recorded(operation_of(operation)?))
+    }
+
+    /// Plans the collapses of the sheet's precreases that move the point
+    /// `press` (world) of face `face`: each a recorded collapse to preview
+    /// with `collapseFrame` and commit with `commitOperation`, with where it
+    /// lands the press.
+    #[wasm_bindgen(js_name = planCollapses)]
+    pub fn plan_collapses(&self, face: u32, press: &[f64]) -> Result<CollapsePlans, JsValue> {
+        let plans = self.folding.plan_collapses(face, vec3(press)?);
+        Ok(CollapsePlans {
+            operations: plans.iter().map(|(op, _)| encode_operation(op)).collect(),
+            landings: plans.iter().flat_map(|(_, p)| [p.x, p.y, p.z]).collect(),
+        })
+    }
+
+    /// Plans a reverse fold of the tip of face `face`'s flap beyond the line
+    /// of its hinge crease `edge` (inside, or `outside`): the operation's
+    /// bytes, to preview with `collapseFrame` and commit with `commitOperation`.
+    #[wasm_bindgen(js_name = planReverseFold)]
+    pub fn plan_reverse_fold(&self, face: u32, edge: u32, outside: bool) -> Result<Vec<u8>, JsValue> {
+        Ok(encode_operation(&self.folding.plan_reverse_fold(face, edge, outside).map_err(operation_error)?))
     }
 
     /// Commits turning the model over (half a turn about the vertical line through its middle).

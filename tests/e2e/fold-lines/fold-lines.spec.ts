@@ -100,7 +100,7 @@ test('with Ctrl held at the press, every layer at the corner turns', async ({ pa
 test('turn over: the model turns as diagrams do, is a step, and a fold towards the viewer is then still a valley fold', async ({ page }) => {
   await openTsuru(page);
   await drawLine(page, [0, 0.5], [1, 0.5]);
-  await page.getByRole('button', { name: 'Turn over' }).click();
+  await page.locator('#turn-over').click();
   await settle(page);
   // The corner (0, 0) is now on the right, the paper's back towards the viewer.
   expect(distance(await whereIs(page, [0, 0]), [1, 0, 0])).toBeLessThan(1e-6);
@@ -121,4 +121,100 @@ test('turn over: the model turns as diagrams do, is a step, and a fold towards t
     await settle(page);
   }
   expect(await page.evaluate(() => window.tsuru.state())).toMatchObject({ faces: 1, operations: 0 });
+});
+
+test('precreases from the toolbar: valley and mountain creases stay flat and show and export their sense', async ({ page }) => {
+  const log = await openTsuru(page);
+  await page.locator('#crease-sense').selectOption('valley');
+  await drawLine(page, [0, 0], [1, 1]);
+  await page.keyboard.press('c');
+  await page.locator('#crease-sense').selectOption('mountain');
+  await drawLine(page, [1, 0], [0, 1]);
+  const ops = await page.evaluate(() => window.tsuru.ops());
+  expect(ops).toEqual([
+    { kind: 'precrease', segments: [0, 0, 1, 1], sense: 'valley' },
+    { kind: 'precrease', segments: expect.any(Array), sense: 'mountain' },
+  ]);
+  await expect(page.locator('#steps')).toContainText('Valley crease');
+  await expect(page.locator('#steps')).toContainText('Mountain crease');
+  // The paper is still flat; the crease pattern shows two valley and two mountain half-diagonals.
+  expect((await page.evaluate(() => window.tsuru.positions())).filter((_, i) => i % 3 === 2).every((z) => z === 0)).toBe(true);
+  await expect(page.locator('#crease-pattern line.cp-valley-precrease')).toHaveCount(2);
+  await expect(page.locator('#crease-pattern line.cp-mountain-precrease')).toHaveCount(2);
+  const file = await page.evaluate(() => window.tsuru.exportFold());
+  const creases = file.edges_assignment!.map((a, e) => [a, file.edges_foldAngle![e]] as const).filter(([a]) => a !== 'B');
+  expect(creases.map(([a]) => a).sort()).toEqual(['M', 'M', 'V', 'V']);
+  expect(creases.every(([, angle]) => angle === 0)).toBe(true);
+  expect(log.errors).toEqual([]);
+});
+
+test('for touch, the toolbar turns folds behind and takes all layers without modifier keys', async ({ page }) => {
+  await openTsuru(page);
+  await drawLine(page, [0, 0.5], [1, 0.5]);
+  await page.locator('#fold-behind').click();
+  await expect(page.locator('#fold-behind')).toHaveAttribute('aria-pressed', 'true');
+  expect(Math.abs((await foldOnto(page, [0.5, 0.95], [0.5, 0.05]))!)).toBe(180);
+  expect((await page.evaluate(() => window.tsuru.ops())).at(-1)).toMatchObject({ kind: 'hingeFold', angle: -18000 });
+  await page.locator('#fold-behind').click();
+  await page.keyboard.press('c');
+  await drawLine(page, [0.75, 0], [1, 0.25], [2, 2]);
+  await page.locator('#fold-layers').selectOption('all');
+  expect(Math.abs((await foldOnto(page, [0.97, 0.03], [0.78, 0.22]))!)).toBe(180);
+  expect((await page.evaluate(() => window.tsuru.ops())).at(-1)).toMatchObject({ kind: 'hingeFold', layers: 'all', angle: 18000 });
+  expect(distance(await whereIs(page, [1, 0]), await whereIs(page, [1, 1]))).toBeLessThan(1e-6);
+});
+
+test('an inside reverse fold of a point, by one drag from the toolbar, lands its tip between the layers', async ({ page }) => {
+  const log = await openTsuru(page);
+  // A point of two layers: the square folded along its diagonal.
+  await drawLine(page, [0, 0], [1, 1]);
+  expect(Math.abs((await foldOnto(page, [0.85, 0.15], [0.15, 0.85]))!)).toBe(180);
+  // A line across the point at (1, 1), through both layers: from the spine's quarter point to the top edge's.
+  await page.keyboard.press('c');
+  await drawLine(page, [0.75, 0.75], [0.5, 1], [2, 2]);
+  expect((await page.evaluate(() => window.tsuru.state())).faces).toBe(4);
+  await page.locator('#fold-kind').selectOption('insideReverse');
+  // Pressed at the tip, dragged straight to where it goes: its mirror image across the line.
+  expect(Math.abs((await foldOnto(page, [0.97, 0.95], [0.53, 0.55]))!)).toBe(180);
+  const op = (await page.evaluate(() => window.tsuru.ops())).at(-1)!;
+  expect(op).toMatchObject({ kind: 'reverseFold', side: 'inside' });
+  await expect(page.locator('#steps')).toContainText('Inside reverse fold');
+  // The tip's corner lands on its mirror image across the line (drawn by hand, so to a pixel's width).
+  expect(distance(await whereIs(page, [1, 1]), [0.5, 0.5, 0])).toBeLessThan(1e-3);
+  const file = await page.evaluate(() => window.tsuru.exportFold());
+  expect(isFlat(file, 1e-6)).toBe(true);
+  expect(log.errors).toEqual([]);
+});
+
+test('the crane\'s first steps by mouse: precreases, turning over, and the preliminary base in one drag', async ({ page }) => {
+  const log = await openTsuru(page);
+  // 1. Valley-fold both diagonals and unfold (the white side up).
+  await page.locator('#crease-sense').selectOption('valley');
+  await drawLine(page, [0, 0], [1, 1]);
+  await page.keyboard.press('c');
+  await drawLine(page, [1, 0], [0, 1]);
+  // 2. Turn over; valley-fold in half both ways and unfold (mountains from the white side).
+  await page.locator('#turn-over').click();
+  await settle(page);
+  await page.keyboard.press('c');
+  await drawLine(page, [0.5, 0], [0.5, 1]);
+  await page.keyboard.press('c');
+  await drawLine(page, [0, 0.5], [1, 0.5]);
+  await page.locator('#turn-over').click();
+  await settle(page);
+  expect((await page.evaluate(() => window.tsuru.state())).faces).toBe(8);
+  // 3. Collapse: the corner (1, 1) taken straight down onto the corner (0, 0).
+  await page.locator('#fold-kind').selectOption('collapse');
+  await foldOnto(page, [0.95, 0.9], [0.1, 0.05]);
+  const op = (await page.evaluate(() => window.tsuru.ops())).at(-1)!;
+  expect(op.kind).toBe('collapse');
+  await expect(page.locator('#steps')).toContainText('Collapse');
+  for (const corner of [[0, 0], [1, 0], [1, 1], [0, 1]] as const) {
+    expect(distance(await whereIs(page, corner), [0, 0, 0])).toBeLessThan(1e-6);
+  }
+  expect(distance(await whereIs(page, [0.5, 0.5]), [0.5, 0.5, 0])).toBeLessThan(1e-6);
+  const file = await page.evaluate(() => window.tsuru.exportFold());
+  expect(isFlat(file, 1e-6)).toBe(true);
+  expect(footprintArea(file)).toBeCloseTo(0.25, 6);
+  expect(log.errors).toEqual([]);
 });
