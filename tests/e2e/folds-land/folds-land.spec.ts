@@ -8,24 +8,11 @@
 
 import { expect, test, type Page } from '@playwright/test';
 import { openTsuru } from '../support/app';
-import { drawLine, footprintArea, isFlat, layersAt, screenOf, settle } from '../support/folding';
+import { drawLine, foldOnto, footprintArea, isFlat, layersAt, screenOf, settle } from '../support/folding';
 
 type Point2 = readonly [number, number];
 
 test.describe.configure({ timeout: 120_000 });
-
-/** Presses the sheet point `from` and drags straight to where `to` is on screen now, then lets go. */
-async function dragPaper(page: Page, from: Point2, to: Point2, options: { shift?: boolean } = {}): Promise<void> {
-  const a = await screenOf(page, from);
-  const b = await screenOf(page, to);
-  await page.mouse.move(a[0], a[1]);
-  if (options.shift) await page.keyboard.down('Shift');
-  await page.mouse.down();
-  await page.mouse.move(b[0], b[1], { steps: 12 });
-  await page.mouse.up();
-  if (options.shift) await page.keyboard.up('Shift');
-  await settle(page);
-}
 
 /** The world position of the vertex at a crease-pattern point. */
 async function worldOfCorner(page: Page, point: Point2): Promise<[number, number, number]> {
@@ -53,7 +40,7 @@ async function topHalfAt(page: Page, point: Point2): Promise<'upper' | 'lower'> 
 test('book fold from above: the top edge dragged straight onto the bottom edge lands flat on top', async ({ page }) => {
   const log = await openTsuru(page);
   await drawLine(page, [0, 0.5], [1, 0.5]);
-  await dragPaper(page, [0.5, 0.95], [0.5, 0.05]);
+  await foldOnto(page, [0.5, 0.95], [0.5, 0.05]);
   const fold = await lastFold(page);
   expect(fold!.angle).toBe(18000);
   const state = await page.evaluate(() => window.tsuru.state());
@@ -74,7 +61,7 @@ test('book fold from above: the top edge dragged straight onto the bottom edge l
 test('mountain fold from above: the same drag with Shift held takes the half behind', async ({ page }) => {
   await openTsuru(page);
   await drawLine(page, [0, 0.5], [1, 0.5]);
-  await dragPaper(page, [0.5, 0.95], [0.5, 0.05], { shift: true });
+  await foldOnto(page, [0.5, 0.95], [0.5, 0.05], { shift: true });
   expect((await lastFold(page))!.angle).toBe(-18000);
   const file = await page.evaluate(() => window.tsuru.exportFold());
   expect(isFlat(file, 1e-6)).toBe(true);
@@ -87,7 +74,7 @@ test('mountain fold from above: the same drag with Shift held takes the half beh
 test('a corner dragged straight to the other corner folds the diagonal flat, towards the viewer', async ({ page }) => {
   await openTsuru(page);
   await drawLine(page, [0, 0], [1, 1]);
-  await dragPaper(page, [0.97, 0.03], [0.03, 0.97]);
+  await foldOnto(page, [0.97, 0.03], [0.03, 0.97]);
   expect((await lastFold(page))!.angle).toBe(18000);
   const corner = await worldOfCorner(page, [1, 0]);
   expect(Math.hypot(corner[0], corner[1] - 1)).toBeLessThan(1e-6);
@@ -102,7 +89,7 @@ test('an edge folded to the centre line lands on it, flat', async ({ page }) => 
   const crease = (await page.evaluate(() => window.tsuru.ops()))[0]!;
   expect(crease).toEqual({ kind: 'crease', segments: [0.75, 0, 0.75, 1] });
   // The right edge's middle, dragged straight onto the centre line.
-  await dragPaper(page, [0.97, 0.5], [0.5, 0.5]);
+  await foldOnto(page, [0.97, 0.5], [0.5, 0.5]);
   expect((await lastFold(page))!.angle).toBe(18000);
   expect((await page.evaluate(() => window.tsuru.state())).maxSpringError).toBeLessThanOrEqual(1e-6);
   for (const y of [0, 1]) {
@@ -138,7 +125,7 @@ test('from a view the user orbited, the same straight drag still lands the fold 
   await page.mouse.up({ button: 'right' });
   const cornerAfter = await screenOf(page, [1, 1]);
   expect(Math.hypot(cornerAfter[0] - cornerBefore[0], cornerAfter[1] - cornerBefore[1])).toBeGreaterThan(20);
-  await dragPaper(page, [0.5, 0.95], [0.5, 0.05]);
+  await foldOnto(page, [0.5, 0.95], [0.5, 0.05]);
   // Still seen from above the paper: towards the viewer, a valley fold.
   expect((await lastFold(page))!.angle).toBe(18000);
   const file = await page.evaluate(() => window.tsuru.exportFold());

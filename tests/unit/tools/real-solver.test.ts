@@ -150,6 +150,26 @@ class RealContext implements ToolContext {
   suggestTool(_tool: ToolId): void {}
 }
 
+/** A paper made by replaying recorded operations, each settled. */
+function paperOf(ops: RecordedOperation[]): Paper {
+  const paper = new PaperClass();
+  for (const op of ops) {
+    paper.apply(operationBytes(op));
+    paper.settleFully();
+  }
+  return paper;
+}
+
+/** Presses the world point `press` and drags in eight straight steps to `onto`, the solver answering each. */
+async function dragInSteps(manager: ToolManager, ctx: RealContext, press: Vec3, onto: Vec3): Promise<void> {
+  manager.pointerDown(ctx.project(press));
+  await manager.whenIdle();
+  for (let k = 1; k <= 8; k++) {
+    manager.pointerMove(ctx.project(add(press, scale(sub(onto, press), k / 8))));
+    await manager.whenIdle();
+  }
+}
+
 describe('the tools on the real solver', () => {
   it('crease the diagonal, fold it over flat, undo and redo bit for bit', async () => {
     const history = new History(new PaperClass().snapshot());
@@ -246,15 +266,11 @@ describe('the tools on the real solver', () => {
 
   it('an inside reverse fold by one drag: previewed on the way, made on release, the tip in between the layers', async () => {
     // The square folded along its diagonal, creased through both layers across the point at (1, 1): x + y = 1.6.
-    const paper = new PaperClass();
-    for (const op of [
+    const paper = paperOf([
       { kind: 'crease', segments: [0, 0, 1, 1] },
       { kind: 'hingeFold', face: [0.75, 0.25], axis: [0.5, 0.5], angle: 18000, layers: 'lifted' },
       { kind: 'crease', segments: [0.8, 0.8, 0.6, 1, 0.8, 0.8, 1, 0.6] },
-    ] as RecordedOperation[]) {
-      paper.apply(operationBytes(op));
-      paper.settleFully();
-    }
+    ]);
     expect(paper.faceCount()).toBe(4);
     const commits: RecordedOperation[] = [];
     const ctx = new RealContext(paper, (operation) => commits.push(operation));
@@ -263,12 +279,7 @@ describe('the tools on the real solver', () => {
     // Pressed at the tip, dragged straight to where it goes: its mirror image across the line.
     const press: Vec3 = [0.95, 0.97, 0];
     const onto: Vec3 = [0.63, 0.65, 0];
-    manager.pointerDown(ctx.project(press));
-    await manager.whenIdle();
-    for (let k = 1; k <= 8; k++) {
-      manager.pointerMove(ctx.project(add(press, scale(sub(onto, press), k / 8))));
-      await manager.whenIdle();
-    }
+    await dragInSteps(manager, ctx, press, onto);
     expect(manager.state).toBe('fold.compounding');
     // The preview went along, the paper itself untouched by it.
     expect(ctx.previews.length).toBeGreaterThanOrEqual(2);
@@ -308,16 +319,12 @@ describe('the tools on the real solver', () => {
   });
 
   it('a preliminary base collapses from four precreases by one drag of a corner onto the opposite one', async () => {
-    const paper = new PaperClass();
-    for (const op of [
+    const paper = paperOf([
       { kind: 'precrease', segments: [0, 0, 1, 1], sense: 'valley' },
       { kind: 'precrease', segments: [1, 0, 0.5, 0.5, 0.5, 0.5, 0, 1], sense: 'valley' },
       { kind: 'precrease', segments: [0.5, 0, 0.5, 0.5, 0.5, 0.5, 0.5, 1], sense: 'mountain' },
       { kind: 'precrease', segments: [0, 0.5, 0.5, 0.5, 0.5, 0.5, 1, 0.5], sense: 'mountain' },
-    ] as RecordedOperation[]) {
-      paper.apply(operationBytes(op));
-      paper.settleFully();
-    }
+    ]);
     expect(paper.faceCount()).toBe(8);
     const commits: RecordedOperation[] = [];
     const ctx = new RealContext(paper, (operation) => commits.push(operation));
@@ -325,12 +332,7 @@ describe('the tools on the real solver', () => {
     manager.setOption('foldKind', 'collapse');
     const press: Vec3 = [0.95, 0.9, 0];
     const onto: Vec3 = [0.1, 0.05, 0];
-    manager.pointerDown(ctx.project(press));
-    await manager.whenIdle();
-    for (let k = 1; k <= 8; k++) {
-      manager.pointerMove(ctx.project(add(press, scale(sub(onto, press), k / 8))));
-      await manager.whenIdle();
-    }
+    await dragInSteps(manager, ctx, press, onto);
     expect(manager.state).toBe('fold.compounding');
     manager.pointerUp(ctx.project(onto));
     await manager.whenIdle();
