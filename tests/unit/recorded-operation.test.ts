@@ -6,8 +6,8 @@
 
 import { describe, expect, it } from 'vitest';
 import { GRID, recordCreasePattern, type RecordedOperation } from '../../web/sequence/recorded-operation';
-import { operationBytes, operationOf } from '../../web/sequence/share-link';
-import { PaperError, type Paper as PaperType } from '../../web/solver/paper';
+import { decodeShareFragment, encodeLog, operationBytes, operationOf } from '../../web/sequence/share-link';
+import { LogReplay, PaperError, type Paper as PaperType } from '../../web/solver/paper';
 import { loadSolver } from './support/real-wasm';
 
 const Paper = loadSolver();
@@ -21,6 +21,15 @@ const sortedCreasePattern = (paper: PaperType) => {
 const grid = (x: number) => Math.round(x * GRID) / GRID;
 
 describe('recorded operations', () => {
+  it('the golden link of the hand folds (precrease, hinge fold, reverse fold, turn over) replays to its last step', async () => {
+    const { default: golden } = await import('./sequence/fixtures/share-links.json');
+    const entry = golden.find((e) => e.note.includes('reverseFold'))!;
+    const replay = new LogReplay(encodeLog(decodeShareFragment(entry.link)));
+    while (replay.step());
+    expect([replay.done, replay.total]).toEqual([7, 7]);
+    replay.free();
+  });
+
   it('a crease pattern from a file lays on a fresh sheet exactly as the file opens, and only there', () => {
     // The waterbomb base: both diagonals and both midlines, as pieces from the centre.
     const pattern = [0.5, 0.5, 0, 0, 0.5, 0.5, 1, 0, 0.5, 0.5, 1, 1, 0.5, 0.5, 0, 1, 0.5, 0.5, 0.5, 0, 0.5, 0.5, 1, 0.5, 0.5, 0.5, 0.5, 1, 0.5, 0.5, 0, 0.5];
