@@ -53,11 +53,7 @@ pub fn collapses(paper: &Paper, f: FaceId, press: DVec3) -> Vec<Collapse> {
         return Vec::new();
     }
     let fixed = farthest_face(paper, press);
-    let mut boundary_vertex = vec![false; paper.vertex_count()];
-    for edge in paper.edges.iter().filter(|e| !e.is_crease()) {
-        boundary_vertex[edge.a as usize] = true;
-        boundary_vertex[edge.b as usize] = true;
-    }
+    let boundary_vertex = boundary_vertices(paper);
     let press_cp = paper.cp_of_world(f, press);
     let mut found: Vec<Collapse> = Vec::new();
     for choice in 1u32..(1 << lines.len()) {
@@ -96,7 +92,7 @@ pub fn collapses(paper: &Paper, f: FaceId, press: DVec3) -> Vec<Collapse> {
 /// `angle(e)` give: where creases are folded flat, mountains and valleys
 /// differ by two. (Kawasaki's is the walks' agreement; without Maekawa's
 /// the layers would have to pass through each other.)
-fn maekawa(paper: &Paper, boundary_vertex: &[bool], angle: impl Fn(EdgeId) -> f64) -> bool {
+pub(crate) fn maekawa(paper: &Paper, boundary_vertex: &[bool], angle: impl Fn(EdgeId) -> f64) -> bool {
     let mut difference = vec![0i32; paper.vertex_count()];
     let mut folded = vec![false; paper.vertex_count()];
     for (e, edge) in paper.edges.iter().enumerate() {
@@ -111,6 +107,29 @@ fn maekawa(paper: &Paper, boundary_vertex: &[bool], angle: impl Fn(EdgeId) -> f6
         }
     }
     (0..paper.vertex_count()).all(|v| boundary_vertex[v] || !folded[v] || difference[v].abs() == 2)
+}
+
+/// Whether each vertex lies on the paper's boundary.
+pub(crate) fn boundary_vertices(paper: &Paper) -> Vec<bool> {
+    let mut boundary = vec![false; paper.vertex_count()];
+    for edge in paper.edges.iter().filter(|e| !e.is_crease()) {
+        boundary[edge.a as usize] = true;
+        boundary[edge.b as usize] = true;
+    }
+    boundary
+}
+
+/// Whether driving the creases `targets` (the others keeping their angles),
+/// `fixed` staying still, is a rigid flat state: the walks agree and
+/// Maekawa's theorem holds.
+pub fn is_flat_state(paper: &Paper, fixed: FaceId, targets: &[(EdgeId, f64)]) -> bool {
+    let target = |e: EdgeId| targets.iter().find(|t| t.0 == e).map(|t| t.1);
+    let angle = |e: EdgeId| target(e).unwrap_or(paper.edges[e as usize].fold_angle);
+    if !maekawa(paper, &boundary_vertices(paper), angle) {
+        return false;
+    }
+    let change = |e: EdgeId| target(e).map_or(0.0, |t| t - crate::kinematics::snapped(paper.edges[e as usize].fold_angle));
+    walks_agree(paper, &face_motions(paper, fixed, change, |_, _| DVec3::ZERO))
 }
 
 /// An unfolded crease made with a sense.
@@ -128,7 +147,7 @@ fn farthest_face(paper: &Paper, press: DVec3) -> FaceId {
 }
 
 /// Whether every vertex lands at one place from all of its faces.
-fn walks_agree(paper: &Paper, motions: &[DAffine3]) -> bool {
+pub(crate) fn walks_agree(paper: &Paper, motions: &[DAffine3]) -> bool {
     let mut landed: Vec<Option<DVec3>> = vec![None; paper.vertex_count()];
     for (face, motion) in paper.faces.iter().zip(motions) {
         for &v in &face.vertices {

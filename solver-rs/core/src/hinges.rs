@@ -267,6 +267,8 @@ pub enum HingeError {
     Held(FaceId),
     /// A reverse fold of a flap of one layer.
     OneLayer,
+    /// The fold would not lie flat: its layers would have to cross.
+    NotFlat,
 }
 
 impl HingeError {
@@ -275,6 +277,7 @@ impl HingeError {
             HingeError::NotAHinge => "not-a-hinge",
             HingeError::Held(_) => "held",
             HingeError::OneLayer => "one-layer",
+            HingeError::NotFlat => "not-flat",
         }
     }
 }
@@ -285,6 +288,7 @@ impl std::fmt::Display for HingeError {
             HingeError::NotAHinge => f.write_str("the paper is joined across this line: nothing can turn about it"),
             HingeError::Held(_) => f.write_str("a layer in the way is joined to paper that does not fold: fold this flap alone, or all layers"),
             HingeError::OneLayer => f.write_str("a reverse fold turns a point of two layers or more: this flap has one"),
+            HingeError::NotFlat => f.write_str("this fold cannot lie flat here: its layers would have to cross"),
         }
     }
 }
@@ -390,6 +394,9 @@ pub fn reverse_fold_targets(paper: &Paper, f: FaceId, line: &CreaseLine, outside
         if b != NO_FACE && in_tip(a) && in_tip(b) && edge.fold_angle.abs() > 0.5 * pi {
             targets.push((e, -crate::kinematics::snapped(edge.fold_angle)));
         }
+    }
+    if !crate::collapses::is_flat_state(paper, fixed, &targets) {
+        return Err(HingeError::NotFlat);
     }
     Ok((fixed, targets))
 }
