@@ -46,3 +46,49 @@ test('one finger creases; two fingers move the camera and crease nothing', async
   expect(Math.hypot(moved[0] - corner[0], moved[1] - corner[1])).toBeGreaterThan(10);
   expect(await page.evaluate(() => window.tsuru.state())).toMatchObject({ faces: 2, creases: 1, operations: 1 });
 });
+
+test.describe('on a phone-sized screen', () => {
+  test.use({ viewport: { width: 390, height: 844 }, hasTouch: true, isMobile: true });
+
+  /** One finger from the sheet point `from` straight to where `to` is seen, in steps. */
+  async function swipe(cdp: CDPSession, page: import('@playwright/test').Page, from: readonly [number, number], to: readonly [number, number]) {
+    const a = await screenOf(page, from);
+    const b = await screenOf(page, to);
+    await touch(cdp, 'touchStart', [{ x: a[0], y: a[1], id: 1 }]);
+    for (let k = 1; k <= 8; k++) await touch(cdp, 'touchMove', [{ id: 1, x: a[0] + ((b[0] - a[0]) * k) / 8, y: a[1] + ((b[1] - a[1]) * k) / 8 }]);
+    await touch(cdp, 'touchEnd', []);
+    await settle(page);
+  }
+
+  /**
+   * A finger's tap on a button, a moment after the last swipe as a person's
+   * comes (Chromium swallows a tap that follows a fling at once).
+   */
+  async function tap(page: import('@playwright/test').Page, selector: string) {
+    await page.waitForTimeout(800);
+    await page.locator(selector).tap();
+  }
+
+  test('a finger creases and folds flat, the toolbar folds behind, and the model turns over', async ({ page }) => {
+    await openTsuru(page);
+    const cdp = await page.context().newCDPSession(page);
+    await swipe(cdp, page, [0, 0.5], [1, 0.5]);
+    expect(await page.evaluate(() => window.tsuru.state())).toMatchObject({ faces: 2, creases: 1 });
+    // With Behind pressed (no Shift on a phone), the top half dragged onto the bottom one goes behind: a mountain fold.
+    await tap(page, '#fold-behind');
+    await expect(page.locator('#fold-behind')).toHaveAttribute('aria-pressed', 'true');
+    await swipe(cdp, page, [0.5, 0.95], [0.5, 0.05]);
+    expect((await page.evaluate(() => window.tsuru.ops())).at(-1)).toMatchObject({ kind: 'hingeFold', angle: -18000 });
+    await tap(page, '#fold-behind');
+    await expect(page.locator('#fold-behind')).toHaveAttribute('aria-pressed', 'false');
+    // A crease through both layers, then the right half folded onto the left towards the viewer: a valley fold.
+    await tap(page, '#tool-crease');
+    await expect(page.locator('#tool-crease')).toHaveAttribute('aria-pressed', 'true');
+    await swipe(cdp, page, [0.5, 0], [0.5, 0.5]);
+    await swipe(cdp, page, [0.95, 0.25], [0.05, 0.25]);
+    expect((await page.evaluate(() => window.tsuru.ops())).at(-1)).toMatchObject({ kind: 'hingeFold', angle: 18000 });
+    await tap(page, '#turn-over');
+    await settle(page);
+    expect((await page.evaluate(() => window.tsuru.ops())).map((op) => op.kind)).toEqual(['crease', 'hingeFold', 'crease', 'hingeFold', 'turnOver']);
+  });
+});
