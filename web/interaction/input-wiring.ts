@@ -91,6 +91,7 @@ export function wireInput({ container, canvas, manager, onShortcut, keysEnabled 
   canvas.addEventListener('pointerup', onUp, { signal });
   canvas.addEventListener('pointercancel', onCancel, { signal });
   canvas.addEventListener('lostpointercapture', onCancel, { signal });
+  canvas.addEventListener('pointerleave', () => manager.pointerLeave(), { signal });
   window.addEventListener('keydown', onKeyDown, { signal });
   window.addEventListener('keyup', onKeyUp, { signal });
   showGesture();

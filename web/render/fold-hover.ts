@@ -9,7 +9,8 @@ import { LineMaterial } from 'three/addons/lines/LineMaterial.js';
 import type { ModelBuffers } from '../solver/protocol';
 import type { FoldHover } from '../tools/tool';
 
-const hoverColor = new Color('#2a5caa');
+// The hinge line's colour: it shows on every paper colour, front and back.
+const hoverColor = new Color('#e0a000');
 
 export class FoldHoverView {
   readonly object = new Group();
@@ -18,7 +19,7 @@ export class FoldHoverView {
   private readonly lineMaterial = new LineMaterial({ color: 0xe0a000, linewidth: 3, depthTest: false, transparent: true, opacity: 0.9 });
 
   constructor() {
-    const material = new MeshBasicMaterial({ color: hoverColor, transparent: true, opacity: 0.22, side: DoubleSide, depthTest: false, depthWrite: false });
+    const material = new MeshBasicMaterial({ color: hoverColor, transparent: true, opacity: 0.3, side: DoubleSide, depthTest: false, depthWrite: false });
     this.faces = new Mesh(new BufferGeometry(), material);
     this.faces.renderOrder = 2;
     this.line = new Line2(new LineGeometry(), this.lineMaterial);

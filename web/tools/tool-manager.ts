@@ -51,6 +51,11 @@ export class ToolManager {
     return this.active.state;
   }
 
+  /** The pointer left the paper's canvas: nothing is under it to show a fold of. */
+  pointerLeave(): void {
+    this.fold.hover(null);
+  }
+
   /** Changes a setting of both tools (the toolbar's options: precrease sense, layers, folding behind). */
   setOption<K extends keyof ToolOptions>(key: K, value: ToolOptions[K]): void {
     this.crease.options[key] = value;

@@ -5,7 +5,7 @@
 // positions `screenOf` gives, from the view the page opens with.
 
 import { expect, test, type Page } from '@playwright/test';
-import { openTsuru } from '../support/app';
+import { openTsuru, screenPixels } from '../support/app';
 import { drawLine, footprintArea, foldOnto, isFlat, layersAt, screenOf, settle } from '../support/folding';
 
 type Point2 = readonly [number, number];
@@ -217,4 +217,25 @@ test('the crane\'s first steps by mouse: precreases, turning over, and the preli
   expect(isFlat(file, 1e-6)).toBe(true);
   expect(footprintArea(file)).toBeCloseTo(0.25, 6);
   expect(log.errors).toEqual([]);
+});
+
+test('hovering with the Fold tool tints what a press there would fold, and only that', async ({ page }) => {
+  await openTsuru(page);
+  await drawLine(page, [0, 0.5], [1, 0.5]);
+  const moving = await screenOf(page, [0.5, 0.75]);
+  const still = await screenOf(page, [0.5, 0.25]);
+  const colours = async () => {
+    const pixels = await screenPixels(page);
+    return [pixels.at(moving[0], moving[1]), pixels.at(still[0], still[1])];
+  };
+  const change = (p: readonly number[], q: readonly number[]) => Math.hypot(p[0]! - q[0]!, p[1]! - q[1]!, p[2]! - q[2]!);
+  const [movingBefore, stillBefore] = await colours();
+  const hover = await screenOf(page, [0.5, 0.9]);
+  await page.mouse.move(hover[0], hover[1]);
+  // The half a press there would turn is tinted; the other half is as it was.
+  await expect.poll(async () => change((await colours())[0]!, movingBefore!)).toBeGreaterThan(30);
+  expect(change((await colours())[1]!, stillBefore!)).toBeLessThan(3);
+  // Off the paper, the tint goes.
+  await page.mouse.move(5, 5);
+  await expect.poll(async () => change((await colours())[0]!, movingBefore!)).toBeLessThan(3);
 });
