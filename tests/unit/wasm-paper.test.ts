@@ -4,6 +4,8 @@
 import { describe, expect, it } from 'vitest';
 import { faceLoops, readModelBuffers } from '../../web/solver/model-buffers';
 import { solverLimits } from '../../web/solver/paper';
+import { ANGLE_STEPS_PER_DEGREE, FACTOR_STEPS, GRID } from '../../web/sequence/recorded-operation';
+import { MAX_OPERATIONS, MAX_SEGMENTS } from '../../web/sequence/share-link';
 import { EdgeKind } from '../../web/solver/protocol';
 import { operationOf } from '../../web/sequence/share-link';
 import { MAX_PATTERN_EDGES } from '../../web/sequence/fold-import';
@@ -109,9 +111,14 @@ describe('the WASM Paper', () => {
   });
 
   it('exports the constants the solver owns', () => {
-    expect(solverLimits()).toEqual({ NO_FACE: 0xffff_ffff, MAX_FACES: 20_001, MAX_PATTERN_SEGMENTS: 4_000, ANGLE_STEP_DEGREES: 0.01, SEGMENT_TOLERANCE: 1e-5 });
-    // The page opens crease patterns without the WASM: its cap must be the solver's.
+    expect(solverLimits()).toEqual({
+      NO_FACE: 0xffff_ffff, MAX_FACES: 20_001, MAX_PATTERN_SEGMENTS: 4_000, ANGLE_STEP_DEGREES: 0.01, SEGMENT_TOLERANCE: 1e-5,
+      GRID: 2 ** 20, FACTOR_STEPS: 1000, MAX_OPERATIONS: 2_000, MAX_SEGMENTS: 20_000,
+    });
+    // The page opens crease patterns and reads links without the WASM: its caps and grid must be the solver's.
     expect(MAX_PATTERN_EDGES).toBe(solverLimits().MAX_PATTERN_SEGMENTS);
+    expect([GRID, ANGLE_STEPS_PER_DEGREE * solverLimits().ANGLE_STEP_DEGREES, FACTOR_STEPS]).toEqual([solverLimits().GRID, 1, solverLimits().FACTOR_STEPS]);
+    expect([MAX_OPERATIONS, MAX_SEGMENTS]).toEqual([solverLimits().MAX_OPERATIONS, solverLimits().MAX_SEGMENTS]);
   });
 
   it('relaxation converges after a rotation is set live', () => {

@@ -101,6 +101,11 @@ export interface SolverLimits {
   ANGLE_STEP_DEGREES: number;
   /** How far a point may lie from a crease-pattern segment and be on it. */
   SEGMENT_TOLERANCE: number;
+  /** The log's grid (coordinates in steps of 1/GRID), its squash factor steps, and its bounds. */
+  GRID: number;
+  FACTOR_STEPS: number;
+  MAX_OPERATIONS: number;
+  MAX_SEGMENTS: number;
 }
 
 let limitsRead: SolverLimits | null = null;
@@ -113,6 +118,10 @@ export function solverLimits(): SolverLimits {
     MAX_PATTERN_SEGMENTS: Limits.MAX_PATTERN_SEGMENTS,
     ANGLE_STEP_DEGREES: Limits.ANGLE_STEP_DEGREES,
     SEGMENT_TOLERANCE: Limits.SEGMENT_TOLERANCE,
+    GRID: Limits.GRID,
+    FACTOR_STEPS: Limits.FACTOR_STEPS,
+    MAX_OPERATIONS: Limits.MAX_OPERATIONS,
+    MAX_SEGMENTS: Limits.MAX_SEGMENTS,
   };
   return limitsRead;
 }

@@ -114,4 +114,23 @@ impl Limits {
     pub fn segment_tolerance() -> f64 {
         tsuru_core::kinematics::SEGMENT_TOLERANCE
     }
+    /// The log's grid: crease-pattern coordinates are kept in steps of 1/GRID.
+    #[wasm_bindgen(getter = GRID)]
+    pub fn grid() -> f64 {
+        tsuru_core::operation::GRID
+    }
+    /// Squash factors are kept in steps of 1/FACTOR_STEPS.
+    #[wasm_bindgen(getter = FACTOR_STEPS)]
+    pub fn factor_steps() -> f64 {
+        tsuru_core::operation::FACTOR_STEPS
+    }
+    /// Most operations, and most crease segments, a log may hold.
+    #[wasm_bindgen(getter = MAX_OPERATIONS)]
+    pub fn max_operations() -> u32 {
+        tsuru_core::operation::MAX_OPERATIONS as u32
+    }
+    #[wasm_bindgen(getter = MAX_SEGMENTS)]
+    pub fn max_segments() -> u32 {
+        tsuru_core::operation::MAX_SEGMENTS as u32
+    }
 }
