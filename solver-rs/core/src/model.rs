@@ -47,6 +47,10 @@ pub fn on_segment(p: DVec2, a: DVec2, b: DVec2) -> bool {
 /// but not folded. Above the spring noise of a settled model (~1e-5 rad).
 pub const FLAT_ANGLE: f64 = 0.5 * std::f64::consts::PI / 180.0;
 
+/// A crease folded at least this far (radians) keeps the sense of the fold
+/// once unfolded, as paper does: a right angle.
+pub const FOLD_REMEMBERED: f64 = 0.5 * std::f64::consts::PI;
+
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Assignment {
     Boundary,
@@ -409,7 +413,13 @@ impl Paper {
                 }
             }
             let pi = std::f64::consts::PI;
-            self.edges[e].fold_angle = best.clamp(-pi, pi);
+            let angle = best.clamp(-pi, pi);
+            self.edges[e].fold_angle = angle;
+            // Paper remembers a fold: folded past a right angle, the crease
+            // keeps that sense when it is unfolded again (as a precrease).
+            if angle.abs() >= FOLD_REMEMBERED {
+                self.edges[e].sense = if angle > 0.0 { 1 } else { -1 };
+            }
         }
     }
 

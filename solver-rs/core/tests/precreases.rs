@@ -48,13 +48,39 @@ fn through_a_book_fold_the_turned_layer_gets_the_other_paper_sense() {
     // A valley precrease, seen from above, through both layers.
     folding.commit(&Gesture::fold_line(top_line([0.5, 0.0], [0.5, 0.5]), 1)).unwrap();
     let paper = &folding.sheet.paper;
-    let new: Vec<_> = paper.edges.iter().filter(|e| e.is_crease() && e.sense != 0).collect();
+    // The new creases, along x = 0.5 (the book fold's own crease remembers its fold too).
+    let new: Vec<_> = paper
+        .edges
+        .iter()
+        .filter(|e| e.is_crease() && (paper.cp[e.a as usize].x - 0.5).abs() < 1e-9 && (paper.cp[e.b as usize].x - 0.5).abs() < 1e-9)
+        .collect();
     assert_eq!(new.len(), 2);
     for e in new {
         let upper = paper.cp[e.a as usize].y + paper.cp[e.b as usize].y > 1.0;
         // The upper half of the sheet lies turned over on the lower: its front faces away.
         assert_eq!(e.sense, if upper { -1 } else { 1 });
     }
+}
+
+#[test]
+fn a_crease_folded_and_unfolded_remembers_the_fold() {
+    let mut folding = Folding::default();
+    folding.commit(&Gesture::Crease(top_line([0.0, 0.5], [1.0, 0.5]))).unwrap();
+    folding.settle_finish();
+    let f = (0..2).find(|&g| folding.sheet.paper.face_centroid(g).y > 0.5).unwrap();
+    let press = DVec3::new(0.5, 0.9, 0.0);
+    let edge = folding.hinges(f, press).0[0].edge;
+    let sign = tsuru_core::hinges::towards_viewer_sign(&folding.sheet.paper, edge, press);
+    for angle in [std::f64::consts::PI, -std::f64::consts::PI] {
+        folding.begin_hinge_rotation(f, edge, Layers::Lifted, true).unwrap();
+        folding.set_rotation(sign * angle).unwrap();
+        folding.end_rotation().unwrap();
+        folding.settle_finish();
+    }
+    // Valley-folded and unfolded: flat, a valley precrease now.
+    let crease = folding.sheet.paper.edges.iter().find(|e| e.is_crease()).unwrap();
+    assert_eq!(crease.assignment(), Assignment::Flat);
+    assert_eq!(crease.sense, 1);
 }
 
 #[test]
