@@ -190,6 +190,9 @@ export class PaperProbe {
     };
     const cp = model.creasePatternPositions;
     const cpOf = (vertex: number): readonly [number, number] => [cp[vertex * 2]!, cp[vertex * 2 + 1]!];
+    // Seen where they are drawn, snapped where they are: a fold line that snaps to a
+    // vertex must pass through the vertex itself, not its layer's drawing offset.
+    const at = (vertex: number): Vec3 => [positions[vertex * 3]!, positions[vertex * 3 + 1]!, positions[vertex * 3 + 2]!];
 
     // Vertices: visible on the first of their faces that is seen next to them.
     const facesOfVertex: number[][] = Array.from({ length: model.vertexCount }, () => []);
@@ -198,7 +201,7 @@ export class PaperProbe {
     for (let vertex = 0; vertex < model.vertexCount; vertex++) {
       for (const face of facesOfVertex[vertex]!) {
         if (this.firstFaceToward(model, inset(drawnAt(vertex, face), face)) !== face) continue;
-        vertices.push({ id: vertex, screen: this.project(drawnAt(vertex, face)), creasePattern: cpOf(vertex) });
+        vertices.push({ id: vertex, screen: this.project(at(vertex)), creasePattern: cpOf(vertex) });
         break;
       }
     }
@@ -216,8 +219,8 @@ export class PaperProbe {
         if (this.firstFaceToward(model, inset(middle, face)) !== face) continue;
         edges.push({
           id: edge,
-          a: { vertex: a, screen: this.project(pa), creasePattern: cpOf(a), w: this.clipW(pa) },
-          b: { vertex: b, screen: this.project(pb), creasePattern: cpOf(b), w: this.clipW(pb) },
+          a: { vertex: a, screen: this.project(at(a)), creasePattern: cpOf(a), w: this.clipW(at(a)) },
+          b: { vertex: b, screen: this.project(at(b)), creasePattern: cpOf(b), w: this.clipW(at(b)) },
         });
         break;
       }

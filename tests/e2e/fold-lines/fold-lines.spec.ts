@@ -239,3 +239,62 @@ test('hovering with the Fold tool tints what a press there would fold, and only 
   await page.mouse.move(5, 5);
   await expect.poll(async () => change((await colours())[0]!, movingBefore!)).toBeLessThan(3);
 });
+
+/**
+ * Where a point of the table (z = 0) is on screen: seen straight from above,
+ * the plane maps to the screen affinely, fitted to three sheet points that
+ * lie where they were made (`still`, each at its crease-pattern place).
+ */
+async function screenOfTable(page: Page, still: readonly Point2[], point: Point2): Promise<[number, number]> {
+  const [p, q, r] = await Promise.all(still.map((s) => screenOf(page, s)));
+  const [a, b, c] = still as [Point2, Point2, Point2];
+  // point = a + s (b − a) + t (c − a), then s and t mapped to the screen.
+  const [ux, uy, vx, vy] = [b[0] - a[0], b[1] - a[1], c[0] - a[0], c[1] - a[1]];
+  const det = ux * vy - uy * vx;
+  const [dx, dy] = [point[0] - a[0], point[1] - a[1]];
+  const s = (dx * vy - dy * vx) / det;
+  const t = (ux * dy - uy * dx) / det;
+  return [p![0] + s * (q![0] - p![0]) + t * (r![0] - p![0]), p![1] + s * (q![1] - p![1]) + t * (r![1] - p![1])];
+}
+
+test('precreasing as with paper: folded and unfolded, the creases remember, and the sheet collapses into the preliminary base', async ({ page }) => {
+  await openTsuru(page);
+  /** Creases `line`, folds `press` onto `onto`, then drags it back to where it was on the table. */
+  async function foldAndUnfold(line: [Point2, Point2], press: Point2, onto: Point2, still: Point2[]) {
+    await page.keyboard.press('c');
+    await drawLine(page, line[0], line[1]);
+    const back = await screenOf(page, press);
+    expect(Math.abs((await foldOnto(page, press, onto))!)).toBe(180);
+    const from = await screenOf(page, press);
+    const to = await screenOfTable(page, still, press);
+    expect(Math.hypot(to[0] - back[0], to[1] - back[1])).toBeLessThan(1.5); // the table point is where the press was
+    await page.mouse.move(from[0], from[1]);
+    await page.mouse.down();
+    await page.mouse.move(to[0], to[1], { steps: 12 });
+    await page.mouse.up();
+    await settle(page);
+  }
+  // The diagonals, valley from the white side.
+  await foldAndUnfold([[0, 0], [1, 1]], [0.95, 0.05], [0.05, 0.95], [[0.05, 0.9], [0.1, 0.95], [0.02, 0.5]]);
+  await foldAndUnfold([[1, 0], [0, 1]], [0.95, 0.95], [0.05, 0.05], [[0.05, 0.1], [0.1, 0.05], [0.3, 0.05]]);
+  // Turned over, the midlines valley from the coloured side: mountains from the white side.
+  await page.locator('#turn-over').click();
+  await settle(page);
+  await foldAndUnfold([[0.5, 0], [0.5, 1]], [0.05, 0.5], [0.95, 0.5], [[0.9, 0.2], [0.95, 0.8], [0.7, 0.5]]);
+  await foldAndUnfold([[0, 0.5], [1, 0.5]], [0.4, 0.95], [0.4, 0.05], [[0.2, 0.1], [0.8, 0.05], [0.6, 0.3]]);
+  await page.locator('#turn-over').click();
+  await settle(page);
+  // Every crease is flat again, and remembers its fold: valley diagonals, mountain midlines (halves each).
+  await expect(page.locator('#crease-pattern line.cp-valley-precrease')).toHaveCount(4);
+  await expect(page.locator('#crease-pattern line.cp-mountain-precrease')).toHaveCount(4);
+  // One drag: the preliminary base.
+  await page.locator('#fold-kind').selectOption('collapse');
+  await foldOnto(page, [0.95, 0.9], [0.1, 0.05]);
+  expect((await page.evaluate(() => window.tsuru.ops())).at(-1)!.kind).toBe('collapse');
+  for (const corner of [[0, 0], [1, 0], [1, 1], [0, 1]] as const) {
+    expect(distance(await whereIs(page, corner), [0, 0, 0])).toBeLessThan(1e-6);
+  }
+  const file = await page.evaluate(() => window.tsuru.exportFold());
+  expect(isFlat(file, 1e-6)).toBe(true);
+  expect(footprintArea(file)).toBeCloseTo(0.25, 6);
+});
