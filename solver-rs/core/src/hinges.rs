@@ -307,20 +307,8 @@ pub fn moving_faces(paper: &Paper, f: FaceId, line: &CreaseLine, layers: Layers,
     // Cheap tests first: the faces on the flap's side of the line, and their boxes.
     let count = paper.faces.len();
     let on_own_side: Vec<bool> = (0..count as FaceId).map(|g| side(g).dot(own_side) > 0.0).collect();
-    let boxes: Vec<(DVec3, DVec3)> = paper
-        .faces
-        .iter()
-        .map(|face| {
-            face.vertices.iter().fold((DVec3::INFINITY, DVec3::NEG_INFINITY), |(lo, hi), &v| {
-                let p = paper.pos[v as usize];
-                (lo.min(p), hi.max(p))
-            })
-        })
-        .collect();
-    let near = |a: usize, b: usize| {
-        let margin = DVec3::splat(1e-3);
-        (boxes[a].0 - margin).cmple(boxes[b].1).all() && (boxes[b].0 - margin).cmple(boxes[a].1).all()
-    };
+    let boxes = crate::layers::face_boxes(paper, 1e-3);
+    let near = |a: usize, b: usize| boxes[a].0.cmple(boxes[b].1).all() && boxes[b].0.cmple(boxes[a].1).all();
     // How high a face lies in the stack of `m`, counted towards the viewer.
     let height = |g: FaceId, m: FaceId| {
         let n = paper.face_normal(m);

@@ -72,6 +72,20 @@ fn convex_overlap(a: &[DVec2], b: &[DVec2]) -> bool {
     true
 }
 
+/// Each face's axis-aligned box in the world, grown by `margin` on every side.
+pub(crate) fn face_boxes(paper: &Paper, margin: f64) -> Vec<(DVec3, DVec3)> {
+    paper
+        .faces
+        .iter()
+        .map(|face| {
+            face.vertices.iter().fold((DVec3::INFINITY, DVec3::NEG_INFINITY), |(lo, hi), &v| {
+                let p = paper.pos[v as usize];
+                (lo.min(p - margin), hi.max(p + margin))
+            })
+        })
+        .collect()
+}
+
 /// Faces f and g lie in one plane and overlap there.
 pub fn stacked(paper: &Paper, f: FaceId, g: FaceId) -> bool {
     let (nf, ng) = (paper.face_normal(f), paper.face_normal(g));
@@ -254,16 +268,7 @@ pub fn stacks(paper: &Paper) -> (Vec<(FaceId, FaceId)>, Vec<usize>) {
     let face_count = paper.faces.len();
     // Candidates by a sweep over bounding boxes (sorted by their low x):
     // only faces whose boxes meet can be stacked.
-    let boxes: Vec<(DVec3, DVec3)> = paper
-        .faces
-        .iter()
-        .map(|face| {
-            face.vertices.iter().fold((DVec3::INFINITY, DVec3::NEG_INFINITY), |(lo, hi), &v| {
-                let p = paper.pos[v as usize];
-                (lo.min(p - PLANE_DISTANCE), hi.max(p + PLANE_DISTANCE))
-            })
-        })
-        .collect();
+    let boxes = face_boxes(paper, PLANE_DISTANCE);
     let mut by_low_x: Vec<FaceId> = (0..face_count as FaceId).collect();
     by_low_x.sort_by(|&a, &b| boxes[a as usize].0.x.total_cmp(&boxes[b as usize].0.x).then(a.cmp(&b)));
     let mut pairs = Vec::new();

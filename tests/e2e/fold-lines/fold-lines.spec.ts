@@ -6,19 +6,11 @@
 
 import { expect, test, type Page } from '@playwright/test';
 import { openTsuru, screenPixels } from '../support/app';
-import { drawLine, footprintArea, foldOnto, isFlat, layersAt, screenOf, settle } from '../support/folding';
+import { drawLine, footprintArea, foldOnto, isFlat, layersAt, screenOf, settle, whereIs } from '../support/folding';
 
 type Point2 = readonly [number, number];
 
 test.describe.configure({ timeout: 120_000 });
-
-/** The world position of the vertex at a crease-pattern point, in the folded form. */
-async function whereIs(page: Page, point: Point2): Promise<[number, number, number]> {
-  const file = await page.evaluate(() => window.tsuru.exportFold());
-  const v = file.vertices_coords!.findIndex((c) => Math.hypot(c[0]! - point[0], c[1]! - point[1]) < 1e-9);
-  expect(v, `a vertex at ${point.join(', ')}`).toBeGreaterThanOrEqual(0);
-  return file.file_frames[0]!.vertices_coords![v] as [number, number, number];
-}
 
 const distance = (p: readonly number[], q: readonly number[]) => Math.hypot(p[0]! - q[0]!, p[1]! - q[1]!, (p[2] ?? 0) - (q[2] ?? 0));
 

@@ -8,19 +8,11 @@
 
 import { expect, test, type Page } from '@playwright/test';
 import { openTsuru } from '../support/app';
-import { drawLine, foldOnto, footprintArea, isFlat, layersAt, screenOf, settle } from '../support/folding';
+import { drawLine, foldOnto, footprintArea, isFlat, layersAt, screenOf, settle, whereIs } from '../support/folding';
 
 type Point2 = readonly [number, number];
 
 test.describe.configure({ timeout: 120_000 });
-
-/** The world position of the vertex at a crease-pattern point. */
-async function worldOfCorner(page: Page, point: Point2): Promise<[number, number, number]> {
-  const file = await page.evaluate(() => window.tsuru.exportFold());
-  const v = file.vertices_coords!.findIndex((c) => Math.hypot(c[0]! - point[0], c[1]! - point[1]) < 1e-9);
-  expect(v, `a vertex at ${point.join(', ')}`).toBeGreaterThanOrEqual(0);
-  return file.file_frames[0]!.vertices_coords![v] as [number, number, number];
-}
 
 async function lastFold(page: Page) {
   const ops = await page.evaluate(() => window.tsuru.ops());
@@ -50,7 +42,7 @@ test('book fold from above: the top edge dragged straight onto the bottom edge l
   expect(isFlat(file, 1e-6)).toBe(true);
   expect(footprintArea(file)).toBeCloseTo(0.5, 6);
   expect(layersAt(file, [0.5, 0.25])).toBe(2);
-  const corner = await worldOfCorner(page, [0, 1]);
+  const corner = await whereIs(page, [0, 1]);
   expect(Math.hypot(corner[0], corner[1])).toBeLessThan(1e-6);
   // Folded towards the viewer: the upper half now lies on top, and the step is named a valley fold.
   expect(await topHalfAt(page, [0.5, 0.25])).toBe('upper');
@@ -76,7 +68,7 @@ test('a corner dragged straight to the other corner folds the diagonal flat, tow
   await drawLine(page, [0, 0], [1, 1]);
   await foldOnto(page, [0.97, 0.03], [0.03, 0.97]);
   expect((await lastFold(page))!.angle).toBe(18000);
-  const corner = await worldOfCorner(page, [1, 0]);
+  const corner = await whereIs(page, [1, 0]);
   expect(Math.hypot(corner[0], corner[1] - 1)).toBeLessThan(1e-6);
   expect(Math.abs(corner[2])).toBeLessThan(1e-6);
   expect((await page.evaluate(() => window.tsuru.state())).maxSpringError).toBeLessThanOrEqual(1e-6);
@@ -93,7 +85,7 @@ test('an edge folded to the centre line lands on it, flat', async ({ page }) => 
   expect((await lastFold(page))!.angle).toBe(18000);
   expect((await page.evaluate(() => window.tsuru.state())).maxSpringError).toBeLessThanOrEqual(1e-6);
   for (const y of [0, 1]) {
-    const corner = await worldOfCorner(page, [1, y]);
+    const corner = await whereIs(page, [1, y]);
     expect(Math.abs(corner[0] - 0.5)).toBeLessThan(1e-6);
     expect(Math.abs(corner[1] - y)).toBeLessThan(1e-6);
   }

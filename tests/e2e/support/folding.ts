@@ -57,6 +57,14 @@ export async function foldOnto(page: Page, press: Point2, onto: Point2, options:
   return snapped;
 }
 
+/** Where the vertex at a crease-pattern point lies now: its coordinates in the exported folded form. */
+export async function whereIs(page: Page, point: Point2): Promise<[number, number, number]> {
+  const file = await page.evaluate(() => window.tsuru.exportFold());
+  const v = file.vertices_coords!.findIndex((c) => Math.hypot(c[0]! - point[0], c[1]! - point[1]) < 1e-9);
+  expect(v, `a vertex at ${point.join(', ')}`).toBeGreaterThanOrEqual(0);
+  return foldedCoords(file)[v] as [number, number, number];
+}
+
 /** The folded form's vertex coordinates (3D): frame 1 of the export; its faces are frame 0's. */
 export function foldedCoords(file: FoldFile): number[][] {
   const folded = file.file_frames[0]!;
