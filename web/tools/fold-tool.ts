@@ -305,7 +305,7 @@ export class FoldTool extends Tool<FoldStateId> {
     return { kind: 'rotate', face: g.hit.face, edge: g.edge, angleRadians: g.angle };
   }
 
-  /** Ends the gesture (committed, cancelled or failed): the disc goes, the view returns, the tool idles. */
+  /** Ends the gesture (committed, cancelled or failed): the disc goes, the tool idles. */
   finish(): void {
     this.gesture = null;
     this.ctx.showDisc(null);

@@ -124,6 +124,15 @@ fn point_inside(paper: &Paper, f: FaceId, towards: DVec2) -> Option<DVec2> {
 /// line's crease `e`, the angle (radians, right-handed about `e`'s a → b)
 /// as the viewer sees it, and which layers turned.
 pub fn record_hinge_fold(paper: &Paper, f: FaceId, e: EdgeId, angle: f64, layers: Layers) -> Result<Operation, OperationError> {
+    let (inside, axis) = line_fold_points(paper, f, e)?;
+    let seen = towards_viewer_sign(paper, e, paper.world_of_cp(f, inside)) * angle;
+    Ok(Operation::HingeFold { face: grid_point(inside), axis: grid_point(axis), angle: angle_steps(seen), layers: layers.code() })
+}
+
+/// The points a fold about the line of crease `e` is recorded by: one inside
+/// the pressed face `f`, and the middle of `e` on the grid, each checked to
+/// find the same face and crease again.
+fn line_fold_points(paper: &Paper, f: FaceId, e: EdgeId) -> Result<(DVec2, DVec2), OperationError> {
     let edge = paper.edges.get(e as usize).ok_or_else(|| OperationError::new("not-there", format!("no edge {e}")))?;
     let on_grid = |x: f64| from_grid(to_grid(x));
     let (a, b) = (paper.cp[edge.a as usize], paper.cp[edge.b as usize]);
@@ -132,22 +141,11 @@ pub fn record_hinge_fold(paper: &Paper, f: FaceId, e: EdgeId, angle: f64, layers
         return Err(OperationError::new("too-thin", "this crease is too short to fold about"));
     }
     let inside = point_inside(paper, f, axis).ok_or_else(|| OperationError::new("too-thin", "this face is too thin to fold"))?;
-    let seen = towards_viewer_sign(paper, e, paper.world_of_cp(f, inside)) * angle;
-    Ok(Operation::HingeFold {
-        face: [to_grid(inside.x), to_grid(inside.y)],
-        axis: [to_grid(axis.x), to_grid(axis.y)],
-        angle: angle_steps(seen),
-        layers: layers.code(),
-    })
+    Ok((inside, axis))
 }
 
-/// A reverse fold of the tip of face `f`'s flap beyond the line of crease
-/// `e`, as recorded: a point inside the face, one on the crease.
-pub fn record_reverse_fold(paper: &Paper, f: FaceId, e: EdgeId, outside: bool) -> Result<Operation, OperationError> {
-    let Operation::HingeFold { face, axis, .. } = record_hinge_fold(paper, f, e, 0.0, Layers::Flap)? else {
-        return Err(OperationError::new("not-there", "no such fold"));
-    };
-    Ok(Operation::ReverseFold { face, axis, outside })
+fn grid_point(p: DVec2) -> [i64; 2] {
+    [to_grid(p.x), to_grid(p.y)]
 }
 
 /// A recorded reverse fold found again: the face that stays still and the
@@ -670,11 +668,10 @@ impl Folding {
     /// preview with `collapse_frame` and commit as `Gesture::Recorded`.
     /// Refused (nothing planned) when it cannot be made there.
     pub fn plan_reverse_fold(&self, face: FaceId, edge: EdgeId, outside: bool) -> Result<Operation, OperationError> {
-        let op = record_reverse_fold(&self.sheet.paper, face, edge, outside)?;
-        if let Operation::ReverseFold { face, axis, outside } = op {
-            locate_reverse_fold(&self.sheet.paper, face, axis, outside)?;
-        }
-        Ok(op)
+        let (inside, axis) = line_fold_points(&self.sheet.paper, face, edge)?;
+        // Planned only when it can be made: found again and flat.
+        locate_reverse_fold(&self.sheet.paper, grid_point(inside), grid_point(axis), outside)?;
+        Ok(Operation::ReverseFold { face: grid_point(inside), axis: grid_point(axis), outside })
     }
 }
 

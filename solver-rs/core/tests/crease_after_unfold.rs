@@ -3,8 +3,8 @@
 
 mod common;
 
-use common::top_line;
-use tsuru_core::hinges::{towards_viewer_sign, Layers};
+use common::{top_line, turn_flap};
+use tsuru_core::hinges::Layers;
 use tsuru_core::recording::{Folding, Gesture};
 
 #[test]
@@ -18,11 +18,7 @@ fn a_line_across_a_folded_and_unfolded_flap_creases_it() {
         let f = (0..2u32).find(|&g| paper.face_cp_centroid(g).x > paper.face_cp_centroid(g).y).unwrap();
         let world = paper.world_of_cp(f, glam::DVec2::new(0.95, 0.05));
         let edge = folding.hinges(f, world).0[0].edge;
-        let sign = towards_viewer_sign(&folding.sheet.paper, edge, world);
-        folding.begin_hinge_rotation(f, edge, Layers::Lifted, true).unwrap();
-        folding.set_rotation(sign * std::f64::consts::PI).unwrap();
-        folding.end_rotation().unwrap();
-        folding.settle_finish();
+        turn_flap(&mut folding, f, edge, Layers::Lifted, world, std::f64::consts::PI);
     }
     let commit = folding.commit(&Gesture::Crease(top_line([1.0, 0.0], [0.0, 1.0]))).unwrap();
     assert_eq!(commit.faces_split, 2, "{:?}", commit.recorded);

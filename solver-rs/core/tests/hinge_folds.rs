@@ -3,7 +3,7 @@
 
 mod common;
 
-use common::{face_at, top_line};
+use common::{face_at, top_line, turn_flap};
 use glam::{DVec2, DVec3};
 use tsuru_core::hinges::Layers;
 use tsuru_core::operation::{decode_log, encode_log, Operation};
@@ -32,13 +32,7 @@ fn position_of_corner(sheet: &Sheet, corner: [f64; 2]) -> DVec3 {
 
 /// Turns face `face` by half a turn towards the viewer about the line of `edge`, and commits it.
 fn fold_towards_viewer(folding: &mut Folding, face: u32, edge: u32, layers: Layers, press: DVec3) -> Operation {
-    folding.begin_hinge_rotation(face, edge, layers, true).unwrap();
-    let paper = &folding.sheet.paper;
-    let sign = tsuru_core::hinges::towards_viewer_sign(paper, edge, press);
-    folding.set_rotation(sign * PI).unwrap();
-    let recorded = folding.end_rotation().unwrap();
-    folding.settle_finish();
-    recorded
+    turn_flap(folding, face, edge, layers, press, PI)
 }
 
 #[test]

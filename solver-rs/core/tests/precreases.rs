@@ -3,7 +3,7 @@
 
 mod common;
 
-use common::top_line;
+use common::{top_line, turn_flap};
 use glam::DVec3;
 use tsuru_core::hinges::Layers;
 use tsuru_core::model::Assignment;
@@ -40,11 +40,7 @@ fn through_a_book_fold_the_turned_layer_gets_the_other_paper_sense() {
     let f = (0..2).find(|&g| folding.sheet.paper.face_centroid(g).y > 0.5).unwrap();
     let press = DVec3::new(0.5, 0.9, 0.0);
     let edge = folding.hinges(f, press).0[0].edge;
-    folding.begin_hinge_rotation(f, edge, Layers::Lifted, true).unwrap();
-    let sign = tsuru_core::hinges::towards_viewer_sign(&folding.sheet.paper, edge, press);
-    folding.set_rotation(sign * std::f64::consts::PI).unwrap();
-    folding.end_rotation().unwrap();
-    folding.settle_finish();
+    turn_flap(&mut folding, f, edge, Layers::Lifted, press, std::f64::consts::PI);
     // A valley precrease, seen from above, through both layers.
     folding.commit(&Gesture::fold_line(top_line([0.5, 0.0], [0.5, 0.5]), 1)).unwrap();
     let paper = &folding.sheet.paper;
@@ -71,6 +67,7 @@ fn a_crease_folded_and_unfolded_remembers_the_fold() {
     let press = DVec3::new(0.5, 0.9, 0.0);
     let edge = folding.hinges(f, press).0[0].edge;
     let sign = tsuru_core::hinges::towards_viewer_sign(&folding.sheet.paper, edge, press);
+    // Valley-folded, then turned back (the rotation's sign read once, before the fold).
     for angle in [std::f64::consts::PI, -std::f64::consts::PI] {
         folding.begin_hinge_rotation(f, edge, Layers::Lifted, true).unwrap();
         folding.set_rotation(sign * angle).unwrap();

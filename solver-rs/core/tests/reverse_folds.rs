@@ -4,7 +4,7 @@
 
 mod common;
 
-use common::{face_at, top_line};
+use common::{face_at, top_line, turn_flap};
 use glam::{DVec2, DVec3};
 use tsuru_core::hinges::Layers;
 use tsuru_core::operation::{decode_log, encode_log, Operation};
@@ -21,11 +21,7 @@ fn point_with_line() -> Folding {
     let press = DVec3::new(0.9, 0.1, 0.0);
     let f = face_at(&folding.sheet, [0.9, 0.1]);
     let edge = folding.hinges(f, press).0[0].edge;
-    folding.begin_hinge_rotation(f, edge, Layers::Lifted, true).unwrap();
-    let sign = tsuru_core::hinges::towards_viewer_sign(&folding.sheet.paper, edge, press);
-    folding.set_rotation(sign * PI).unwrap();
-    folding.end_rotation().unwrap();
-    folding.settle_finish();
+    turn_flap(&mut folding, f, edge, Layers::Lifted, press, PI);
     folding.commit(&Gesture::Crease(top_line([0.8, 0.8], [0.6, 1.0]))).unwrap();
     folding.settle_finish();
     assert_eq!(folding.sheet.paper.faces.len(), 4);

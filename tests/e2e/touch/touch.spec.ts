@@ -62,12 +62,19 @@ test.describe('on a phone-sized screen', () => {
 
   /**
    * A finger's tap on a button, a moment after the last swipe as a person's
-   * comes (Chromium swallows a tap that follows a fling at once).
+   * comes, until `done` says it took: Chromium may swallow a tap that follows
+   * a fling, and a person taps again.
    */
-  async function tap(page: import('@playwright/test').Page, selector: string) {
+  async function tap(page: import('@playwright/test').Page, selector: string, done: () => Promise<boolean>) {
     await page.waitForTimeout(800);
-    await page.locator(selector).tap();
+    await expect(async () => {
+      await page.locator(selector).tap();
+      await settle(page);
+      expect(await done()).toBe(true);
+    }).toPass({ timeout: 20_000 });
   }
+  const pressed = (page: import('@playwright/test').Page, selector: string, value: boolean) => async () =>
+    (await page.locator(selector).getAttribute('aria-pressed')) === String(value);
 
   test('a finger creases and folds flat, the toolbar folds behind, and the model turns over', async ({ page }) => {
     await openTsuru(page);
@@ -75,20 +82,16 @@ test.describe('on a phone-sized screen', () => {
     await swipe(cdp, page, [0, 0.5], [1, 0.5]);
     expect(await page.evaluate(() => window.tsuru.state())).toMatchObject({ faces: 2, creases: 1 });
     // With Behind pressed (no Shift on a phone), the top half dragged onto the bottom one goes behind: a mountain fold.
-    await tap(page, '#fold-behind');
-    await expect(page.locator('#fold-behind')).toHaveAttribute('aria-pressed', 'true');
+    await tap(page, '#fold-behind', pressed(page, '#fold-behind', true));
     await swipe(cdp, page, [0.5, 0.95], [0.5, 0.05]);
     expect((await page.evaluate(() => window.tsuru.ops())).at(-1)).toMatchObject({ kind: 'hingeFold', angle: -18000 });
-    await tap(page, '#fold-behind');
-    await expect(page.locator('#fold-behind')).toHaveAttribute('aria-pressed', 'false');
+    await tap(page, '#fold-behind', pressed(page, '#fold-behind', false));
     // A crease through both layers, then the right half folded onto the left towards the viewer: a valley fold.
-    await tap(page, '#tool-crease');
-    await expect(page.locator('#tool-crease')).toHaveAttribute('aria-pressed', 'true');
+    await tap(page, '#tool-crease', pressed(page, '#tool-crease', true));
     await swipe(cdp, page, [0.5, 0], [0.5, 0.5]);
     await swipe(cdp, page, [0.95, 0.25], [0.05, 0.25]);
     expect((await page.evaluate(() => window.tsuru.ops())).at(-1)).toMatchObject({ kind: 'hingeFold', angle: 18000 });
-    await tap(page, '#turn-over');
-    await settle(page);
+    await tap(page, '#turn-over', async () => (await page.evaluate(() => window.tsuru.ops())).at(-1)?.kind === 'turnOver');
     expect((await page.evaluate(() => window.tsuru.ops())).map((op) => op.kind)).toEqual(['crease', 'hingeFold', 'crease', 'hingeFold', 'turnOver']);
   });
 });

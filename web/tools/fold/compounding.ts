@@ -27,8 +27,6 @@ export class FoldCompounding extends ToolState<FoldTool> {
 
   override onPointerMove(event: ToolPointerEvent): void {
     this.tool.updateAngle(event);
-    const g = this.tool.gesture;
-    if (g) g.lastEvent = event;
     this.send();
   }
 

@@ -166,3 +166,22 @@ pub fn segments_of(paper: &Paper, creases: &[u32]) -> Vec<[DVec2; 2]> {
         })
         .collect()
 }
+
+/// Turns the flap of `face` about the line of its hinge crease `edge` by
+/// `angle` as the viewer sees it (positive: towards the viewer), pressed at
+/// the world point `press`, with `layers`; commits and settles. The recorded fold.
+pub fn turn_flap(
+    folding: &mut tsuru_core::recording::Folding,
+    face: u32,
+    edge: u32,
+    layers: tsuru_core::hinges::Layers,
+    press: DVec3,
+    angle: f64,
+) -> tsuru_core::operation::Operation {
+    folding.begin_hinge_rotation(face, edge, layers, angle >= 0.0).unwrap();
+    let sign = tsuru_core::hinges::towards_viewer_sign(&folding.sheet.paper, edge, press);
+    folding.set_rotation(sign * angle).unwrap();
+    let recorded = folding.end_rotation().unwrap();
+    folding.settle_finish();
+    recorded
+}
