@@ -4,6 +4,7 @@
 //! glam and std only: the WebAssembly bindings are the crate `tsuru-wasm`.
 
 pub mod collapses;
+pub mod compound_folds;
 pub mod hinges;
 pub mod import;
 pub mod kinematics;

@@ -67,6 +67,39 @@ pub enum Operation {
     /// its layers, or round them (`outside`). `face` is a point inside the
     /// pressed face, `axis` a point on a crease of the line.
     ReverseFold { face: [i64; 2], axis: [i64; 2], outside: bool },
+    /// A compound fold by hand (`crate::compound_folds`): the pressed face
+    /// turned over a crease flat, the paper round it folding as little as it
+    /// must. `face` is a point inside the pressed face, `axis` a point on
+    /// the crease; `kind` names what the person chose.
+    CompoundFold { kind: CompoundKind, face: [i64; 2], axis: [i64; 2] },
+}
+
+/// What a person chose a compound fold as: the name in the step list (the
+/// engine plans each the same way, see `crate::compound_folds`).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum CompoundKind {
+    Petal,
+    Squash,
+    RabbitEar,
+}
+
+impl CompoundKind {
+    pub fn code(self) -> u64 {
+        match self {
+            CompoundKind::Petal => 0,
+            CompoundKind::Squash => 1,
+            CompoundKind::RabbitEar => 2,
+        }
+    }
+
+    pub fn from_code(code: u64) -> Option<CompoundKind> {
+        match code {
+            0 => Some(CompoundKind::Petal),
+            1 => Some(CompoundKind::Squash),
+            2 => Some(CompoundKind::RabbitEar),
+            _ => None,
+        }
+    }
 }
 
 /// JavaScript's `Math.round` (halves towards +∞), which the grid has always
@@ -115,6 +148,7 @@ mod tag {
     pub const TURN_OVER: u64 = 6;
     pub const PRECREASE: u64 = 7;
     pub const REVERSE_FOLD: u64 = 8;
+    pub const COMPOUND_FOLD: u64 = 9;
 }
 
 /// Why bytes are not a log.
@@ -262,6 +296,11 @@ fn write_operation(w: &mut Writer, op: &Operation) {
             face.iter().chain(axis).for_each(|&x| w.signed(x));
             w.varint(u64::from(*outside));
         }
+        Operation::CompoundFold { kind, face, axis } => {
+            w.varint(tag::COMPOUND_FOLD);
+            w.varint(kind.code());
+            face.iter().chain(axis).for_each(|&x| w.signed(x));
+        }
     }
 }
 
@@ -299,6 +338,11 @@ fn read_operation(r: &mut Reader) -> Result<Operation, DecodeError> {
                 kind @ 0..=1 => Ok(Operation::ReverseFold { face, axis, outside: kind == 1 }),
                 other => Err(DecodeError::Invalid(format!("a reverse fold of unknown kind {other}"))),
             }
+        }
+        tag::COMPOUND_FOLD => {
+            let code = r.varint()?;
+            let kind = CompoundKind::from_code(code).ok_or_else(|| DecodeError::Invalid(format!("a compound fold of unknown kind {code}")))?;
+            Ok(Operation::CompoundFold { kind, face: r.points()?, axis: r.points()? })
         }
         tag::PRECREASE => {
             let segments = r.segments()?;
@@ -416,6 +460,11 @@ pub fn validate_log(ops: &[Operation]) -> Result<(), DecodeError> {
             Operation::ReverseFold { face, axis, .. } => {
                 if !face.iter().chain(axis).all(unit) {
                     return invalid("a reverse fold off the sheet");
+                }
+            }
+            Operation::CompoundFold { face, axis, .. } => {
+                if !face.iter().chain(axis).all(unit) {
+                    return invalid("a compound fold off the sheet");
                 }
             }
         }

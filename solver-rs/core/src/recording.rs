@@ -18,7 +18,7 @@ use crate::import::paper_from_crease_pattern;
 use crate::kinematics::creases_on_segment;
 use crate::model::{EdgeId, FaceId, Paper};
 use crate::operation::{
-    angle_radians, angle_steps, from_grid, js_round, segment_coordinates, to_grid, GridSegment, Operation, FACTOR_STEPS,
+    angle_radians, angle_steps, from_grid, js_round, segment_coordinates, to_grid, CompoundKind, GridSegment, Operation, FACTOR_STEPS,
     FOLD_STEP,
 };
 use crate::settle::{SettleReport, Settling, SETTLE};
@@ -156,6 +156,16 @@ pub fn locate_reverse_fold(paper: &Paper, face: [i64; 2], axis: [i64; 2], outsid
     let e = crease_at_cp(paper, point_of(axis)).ok_or_else(not_there)?;
     let line = line_of(paper, e).ok_or_else(not_there)?;
     reverse_fold_targets(paper, f, &line, outside).map_err(|e| OperationError::new(e.reason(), e.to_string()))
+}
+
+/// A recorded compound fold found again: the face that stays still and the
+/// creases that change, with their angles (radians).
+pub fn locate_compound_fold(paper: &Paper, face: [i64; 2], axis: [i64; 2]) -> Result<(FaceId, Vec<(EdgeId, f64)>), OperationError> {
+    let not_there = || OperationError::new("not-there", "this fold refers to paper that is not there");
+    let f = paper.face_at_cp(point_of(face)).ok_or_else(not_there)?;
+    let e = crease_at_cp(paper, point_of(axis)).ok_or_else(not_there)?;
+    let plan = crate::compound_folds::plan(paper, f, e).map_err(|e| OperationError::new(e.reason(), e.to_string()))?;
+    Ok((plan.fixed, crate::compound_folds::targets(paper, &plan, f, e)))
 }
 
 /// A recorded hinge fold found again: the pressed face, a crease of the
@@ -327,6 +337,11 @@ pub fn apply(sheet: &mut Sheet, op: &Operation) -> Result<Applied, OperationErro
         }
         &Operation::ReverseFold { face, axis, outside } => {
             let (fixed, targets) = locate_reverse_fold(&sheet.paper, face, axis, outside)?;
+            sheet.fold_creases(fixed, &targets)?;
+            Ok(Applied::default())
+        }
+        &Operation::CompoundFold { face, axis, .. } => {
+            let (fixed, targets) = locate_compound_fold(&sheet.paper, face, axis)?;
             sheet.fold_creases(fixed, &targets)?;
             Ok(Applied::default())
         }
@@ -633,6 +648,7 @@ impl Folding {
         let (f, targets) = match *op {
             Operation::Collapse { face, ref segments, ref angles } => locate_collapse(&self.sheet.paper, face, segments, angles)?,
             Operation::ReverseFold { face, axis, outside } => locate_reverse_fold(&self.sheet.paper, face, axis, outside)?,
+            Operation::CompoundFold { face, axis, .. } => locate_compound_fold(&self.sheet.paper, face, axis)?,
             _ => return Err(OperationError::new("not-a-collapse", "the operation is not a collapse")),
         };
         self.settle_finish();
@@ -672,6 +688,16 @@ impl Folding {
         // Planned only when it can be made: found again and flat.
         locate_reverse_fold(&self.sheet.paper, grid_point(inside), grid_point(axis), outside)?;
         Ok(Operation::ReverseFold { face: grid_point(inside), axis: grid_point(axis), outside })
+    }
+
+    /// Plans a compound fold (`crate::compound_folds`) turning face `face`
+    /// over its crease `edge`: the operation to preview with
+    /// `collapse_frame` and commit as `Gesture::Recorded`. Refused (nothing
+    /// planned) when the paper cannot fold flat that way.
+    pub fn plan_compound_fold(&self, kind: CompoundKind, face: FaceId, edge: EdgeId) -> Result<Operation, OperationError> {
+        let (inside, axis) = line_fold_points(&self.sheet.paper, face, edge)?;
+        locate_compound_fold(&self.sheet.paper, grid_point(inside), grid_point(axis))?;
+        Ok(Operation::CompoundFold { kind, face: grid_point(inside), axis: grid_point(axis) })
     }
 }
 

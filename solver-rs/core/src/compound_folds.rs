@@ -1,0 +1,258 @@
+//! Compound folds by hand — a petal fold, a squash fold, a rabbit-ear fold:
+//! the pressed face turns over one of its creases, flat, and the rest of
+//! the paper moves as little as it must, folding and unfolding whatever
+//! creases that takes.
+//!
+//! In a flat state every face lies in the table's plane, and a flat fold
+//! moves each face by a motion of the plane: the identity (it stays), or a
+//! composition of reflections across crease lines. Across a crease shared
+//! by faces g and h, either the crease keeps its state (h moves as g does)
+//! or it changes — folds flat, or unfolds — and h moves as g does after a
+//! reflection across the crease's line as it lies now. The pressed face is
+//! given its reflection across the chosen crease, the face across that
+//! crease stays, and a branch-and-bound search over the faces finds the
+//! choice of motions that agrees across every crease and moves the least
+//! paper (by area). Agreement across every crease is Kawasaki's theorem at
+//! every vertex; which way each changed crease folds (mountain or valley)
+//! is the layer order's business, not this module's.
+
+use glam::{DAffine2, DMat2, DVec2};
+
+use crate::model::{EdgeId, FaceId, Paper, FLAT_ANGLE};
+
+/// Vertices this close to the table's plane (world units) count as on it.
+const FLAT: f64 = 1e-6;
+/// Two motions of the plane agree when their coefficients differ by less:
+/// recorded creases end on the 2⁻²⁰ grid of the sheet, so the pieces of one
+/// line in different faces bend off it by up to about 1e-5 radians, and
+/// motions composed of a few reflections across them agree to some 1e-5
+/// (`hinges::LINE_TOLERANCE`, the same allowance for creases on one line).
+const SAME: f64 = crate::hinges::LINE_TOLERANCE;
+/// The search gives up after visiting this many partial choices.
+const MAX_NODES: usize = 200_000;
+
+/// A flat fold planned on a flat model: how each face moves, and the
+/// creases that change.
+#[derive(Clone, Debug, PartialEq)]
+pub struct CompoundFold {
+    /// The face across the pressed crease: it stays where it is.
+    pub fixed: FaceId,
+    /// Each face's motion in the table's plane (the identity for those that stay).
+    pub motions: Vec<DAffine2>,
+    /// The creases that fold flat (`true`) or unfold (`false`).
+    pub changes: Vec<(EdgeId, bool)>,
+}
+
+impl CompoundFold {
+    /// Whether face `f` moves.
+    pub fn moves(&self, f: FaceId) -> bool {
+        !same(self.motions[f as usize], DAffine2::IDENTITY)
+    }
+}
+
+/// Why no compound fold was planned.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum CompoundError {
+    /// The model is not lying flat on the table.
+    NotFlat,
+    /// The crease is not one of the pressed face's, or not between two faces.
+    NotACrease,
+    /// No choice of creases lets the face turn over flat.
+    Impossible,
+    /// The search ran out of steps.
+    TooComplex,
+}
+
+impl CompoundError {
+    pub fn reason(self) -> &'static str {
+        match self {
+            CompoundError::NotFlat => "not-flat",
+            CompoundError::NotACrease => "not-a-hinge",
+            CompoundError::Impossible => "cannot-fold",
+            CompoundError::TooComplex => "too-complex",
+        }
+    }
+}
+
+impl std::fmt::Display for CompoundError {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(match self {
+            CompoundError::NotFlat => "a compound fold needs the model lying flat",
+            CompoundError::NotACrease => "the face does not turn about that crease",
+            CompoundError::Impossible => "the paper cannot fold flat that way: no creases let this face turn over",
+            CompoundError::TooComplex => "too many creases to work out this fold",
+        })
+    }
+}
+
+/// The reflection of the plane across the line through `a` and `b`.
+fn reflection(a: DVec2, b: DVec2) -> DAffine2 {
+    let d = (b - a).normalize();
+    let m = DMat2::from_cols(DVec2::new(2.0 * d.x * d.x - 1.0, 2.0 * d.x * d.y), DVec2::new(2.0 * d.x * d.y, 2.0 * d.y * d.y - 1.0));
+    DAffine2 { matrix2: m, translation: a - m * a }
+}
+
+fn same(p: DAffine2, q: DAffine2) -> bool {
+    let (p, q) = (p.to_cols_array(), q.to_cols_array());
+    p.iter().zip(&q).all(|(x, y)| (x - y).abs() < SAME)
+}
+
+/// A flat fold turning face `f` over its crease `e` (folding `e` flat, or
+/// unfolding it), the face across `e` staying, moving as little paper as
+/// the creases allow. Ties go to the first found (faces in handle order).
+pub fn plan(paper: &Paper, f: FaceId, e: EdgeId) -> Result<CompoundFold, CompoundError> {
+    if paper.pos.iter().any(|p| p.z.abs() > FLAT) {
+        return Err(CompoundError::NotFlat);
+    }
+    let edge = paper.edges.get(e as usize).ok_or(CompoundError::NotACrease)?;
+    if !edge.is_crease() || !edge.faces.contains(&f) {
+        return Err(CompoundError::NotACrease);
+    }
+    let fixed = if edge.faces[0] == f { edge.faces[1] } else { edge.faces[0] };
+    let flat = |p: glam::DVec3| DVec2::new(p.x, p.y);
+    let mirror: Vec<Option<DAffine2>> = paper
+        .edges
+        .iter()
+        .map(|edge| edge.is_crease().then(|| reflection(flat(paper.pos[edge.a as usize]), flat(paper.pos[edge.b as usize]))))
+        .collect();
+    let neighbours: Vec<Vec<(EdgeId, FaceId)>> = paper
+        .faces
+        .iter()
+        .enumerate()
+        .map(|(g, face)| {
+            face.edges
+                .iter()
+                .filter(|&&k| paper.edges[k as usize].is_crease())
+                .map(|&k| {
+                    let faces = paper.edges[k as usize].faces;
+                    (k, if faces[0] as usize == g { faces[1] } else { faces[0] })
+                })
+                .collect()
+        })
+        .collect();
+    let mut search = Search {
+        mirror: &mirror,
+        neighbours: &neighbours,
+        area: (0..paper.faces.len() as FaceId).map(|g| paper.face_cp_area(g)).collect(),
+        motions: vec![None; paper.faces.len()],
+        best: None,
+        nodes: 0,
+    };
+    search.motions[fixed as usize] = Some(DAffine2::IDENTITY);
+    search.motions[f as usize] = Some(mirror[e as usize].expect("a crease"));
+    let cost = search.area[f as usize];
+    search.run(cost);
+    if search.nodes > MAX_NODES {
+        return Err(CompoundError::TooComplex);
+    }
+    let (_, motions) = search.best.ok_or(CompoundError::Impossible)?;
+    let changes = paper
+        .edges
+        .iter()
+        .enumerate()
+        .filter(|(_, edge)| edge.is_crease() && !same(motions[edge.faces[0] as usize], motions[edge.faces[1] as usize]))
+        .map(|(k, edge)| (k as EdgeId, edge.fold_angle.abs() < FLAT_ANGLE))
+        .collect();
+    Ok(CompoundFold { fixed, motions, changes })
+}
+
+struct Search<'a> {
+    mirror: &'a [Option<DAffine2>],
+    neighbours: &'a [Vec<(EdgeId, FaceId)>],
+    area: Vec<f64>,
+    motions: Vec<Option<DAffine2>>,
+    /// The least moving area found, and its motions (unreached faces stay).
+    best: Option<(f64, Vec<DAffine2>)>,
+    nodes: usize,
+}
+
+impl Search<'_> {
+    /// The motions face `h` may take given the faces around it already
+    /// chosen: as each neighbour, or as it after a reflection across the
+    /// crease between them.
+    fn options(&self, h: FaceId) -> Vec<DAffine2> {
+        let mut options: Option<Vec<DAffine2>> = None;
+        for &(k, g) in &self.neighbours[h as usize] {
+            let Some(m) = self.motions[g as usize] else { continue };
+            let here = [m, m * self.mirror[k as usize].expect("a crease")];
+            options = Some(match options {
+                None => here.to_vec(),
+                Some(list) => list.into_iter().filter(|&o| here.iter().any(|&p| same(o, p))).collect(),
+            });
+        }
+        let mut options = options.unwrap_or_default();
+        // Staying first: the cheaper branch.
+        options.sort_by_key(|&o| !same(o, DAffine2::IDENTITY));
+        options
+    }
+
+    fn run(&mut self, cost: f64) {
+        self.nodes += 1;
+        if self.nodes > MAX_NODES || self.best.as_ref().is_some_and(|(b, _)| cost >= *b - 1e-12) {
+            return;
+        }
+        // The unchosen faces next to a moving face must be chosen; take the
+        // one with the fewest options.
+        let mut next: Option<(FaceId, Vec<DAffine2>)> = None;
+        for (g, m) in self.motions.iter().enumerate() {
+            let Some(m) = m else { continue };
+            if same(*m, DAffine2::IDENTITY) {
+                continue;
+            }
+            for &(_, h) in &self.neighbours[g] {
+                if self.motions[h as usize].is_some() {
+                    continue;
+                }
+                let options = self.options(h);
+                if next.as_ref().is_none_or(|(_, o)| options.len() < o.len()) {
+                    let empty = options.is_empty();
+                    next = Some((h, options));
+                    if empty {
+                        return;
+                    }
+                }
+            }
+        }
+        let Some((h, options)) = next else {
+            // Every face next to a moving one is chosen, and every choice
+            // agrees with its chosen neighbours: a flat fold.
+            let motions = self.motions.iter().map(|m| m.unwrap_or(DAffine2::IDENTITY)).collect();
+            self.best = Some((cost, motions));
+            return;
+        };
+        for option in options {
+            // A face that stays must agree with its neighbours already chosen, too
+            // (the options did that), and with the unchosen: they stay as well.
+            self.motions[h as usize] = Some(option);
+            let extra = if same(option, DAffine2::IDENTITY) { 0.0 } else { self.area[h as usize] };
+            self.run(cost + extra);
+            self.motions[h as usize] = None;
+            if self.nodes > MAX_NODES {
+                return;
+            }
+        }
+    }
+}
+
+/// The creases a planned fold drives, with their angles (radians): an
+/// unfolding crease to 0; the pressed crease `e` to the half turn that lifts
+/// face `f` towards the viewer; every other crease that folds to the half
+/// turn of its sense (a valley where it has none).
+pub fn targets(paper: &Paper, plan: &CompoundFold, f: FaceId, e: EdgeId) -> Vec<(EdgeId, f64)> {
+    let pi = std::f64::consts::PI;
+    plan.changes
+        .iter()
+        .map(|&(k, folds)| {
+            let angle = if !folds {
+                0.0
+            } else if k == e {
+                crate::kinematics::half_turn_towards(paper, e, f, glam::DVec3::Z).unwrap_or(pi)
+            } else if paper.edges[k as usize].sense < 0 {
+                -pi
+            } else {
+                pi
+            };
+            (k, angle)
+        })
+        .collect()
+}

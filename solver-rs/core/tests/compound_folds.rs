@@ -1,0 +1,115 @@
+//! Compound folds by hand: the petal fold of the crane, planned on the
+//! preliminary base from the creases a person makes (the kite folds and the
+//! top triangle, creased through every layer), moves only the front flap.
+
+mod common;
+
+use common::top_line;
+use glam::{DVec2, DVec3};
+use tsuru_core::collapses::collapses;
+use tsuru_core::compound_folds::plan;
+use tsuru_core::model::{FaceId, Paper};
+use tsuru_core::operation::{CompoundKind, Operation};
+use tsuru_core::recording::{Folding, Gesture};
+
+/// Where the kite lines of the preliminary base meet its sides (world units).
+const K: f64 = 0.207_106_781_186_547_5; // tan(π/8) / 2
+
+/// The preliminary base (corners at the origin, the centre at (½, ½)), then
+/// the two kite lines and the top triangle's line creased through every layer.
+fn base_with_petal_creases() -> Folding {
+    let mut folding = Folding::default();
+    for (a, b, sense) in [([0.0, 0.0], [1.0, 1.0], 1), ([1.0, 0.0], [0.0, 1.0], 1), ([0.5, 0.0], [0.5, 1.0], -1), ([0.0, 0.5], [1.0, 0.5], -1)] {
+        folding.commit(&Gesture::fold_line(top_line(a, b), sense)).unwrap();
+    }
+    folding.settle_finish();
+    let f = common::face_at(&folding.sheet, [0.95, 0.9]);
+    let base = collapses(&folding.sheet.paper, f, DVec3::new(0.95, 0.9, 0.0))
+        .into_iter()
+        .find(|c| c.landing.length() < 0.15)
+        .expect("the square base");
+    folding.sheet.fold_creases(base.fixed, &base.targets).unwrap();
+    for (a, b) in [([-0.01, -0.01 * 0.5 / K], [K * 1.05, 0.525]), ([-0.01 * 0.5 / K, -0.01], [0.525, K * 1.05]), ([K - 0.05, 0.55], [0.55, K - 0.05])] {
+        folding.commit(&Gesture::Crease(top_line(a, b))).unwrap();
+    }
+    folding.settle_finish();
+    folding
+}
+
+/// The topmost face (seen from +z) whose folded outline holds the world point `p`.
+fn top_face_at(paper: &Paper, p: DVec2) -> FaceId {
+    (0..paper.faces.len() as FaceId)
+        .filter(|&f| {
+            let loop_: Vec<DVec2> = paper.faces[f as usize].vertices.iter().map(|&v| paper.pos[v as usize].truncate()).collect();
+            let n = loop_.len();
+            let sides: Vec<f64> = (0..n).map(|k| (loop_[(k + 1) % n] - loop_[k]).perp_dot(p - loop_[k])).collect();
+            sides.iter().all(|&s| s > 1e-9) || sides.iter().all(|&s| s < -1e-9)
+        })
+        .max_by_key(|&f| paper.faces[f as usize].layer * if paper.face_normal(f).z < 0.0 { -1 } else { 1 })
+        .expect("a face there")
+}
+
+fn vertex_at(paper: &Paper, cp: [f64; 2]) -> usize {
+    paper.cp.iter().position(|p| p.distance(DVec2::from(cp)) < 1e-6).expect("a vertex there")
+}
+
+#[test]
+fn a_petal_fold_lifts_the_front_flap_and_folds_its_sides_in() {
+    let mut folding = base_with_petal_creases();
+    let paper = &folding.sheet.paper;
+    let pressed = top_face_at(paper, DVec2::new(0.15, 0.2));
+    // The crease of the pressed face on the top triangle's line x + y = ½ + K.
+    let hinge = *paper.faces[pressed as usize]
+        .edges
+        .iter()
+        .find(|&&e| {
+            let edge = &paper.edges[e as usize];
+            [edge.a, edge.b].iter().all(|&v| (paper.pos[v as usize].x + paper.pos[v as usize].y - 0.5 - K).abs() < 1e-6)
+        })
+        .expect("the pressed face is on the line");
+    let fold = plan(paper, pressed, hinge).expect("a petal fold");
+    // Eight creases change: the top line of the front layer folds (two creases: the
+    // centre line crosses it), its two kite creases fold, the second layer's two kite
+    // creases fold, and the sides of the base between the kite lines and the base's
+    // side corners unfold.
+    let folding_count = fold.changes.iter().filter(|c| c.1).count();
+    let unfolding_count = fold.changes.iter().filter(|c| !c.1).count();
+    assert_eq!((folding_count, unfolding_count), (6, 2), "{:?}", fold.changes);
+    // What moves is the front layer below the line and the second layer's two side triangles:
+    // a quarter of the sheet less the top triangle, plus two triangles of the second layer.
+    let moving: f64 = (0..paper.faces.len() as FaceId).filter(|&g| fold.moves(g)).map(|g| paper.face_cp_area(g)).sum();
+    let top_triangle = 0.5 * (0.5 - K) * (0.5 - K);
+    let side = 0.5 * 0.5 * K;
+    assert!((moving - (0.25 - top_triangle + 2.0 * side)).abs() < 1e-5, "moving area {moving}");
+
+    // The pressed face's corner of the sheet: where the front flap's bottom corner is.
+    let corner = paper.faces[pressed as usize]
+        .vertices
+        .iter()
+        .copied()
+        .find(|&v| paper.pos[v as usize].length() < 1e-9)
+        .expect("the pressed face holds the bottom corner");
+    // Planned and committed as the page does: recorded, then made.
+    let op = folding.plan_compound_fold(CompoundKind::Petal, pressed, hinge).unwrap();
+    assert!(matches!(op, Operation::CompoundFold { kind: CompoundKind::Petal, .. }));
+    let commit = folding.commit(&Gesture::Recorded(op.clone())).unwrap();
+    assert_eq!(commit.recorded, Some(op));
+    // The bottom corner goes up to the reflection of the origin across the line: a long diamond.
+    let top = 0.5 + K;
+    let paper = &folding.sheet.paper;
+    assert!(paper.pos[corner as usize].distance(DVec3::new(top, top, 0.0)) < 1e-5, "{}", paper.pos[corner as usize]);
+    // Within the settling tolerance: the creases, drawn by hand, end on the grid, so the line
+    // bends by some 1e-5 radians between layers and the faces meet that closely.
+    folding.settle_finish();
+    assert!(folding.sheet.max_spring_error() < 1e-5, "spring error {}", folding.sheet.max_spring_error());
+    let paper = &folding.sheet.paper;
+    assert!(paper.pos.iter().all(|p| p.z.abs() < 1e-6));
+    // The base's left and right corners (the midpoints of two edges of the sheet, on the front
+    // flap) come to the middle of the line.
+    let middle = DVec3::new((0.5 + K) / 2.0, (0.5 + K) / 2.0, 0.0);
+    let at_middle = [[0.0, 0.5], [0.5, 0.0], [1.0, 0.5], [0.5, 1.0]]
+        .iter()
+        .filter(|&&cp| paper.pos[vertex_at(paper, cp)].distance(middle) < 1e-5)
+        .count();
+    assert_eq!(at_middle, 2);
+}
