@@ -146,6 +146,7 @@ export function stepTitle(operation: RecordedOperation, after: ModelBuffers | nu
     case 'squash':
     case 'turnOver':
     case 'reverseFold':
+    case 'compoundFold':
       return stepName(operation);
     case 'hingeFold':
       // Named as the viewer saw it; a flap turned back flat is unfolded.

@@ -16,7 +16,7 @@ import type { HistoryState } from './sequence/sequences';
 import { noOpenGesture, uncommittedGesture, type OpenGesture } from './session/open-gesture';
 import { SolverConnection, type SpawnSolver } from './session/solver-connection';
 import { SolverCrashedError, type SolverCrash } from './solver/client';
-import type { Hinge, Layers } from './solver/paper';
+import type { CompoundFold, Hinge, Layers } from './solver/paper';
 import type { ModelBuffers, PaperOperation, PaperPose, RelaxStatus, SolverEvent, Vec3 } from './solver/protocol';
 
 export type { HistoryState, SpawnSolver };
@@ -156,9 +156,9 @@ export class PaperSession {
   }
 
   // The rotation gesture, request by request (see the tools' ToolContext).
-  async hinges(face: number, point: Vec3): Promise<{ hinges: Hinge[]; preferred: number }> {
+  async hinges(face: number, point: Vec3, own = false): Promise<{ hinges: Hinge[]; preferred: number }> {
     await this.connection.loaded;
-    const { hinges, preferred } = await this.connection.request({ kind: 'hinges', face, point });
+    const { hinges, preferred } = await this.connection.request({ kind: 'hinges', face, point, own });
     return { hinges, preferred };
   }
   async movingFaces(face: number, edge: number, layers: Layers, upward: boolean): Promise<readonly number[]> {
@@ -174,12 +174,16 @@ export class PaperSession {
       return planned.kind === 'collapse' ? [{ operation: planned, landing }] : [];
     });
   }
-  /** Plans a reverse fold of the tip of `face`'s flap beyond the line of its crease `edge`; throws when it cannot be made. */
-  async planReverseFold(face: number, edge: number, side: 'inside' | 'outside'): Promise<Extract<RecordedOperation, { kind: 'reverseFold' }>> {
+  /**
+   * Plans a compound fold of `face` about its crease `edge` — a reverse fold
+   * of the tip beyond the line, or a petal, squash or rabbit-ear fold
+   * turning the face over it; throws, saying why, when it cannot be made.
+   */
+  async planFold(face: number, edge: number, fold: CompoundFold): Promise<Extract<RecordedOperation, { kind: 'reverseFold' | 'compoundFold' }>> {
     await this.connection.loaded;
-    const { operation } = await this.connection.request({ kind: 'planReverseFold', face, edge, outside: side === 'outside' });
+    const { operation } = await this.connection.request({ kind: 'planFold', face, edge, fold });
     const planned = operationOf(operation);
-    if (planned.kind !== 'reverseFold') throw new Error(`the solver planned a ${planned.kind}`);
+    if (planned.kind !== 'reverseFold' && planned.kind !== 'compoundFold') throw new Error(`the solver planned a ${planned.kind}`);
     return planned;
   }
   async beginHingeRotation(face: number, edge: number, layers: Layers, upward: boolean): Promise<void> {
@@ -253,7 +257,7 @@ export class PaperSession {
   }
 
   /** Shows the paper `t` (0–1) of the way through a recorded collapse, without making it (an animation frame). */
-  async collapseFrame(operation: Extract<RecordedOperation, { kind: 'collapse' | 'reverseFold' }>, t: number): Promise<void> {
+  async collapseFrame(operation: Extract<RecordedOperation, { kind: 'collapse' | 'reverseFold' | 'compoundFold' }>, t: number): Promise<void> {
     await this.connection.loaded;
     await this.connection.request({ kind: 'collapseFrame', operation: operationBytes(operation), t });
   }

@@ -83,8 +83,8 @@ export class FoldingContext implements ToolContext {
   }
 
   // --- the solver
-  hinges(face: number, world: Vec3): Promise<{ hinges: Hinge[]; preferred: number }> {
-    return this.session.hinges(face, world);
+  hinges(face: number, world: Vec3, own: boolean): Promise<{ hinges: Hinge[]; preferred: number }> {
+    return this.session.hinges(face, world, own);
   }
   movingFaces(face: number, edge: number, layers: FoldLayers, upward: boolean): Promise<readonly number[]> {
     return this.session.movingFaces(face, edge, layers, upward);
@@ -93,10 +93,10 @@ export class FoldingContext implements ToolContext {
     return this.session.planCollapses(face, world);
   }
   planFold(face: number, edge: number, kind: CompoundFold): Promise<RecordedOperation> {
-    return this.session.planReverseFold(face, edge, kind === 'insideReverse' ? 'inside' : 'outside');
+    return this.session.planFold(face, edge, kind);
   }
   previewFold(operation: RecordedOperation, t: number): Promise<void> {
-    if (operation.kind !== 'reverseFold' && operation.kind !== 'collapse') return Promise.reject(new Error(`no preview of a ${operation.kind}`));
+    if (operation.kind !== 'reverseFold' && operation.kind !== 'collapse' && operation.kind !== 'compoundFold') return Promise.reject(new Error(`no preview of a ${operation.kind}`));
     return this.session.collapseFrame(operation, t);
   }
   beginRotation(face: number, edge: number, layers: FoldLayers, upward: boolean): Promise<void> {

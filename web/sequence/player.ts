@@ -21,7 +21,7 @@ export interface PlayerSession {
   gotoStep(n: number): Promise<void>;
   beginFold(operation: Extract<RecordedOperation, { kind: 'fold' | 'hingeFold' }>): Promise<number>;
   setRotation(angleRadians: number): Promise<void>;
-  collapseFrame(operation: Extract<RecordedOperation, { kind: 'collapse' | 'reverseFold' }>, t: number): Promise<void>;
+  collapseFrame(operation: Extract<RecordedOperation, { kind: 'collapse' | 'reverseFold' | 'compoundFold' }>, t: number): Promise<void>;
 }
 
 export const playerDef = {
@@ -152,7 +152,7 @@ export class SequencePlayer {
   private async animateStep(target: number, token: number, hurry: number): Promise<void> {
     const forward = target > this.position;
     const op = this.session.history?.allEntries[(forward ? target : this.position) - 1]?.operation;
-    if (!op || !['fold', 'hingeFold', 'collapse', 'reverseFold'].includes(op.kind)) return;
+    if (!op || !['fold', 'hingeFold', 'collapse', 'reverseFold', 'compoundFold'].includes(op.kind)) return;
     // Backwards, the fold is made again from the step before it and turned back.
     if (!forward) await this.session.gotoStep(target);
     if (token !== this.moveToken) return;
@@ -160,7 +160,7 @@ export class SequencePlayer {
     if (op.kind === 'fold' || op.kind === 'hingeFold') {
       const angle = await this.session.beginFold(op);
       show = (turned) => this.session.setRotation(angle * turned);
-    } else if (op.kind === 'collapse' || op.kind === 'reverseFold') {
+    } else if (op.kind === 'collapse' || op.kind === 'reverseFold' || op.kind === 'compoundFold') {
       show = (turned) => this.session.collapseFrame(op, turned);
     } else return;
     if (!forward) await show(1);

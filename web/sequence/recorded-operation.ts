@@ -11,6 +11,8 @@
 // type, its grid and what the page builds itself (a crease pattern opened
 // from a file).
 
+import type { CompoundFoldKind } from '../solver/paper';
+
 /** Crease-pattern coordinates are kept on a grid of 2⁻²⁰ of the sheet's side. */
 export const GRID = 2 ** 20;
 /** Fold angles are kept in hundredths of a degree. */
@@ -119,7 +121,24 @@ export type RecordedOperation =
       /** A crease-pattern point on a crease of the line. */
       axis: Point2;
       side: 'inside' | 'outside';
+    }
+  | {
+      /**
+       * A compound fold by hand: the pressed face turned over a crease,
+       * flat, the paper round it folding and unfolding as little as it must
+       * (solver-rs/core/src/compound_folds.rs); `fold` is what the person
+       * chose it as, the name of the step.
+       */
+      kind: 'compoundFold';
+      fold: CompoundFoldKind;
+      /** A crease-pattern point inside the pressed face. */
+      face: Point2;
+      /** A crease-pattern point on the crease it turns over. */
+      axis: Point2;
     };
+
+/** The compound folds planned as the least motion, in the order of their share-link codes (0, 1, 2). */
+export const compoundFoldKinds = ['petal', 'squash', 'rabbitEar'] as const satisfies readonly CompoundFoldKind[];
 
 /**
  * Which layers a hand fold turns: `lifted`, the pressed flap and the layers

@@ -9,8 +9,8 @@
 // (crease-pattern coordinates × 2²⁰, angles in hundredths of a degree,
 // squash factors in thousandths): see `writeOperation`. Tags 0–2 (crease,
 // fold, squash) are the first links'; tags 3 (collapse), 4 (crease
-// pattern), 5 (hinge fold), 6 (turn over), 7 (precrease) and 8 (reverse
-// fold) came later, so a link without
+// pattern), 5 (hinge fold), 6 (turn over), 7 (precrease), 8 (reverse
+// fold) and 9 (compound fold: petal, squash, rabbit ear) came later, so a link without
 // them reads exactly as it always did.
 //
 // Decoding trusts nothing: a strict pattern and a length cap on the text, a
@@ -21,7 +21,7 @@
 
 import { deflateSync, inflateSync } from 'fflate';
 import * as v from 'valibot';
-import { ANGLE_STEPS_PER_DEGREE, FACTOR_STEPS, foldLayersCodes, GRID, type RecordedOperation } from './recorded-operation';
+import { ANGLE_STEPS_PER_DEGREE, compoundFoldKinds, FACTOR_STEPS, foldLayersCodes, GRID, type RecordedOperation } from './recorded-operation';
 
 /** The format written now. Every earlier format must keep decoding. */
 export const SHARE_FORMAT_VERSION = 1;
@@ -119,6 +119,7 @@ const operationSchema = v.variant('kind', [
   v.object({ kind: v.literal('turnOver') }),
   v.object({ kind: v.literal('precrease'), segments, sense: v.picklist(['valley', 'mountain']) }),
   v.object({ kind: v.literal('reverseFold'), face: point2, axis: point2, side: v.picklist(['inside', 'outside']) }),
+  v.object({ kind: v.literal('compoundFold'), fold: v.picklist(compoundFoldKinds), face: point2, axis: point2 }),
 ]);
 
 const logSchema = v.pipe(
@@ -143,7 +144,7 @@ export function validateLog(value: unknown): RecordedOperation[] {
 /** The tag byte that starts each operation. */
 // Tags are never renumbered: a link keeps its meaning. New kinds get new tags
 // (format version 1 readers before a tag existed refuse it as invalid).
-const Tag = { Crease: 0, Fold: 1, Squash: 2, Collapse: 3, CreasePattern: 4, HingeFold: 5, TurnOver: 6, Precrease: 7, ReverseFold: 8 } as const;
+const Tag = { Crease: 0, Fold: 1, Squash: 2, Collapse: 3, CreasePattern: 4, HingeFold: 5, TurnOver: 6, Precrease: 7, ReverseFold: 8, CompoundFold: 9 } as const;
 
 class Writer {
   private bytes: number[] = [];
@@ -252,6 +253,11 @@ function writeOperation(w: Writer, op: RecordedOperation): void {
       for (const x of [...op.face, ...op.axis]) w.grid(x);
       w.varint(op.side === 'outside' ? 1 : 0);
       return;
+    case 'compoundFold':
+      w.varint(Tag.CompoundFold);
+      w.varint(compoundFoldKinds.indexOf(op.fold));
+      for (const x of [...op.face, ...op.axis]) w.grid(x);
+      return;
   }
 }
 
@@ -299,6 +305,10 @@ function readOperation(r: Reader): unknown {
     case Tag.ReverseFold: {
       const [face, axis, side] = [[r.grid(), r.grid()], [r.grid(), r.grid()], r.varint()];
       return { kind: 'reverseFold', face, axis, side: side === 1 ? 'outside' : side === 0 ? 'inside' : undefined };
+    }
+    case Tag.CompoundFold: {
+      const fold = compoundFoldKinds[r.varint()];
+      return { kind: 'compoundFold', fold, face: [r.grid(), r.grid()], axis: [r.grid(), r.grid()] };
     }
     case Tag.Precrease: {
       const n = r.count(MAX_SEGMENTS, 4);

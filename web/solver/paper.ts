@@ -71,6 +71,12 @@ export type CreaseSense = 'valley' | 'mountain';
 const senseCode = (sense: CreaseSense | undefined): number | undefined => (sense === undefined ? undefined : sense === 'valley' ? 1 : -1);
 const layerCodes: Record<Layers, number> = { lifted: 0, flap: 1, all: 2 };
 
+/** The compound folds planned as the least motion (solver-rs/core/src/compound_folds.rs), by their engine codes. */
+export type CompoundFoldKind = 'petal' | 'squash' | 'rabbitEar';
+const compoundCodes: Record<CompoundFoldKind, number> = { petal: 0, squash: 1, rabbitEar: 2 };
+/** The compound folds the Fold tool makes by one drag about a line: a reverse fold of the tip beyond it, or one of those. */
+export type CompoundFold = 'insideReverse' | 'outsideReverse' | CompoundFoldKind;
+
 /**
  * Why the solver refused: `reason` is a short stable code ('bad-snapshot',
  * 'not-there', 'too-thin', 'crease-pattern', 'too-many-faces', 'corrupt',
@@ -443,9 +449,16 @@ export class Paper {
       return Array.from({ length: plans.count }, (_, k) => ({ operation: plans.operation(k), landing: vec3(landings.subarray(3 * k, 3 * k + 3)) }));
     });
   }
-  /** Plans a reverse fold of the tip of `face`'s flap beyond the line of its crease `edge`: the operation's bytes. */
-  planReverseFold(face: number, edge: number, outside: boolean): Uint8Array {
-    return call(() => this.raw.planReverseFold(face, edge, outside));
+  /**
+   * Plans a compound fold of `face` about its crease `edge`: a reverse fold
+   * of the tip beyond the line (inside or outside), or a petal, squash or
+   * rabbit-ear fold turning the face over it. The operation's bytes.
+   */
+  planFold(face: number, edge: number, fold: CompoundFold): Uint8Array {
+    return call(() => {
+      if (fold === 'insideReverse' || fold === 'outsideReverse') return this.raw.planReverseFold(face, edge, fold === 'outsideReverse');
+      return this.raw.planCompoundFold(compoundCodes[fold], face, edge);
+    });
   }
   /** Commits an operation the solver planned (its bytes), as it is. */
   commitOperation(operation: Uint8Array): Commit {
@@ -457,10 +470,11 @@ export class Paper {
   }
   /**
    * The lines face `face` can turn about, pressed at the world point
-   * `press`, and the index of the one the paper's axis rule names (−1: none).
+   * `press`, and the index of the one the paper's axis rule names (−1: none);
+   * with `own`, the lines of the face's own creases (for a compound fold).
    */
-  hinges(face: number, press: Vec3): { hinges: Hinge[]; preferred: number } {
-    return read(call(() => this.raw.hinges(face, f64(press))), (raw) => {
+  hinges(face: number, press: Vec3, own = false): { hinges: Hinge[]; preferred: number } {
+    return read(call(() => this.raw.hinges(face, f64(press), own)), (raw) => {
       const [edges, ends, starts, faces] = [raw.edges, raw.ends, raw.flapStarts, raw.flapFaces];
       const hinges = Array.from(edges, (edge, k): Hinge => ({
         edge,

@@ -13,7 +13,7 @@
 // encodes and decodes them; the worker hands them to the solver as they are.
 
 import { modelBuffersOf, type ModelBuffers } from './model-buffers';
-import type { CreaseSense, Hinge, Layers } from './paper';
+import type { CompoundFold, CreaseSense, Hinge, Layers } from './paper';
 
 // ------------------------------------------------------------------ model data
 
@@ -118,6 +118,8 @@ export type SolverRequest =
       /** The pressed face and the world point pressed on it. */
       face: number;
       point: Vec3;
+      /** The lines of the face's own creases, for a compound fold. */
+      own?: boolean;
     }
   | {
       kind: 'movingFaces';
@@ -138,12 +140,12 @@ export type SolverRequest =
       point: Vec3;
     }
   | {
-      kind: 'planReverseFold';
+      kind: 'planFold';
       id: number;
-      /** The tip of `face`'s flap beyond the line of its hinge crease `edge`, inside or outside. */
+      /** A compound fold of `face` about its crease `edge` (see `CompoundFold`). */
       face: number;
       edge: number;
-      outside: boolean;
+      fold: CompoundFold;
     }
   | { kind: 'setRotation'; id: number; angleRadians: number }
   | { kind: 'endRotation'; id: number }
@@ -212,7 +214,7 @@ export interface ResponsePayloads {
     /** Each collapse of the precreases that moves the press: its recorded operation (a log of one) and where it lands the press. */
     plans: { operation: Uint8Array; landing: Vec3 }[];
   };
-  planReverseFold: { /** The planned reverse fold, a log of one operation's bytes. */ operation: Uint8Array };
+  planFold: { /** The planned compound fold, a log of one operation's bytes. */ operation: Uint8Array };
   setRotation: Record<string, never>;
   endRotation: { snapshot: Uint8Array; /** The fold, as the operation log records it (a log of one operation's bytes). */ recorded: Uint8Array };
   cancelRotation: Record<string, never>;
@@ -310,7 +312,7 @@ export function transferablesOf(message: SolverRequest | WorkerMessage): ArrayBu
     case 'movingFaces':
       if ('faces' in message) buffers.push(message.faces.buffer);
       break;
-    case 'planReverseFold':
+    case 'planFold':
       if ('operation' in message) buffers.push(message.operation.buffer);
       break;
     case 'planCollapses':

@@ -190,13 +190,13 @@ function handle(request: SolverRequest): Payload<SolverRequestKind> {
       return { facesSplit, snapshot: p.snapshot(), recorded } satisfies Payload<'apply'>;
     }
     case 'hinges':
-      return requirePaper().hinges(request.face, request.point) satisfies Payload<'hinges'>;
+      return requirePaper().hinges(request.face, request.point, request.own ?? false) satisfies Payload<'hinges'>;
     case 'movingFaces':
       return { faces: requirePaper().movingFaces(request.face, request.edge, request.layers, request.upward) } satisfies Payload<'movingFaces'>;
     case 'planCollapses':
       return { plans: requirePaper().planCollapses(request.face, request.point) } satisfies Payload<'planCollapses'>;
-    case 'planReverseFold':
-      return { operation: requirePaper().planReverseFold(request.face, request.edge, request.outside) } satisfies Payload<'planReverseFold'>;
+    case 'planFold':
+      return { operation: requirePaper().planFold(request.face, request.edge, request.fold) } satisfies Payload<'planFold'>;
     case 'beginHingeRotation': {
       finishRelaxing();
       requirePaper().beginHingeRotation(request.face, request.edge, request.layers, request.upward);

@@ -172,10 +172,12 @@ export class FoldTool extends Tool<FoldStateId> {
     const upward = !this.foldsBehind(event);
     const asked = event;
     const show = async () => {
-      const { hinges, preferred } = await ctx.hinges(hit.face, hit.world);
+      const own = this.turnsFaceOver;
+      const { hinges, preferred } = await ctx.hinges(hit.face, hit.world, own);
       const hinge = hinges[Math.max(0, preferred)];
       if (!hinge) return null;
-      const faces = ctx.movingFaces ? await ctx.movingFaces(hit.face, hinge.edge, layers, upward) : hinge.flap;
+      // A compound fold turns the face over: what else moves is planned at the press.
+      const faces = ctx.movingFaces && !own ? await ctx.movingFaces(hit.face, hinge.edge, layers, upward) : hinge.flap;
       return { line: hinge.ends, faces };
     };
     this.track(show()).then(

@@ -116,7 +116,7 @@ function withSuggestions(ctx: ToolContext, suggestTool: (tool: ToolId) => void):
       return ctx.isPerspective;
     },
     edgeEndpoints: (edge) => ctx.edgeEndpoints(edge),
-    hinges: (face, world) => ctx.hinges(face, world),
+    hinges: (face, world, own) => ctx.hinges(face, world, own),
     beginRotation: (face, edge, layers, upward) => ctx.beginRotation(face, edge, layers, upward),
     planFold: (face, edge, kind) => ctx.planFold(face, edge, kind),
     planCollapses: (face, world) => ctx.planCollapses(face, world),

@@ -19,7 +19,7 @@
 import type { RecordedOperation } from '../sequence/recorded-operation';
 import type { PaperOperation } from '../solver/protocol';
 import type { FoldLayers } from '../sequence/recorded-operation';
-import type { CreaseSense, Hinge } from '../solver/paper';
+import type { CompoundFold, CreaseSense, Hinge } from '../solver/paper';
 import type { Disc, Ray } from './rotation-angle';
 import type { ScreenGeometry, ScreenPoint, SnapResult, Vec2 } from './snapping';
 import type { Vec3 } from './vec3';
@@ -144,9 +144,11 @@ export interface ToolContext {
   /**
    * The lines of creases the pressed face can turn about, each with its
    * flap, and which of them the paper's axis rule names (the line of the
-   * face's crease opposite the press; −1: none).
+   * face's crease opposite the press; −1: none). With `own`, the lines of the
+   * face's own creases, each with the face alone (a compound fold turns the
+   * face over one, the paper round it following as it must).
    */
-  hinges(face: number, world: Vec3): Promise<{ hinges: Hinge[]; preferred: number }>;
+  hinges(face: number, world: Vec3, own: boolean): Promise<{ hinges: Hinge[]; preferred: number }>;
   /**
    * Opens the rotation of the flap of `face` about the line of its hinge
    * crease `edge`, with the layers `layers` takes along, folding towards the
@@ -234,8 +236,7 @@ export interface ToolOptions {
   compoundCommitShare: number;
 }
 
-/** The compound folds the Fold tool makes by one drag about a line. */
-export type CompoundFold = 'insideReverse' | 'outsideReverse';
+export type { CompoundFold } from '../solver/paper';
 
 export const defaultToolOptions: ToolOptions = {
   snapOffModifier: 'altKey',
@@ -390,6 +391,12 @@ export abstract class Tool<TStateId extends string> {
   /** Whether snapping is on for this event (the modifier is not held). */
   snappingEnabled(event: Pick<ToolPointerEvent, Modifier>): boolean {
     return !event[this.options.snapOffModifier];
+  }
+
+  /** Whether the Fold tool makes a compound fold that turns the pressed face over one of its own creases (petal, squash, rabbit ear). */
+  get turnsFaceOver(): boolean {
+    const kind = this.options.foldKind;
+    return kind === 'petal' || kind === 'squash' || kind === 'rabbitEar';
   }
 
   /** Whether a fold goes behind (a mountain fold as seen): the toggle, reversed while the modifier is held. */

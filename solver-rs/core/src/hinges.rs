@@ -230,6 +230,22 @@ pub fn hinges_of(paper: &Paper, f: FaceId, press: DVec3) -> Vec<Hinge> {
         .collect()
 }
 
+/// Every line holding a crease of face `f` itself, as a hinge of the face
+/// alone (its `edge` the face's crease on the line): the lines a compound
+/// fold can turn the face over (`crate::compound_folds`), however the paper
+/// round it is joined. The lines through `press` are left out.
+pub fn face_lines(paper: &Paper, f: FaceId, press: DVec3) -> Vec<Hinge> {
+    let Some(face) = paper.faces.get(f as usize) else { return Vec::new() };
+    crease_lines(paper)
+        .into_iter()
+        .filter(|line| line.distance(press) > LINE_TOLERANCE * 10.0)
+        .filter_map(|line| {
+            let edge = *face.edges.iter().find(|e| line.creases.contains(e))?;
+            Some(Hinge { line, edge, flap: vec![f] })
+        })
+        .collect()
+}
+
 /// Which layers turn with the pressed one.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Layers {

@@ -13,7 +13,7 @@
 
 use glam::{DVec2, DVec3};
 
-use crate::hinges::{crease_at_cp, hinges_of, line_of, moving_faces, reverse_fold_targets, towards_viewer_sign, Hinge, Layers};
+use crate::hinges::{crease_at_cp, face_lines, hinges_of, line_of, moving_faces, reverse_fold_targets, towards_viewer_sign, Hinge, Layers};
 use crate::import::paper_from_crease_pattern;
 use crate::kinematics::creases_on_segment;
 use crate::model::{EdgeId, FaceId, Paper};
@@ -559,8 +559,10 @@ impl Folding {
     /// The lines face `face` can turn about, pressed at `press` (world),
     /// with their flaps, and which of them the paper's axis rule names (the
     /// line of the face's crease opposite the press), if any.
-    pub fn hinges(&self, face: FaceId, press: DVec3) -> (Vec<Hinge>, Option<usize>) {
-        let hinges = hinges_of(&self.sheet.paper, face, press);
+    /// With `own`, the lines of the face's own creases instead, for a
+    /// compound fold (`hinges::face_lines`).
+    pub fn hinges(&self, face: FaceId, press: DVec3, own: bool) -> (Vec<Hinge>, Option<usize>) {
+        let hinges = if own { face_lines(&self.sheet.paper, face, press) } else { hinges_of(&self.sheet.paper, face, press) };
         let axis = self.sheet.axis_for(face, press);
         let preferred = axis.and_then(|e| hinges.iter().position(|h| h.line.creases.contains(&e)));
         (hinges, preferred)

@@ -113,3 +113,19 @@ fn a_petal_fold_lifts_the_front_flap_and_folds_its_sides_in() {
         .count();
     assert_eq!(at_middle, 2);
 }
+
+#[test]
+fn every_line_of_the_pressed_face_can_be_planned_or_is_refused_with_a_reason() {
+    let folding = base_with_petal_creases();
+    let paper = &folding.sheet.paper;
+    let pressed = top_face_at(paper, DVec2::new(0.15, 0.2));
+    let press = DVec3::new(0.15, 0.2, 0.0);
+    let (lines, _) = folding.hinges(pressed, press, true);
+    assert!(lines.len() >= 3, "{}", lines.len());
+    for hinge in &lines {
+        match folding.plan_compound_fold(CompoundKind::Petal, pressed, hinge.edge) {
+            Ok(_) => {}
+            Err(e) => assert_ne!(e.reason(), "not-a-hinge", "{e:?} for {:?}", hinge.line),
+        }
+    }
+}

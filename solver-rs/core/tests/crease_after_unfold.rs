@@ -17,7 +17,7 @@ fn a_line_across_a_folded_and_unfolded_flap_creases_it() {
         let paper = &folding.sheet.paper;
         let f = (0..2u32).find(|&g| paper.face_cp_centroid(g).x > paper.face_cp_centroid(g).y).unwrap();
         let world = paper.world_of_cp(f, glam::DVec2::new(0.95, 0.05));
-        let edge = folding.hinges(f, world).0[0].edge;
+        let edge = folding.hinges(f, world, false).0[0].edge;
         turn_flap(&mut folding, f, edge, Layers::Lifted, world, std::f64::consts::PI);
     }
     let commit = folding.commit(&Gesture::Crease(top_line([1.0, 0.0], [0.0, 1.0]))).unwrap();

@@ -40,7 +40,7 @@ fn a_corner_folds_along_the_diagonal_though_its_face_has_no_crease_on_it() {
     let mut folding = base_creases();
     let press = DVec3::new(0.9, 0.15, 0.0);
     let f = face_at(&folding.sheet, [0.9, 0.15]);
-    let (hinges, _) = folding.hinges(f, press);
+    let (hinges, _) = folding.hinges(f, press, false);
     let diagonal = hinges
         .iter()
         .find(|h| h.line.direction.dot(DVec3::new(1.0, 1.0, 0.0).normalize()).abs() > 1.0 - 1e-9)
@@ -90,7 +90,7 @@ fn book_fold_with_corner_crease() -> Folding {
     folding.commit(&Gesture::Crease(top_line([0.0, 0.5], [1.0, 0.5]))).unwrap();
     folding.settle_finish();
     let f = face_at(&folding.sheet, [0.5, 0.9]);
-    let edge = folding.hinges(f, DVec3::new(0.5, 0.9, 0.0)).0[0].edge;
+    let edge = folding.hinges(f, DVec3::new(0.5, 0.9, 0.0), false).0[0].edge;
     fold_towards_viewer(&mut folding, f, edge, Layers::Lifted, DVec3::new(0.5, 0.9, 0.0));
     assert!(position_of_corner(&folding.sheet, [0.0, 1.0]).distance(DVec3::ZERO) < 1e-9);
     folding.commit(&Gesture::Crease(top_line([0.7, 0.0], [1.0, 0.3]))).unwrap();
@@ -120,7 +120,7 @@ fn which_layers_turn_the_top_flap_lifted_or_flap_alone_or_all_layers() {
         .map(|(g, _)| g as u32)
         .find(|&g| folding.sheet.paper.face_contains_cp(g, folding.sheet.paper.cp_of_world(g, press), 1e-9))
         .unwrap();
-    let (hinges, _) = folding.hinges(top, press);
+    let (hinges, _) = folding.hinges(top, press, false);
     let hinge = hinges.iter().find(|h| h.line.direction.dot(DVec3::new(1.0, 1.0, 0.0).normalize()).abs() > 1.0 - 1e-9).unwrap();
     // Towards the viewer nothing lies above the top layer: the corner of the top layer alone.
     assert_eq!(corner_faces(&folding, &folding.moving_faces(top, hinge.edge, Layers::Lifted, true).unwrap()), (1, 0));
@@ -140,7 +140,7 @@ fn both_layers_of_a_corner_fold_flat_together() {
         .filter(|&g| paper.face_cp_centroid(g).y > 0.5)
         .find(|&g| paper.face_contains_cp(g, paper.cp_of_world(g, press), 1e-9))
         .unwrap();
-    let hinge = folding.hinges(top, press).0.into_iter().find(|h| h.line.direction.dot(DVec3::new(1.0, 1.0, 0.0).normalize()).abs() > 1.0 - 1e-9).unwrap();
+    let hinge = folding.hinges(top, press, false).0.into_iter().find(|h| h.line.direction.dot(DVec3::new(1.0, 1.0, 0.0).normalize()).abs() > 1.0 - 1e-9).unwrap();
     fold_towards_viewer(&mut folding, top, hinge.edge, Layers::All, press);
     // Both corners of the sheet, (1, 0) below and (1, 1) above, land on (0.7, 0.3) (its ends
     // on the 2⁻²⁰ grid of the recorded crease), at one place.
@@ -179,7 +179,7 @@ fn a_valley_fold_as_seen_after_turning_over_is_towards_the_viewer() {
     folding.settle_finish();
     let press = DVec3::new(0.5, 0.9, 0.0);
     let f = (0..2).find(|&g| folding.sheet.paper.face_centroid(g).y > 0.5).unwrap();
-    let edge = folding.hinges(f, press).0[0].edge;
+    let edge = folding.hinges(f, press, false).0[0].edge;
     let recorded = fold_towards_viewer(&mut folding, f, edge, Layers::Lifted, press);
     assert!(matches!(recorded, Operation::HingeFold { angle: 18000, .. }), "{recorded:?}");
     let folded = folding.sheet.paper.edges.iter().find(|e| e.is_crease()).unwrap();

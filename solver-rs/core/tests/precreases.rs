@@ -39,7 +39,7 @@ fn through_a_book_fold_the_turned_layer_gets_the_other_paper_sense() {
     folding.settle_finish();
     let f = (0..2).find(|&g| folding.sheet.paper.face_centroid(g).y > 0.5).unwrap();
     let press = DVec3::new(0.5, 0.9, 0.0);
-    let edge = folding.hinges(f, press).0[0].edge;
+    let edge = folding.hinges(f, press, false).0[0].edge;
     turn_flap(&mut folding, f, edge, Layers::Lifted, press, std::f64::consts::PI);
     // A valley precrease, seen from above, through both layers.
     folding.commit(&Gesture::fold_line(top_line([0.5, 0.0], [0.5, 0.5]), 1)).unwrap();
@@ -65,7 +65,7 @@ fn a_crease_folded_and_unfolded_remembers_the_fold() {
     folding.settle_finish();
     let f = (0..2).find(|&g| folding.sheet.paper.face_centroid(g).y > 0.5).unwrap();
     let press = DVec3::new(0.5, 0.9, 0.0);
-    let edge = folding.hinges(f, press).0[0].edge;
+    let edge = folding.hinges(f, press, false).0[0].edge;
     let sign = tsuru_core::hinges::towards_viewer_sign(&folding.sheet.paper, edge, press);
     // Valley-folded, then turned back (the rotation's sign read once, before the fold).
     for angle in [std::f64::consts::PI, -std::f64::consts::PI] {

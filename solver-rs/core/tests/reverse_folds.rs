@@ -20,7 +20,7 @@ fn point_with_line() -> Folding {
     folding.settle_finish();
     let press = DVec3::new(0.9, 0.1, 0.0);
     let f = face_at(&folding.sheet, [0.9, 0.1]);
-    let edge = folding.hinges(f, press).0[0].edge;
+    let edge = folding.hinges(f, press, false).0[0].edge;
     turn_flap(&mut folding, f, edge, Layers::Lifted, press, PI);
     folding.commit(&Gesture::Crease(top_line([0.8, 0.8], [0.6, 1.0]))).unwrap();
     folding.settle_finish();
@@ -38,7 +38,7 @@ fn reverse(folding: &mut Folding, outside: bool) -> Vec<f64> {
     let press = DVec3::new(0.95, 0.97, 0.0);
     let paper = &folding.sheet.paper;
     let f = (0..paper.faces.len() as u32).find(|&g| paper.face_contains_cp(g, paper.cp_of_world(g, press), 1e-9)).unwrap();
-    let (hinges, _) = folding.hinges(f, press);
+    let (hinges, _) = folding.hinges(f, press, false);
     let hinge = hinges.iter().find(|h| h.line.direction.dot(DVec3::new(-1.0, 1.0, 0.0).normalize()).abs() > 1.0 - 1e-9).unwrap();
     let op = folding.plan_reverse_fold(f, hinge.edge, outside).unwrap();
     assert!(matches!(op, Operation::ReverseFold { outside: o, .. } if o == outside));
@@ -117,7 +117,7 @@ fn a_flap_of_one_layer_cannot_be_reverse_folded() {
     let mut folding = Folding::default();
     folding.commit(&Gesture::Crease(top_line([0.0, 0.5], [1.0, 0.5]))).unwrap();
     let f = face_at(&folding.sheet, [0.5, 0.9]);
-    let edge = folding.hinges(f, DVec3::new(0.5, 0.9, 0.0)).0[0].edge;
+    let edge = folding.hinges(f, DVec3::new(0.5, 0.9, 0.0), false).0[0].edge;
     let error = folding.plan_reverse_fold(f, edge, false).unwrap_err();
     assert_eq!(error.reason, "one-layer");
 }

@@ -49,9 +49,11 @@ fn layers_of(code: u32) -> Result<Layers, JsValue> {
 
 #[wasm_bindgen(js_class = Paper)]
 impl PaperHandle {
-    /// Every line of creases face `face` can turn about, pressed at the world point `press`.
-    pub fn hinges(&self, face: u32, press: &[f64]) -> Result<Hinges, JsValue> {
-        let (hinges, preferred) = self.folding.hinges(face, vec3(press)?);
+    /// Every line of creases face `face` can turn about, pressed at the world
+    /// point `press`; with `own`, the lines of its own creases (for a
+    /// compound fold), whatever the paper round it.
+    pub fn hinges(&self, face: u32, press: &[f64], own: bool) -> Result<Hinges, JsValue> {
+        let (hinges, preferred) = self.folding.hinges(face, vec3(press)?, own);
         let preferred = preferred.map_or(-1, |k| k as i32);
         let mut out = Hinges { edges: Vec::new(), ends: Vec::new(), flap_starts: vec![0], flap_faces: Vec::new(), preferred };
         for hinge in &hinges {

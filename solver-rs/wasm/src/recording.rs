@@ -131,6 +131,16 @@ impl PaperHandle {
         Ok(encode_operation(&self.folding.plan_reverse_fold(face, edge, outside).map_err(operation_error)?))
     }
 
+    /// Plans a compound fold (kind 0 petal, 1 squash, 2 rabbit ear) turning
+    /// face `face` over its crease `edge`, flat, the paper round it folding
+    /// as little as it must: the operation's bytes, to preview with
+    /// `collapseFrame` and commit with `commitOperation`.
+    #[wasm_bindgen(js_name = planCompoundFold)]
+    pub fn plan_compound_fold(&self, kind: u32, face: u32, edge: u32) -> Result<Vec<u8>, JsValue> {
+        let kind = tsuru_core::operation::CompoundKind::from_code(u64::from(kind)).ok_or_else(|| JsValue::from_str("unknown compound fold"))?;
+        Ok(encode_operation(&self.folding.plan_compound_fold(kind, face, edge).map_err(operation_error)?))
+    }
+
     /// Commits turning the model over (half a turn about the vertical line through its middle).
     #[wasm_bindgen(js_name = commitTurnOver)]
     pub fn commit_turn_over(&mut self) -> Result<Commit, JsValue> {

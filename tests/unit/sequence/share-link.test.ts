@@ -52,6 +52,18 @@ const operation: fc.Arbitrary<RecordedOperation> = fc.oneof(
     layers: fc.constantFrom('lifted' as const, 'flap' as const, 'all' as const),
   }),
   fc.constant({ kind: 'turnOver' as const }),
+  fc.record({
+    kind: fc.constant('reverseFold' as const),
+    face: fc.tuple(gridUnit, gridUnit),
+    axis: fc.tuple(gridUnit, gridUnit),
+    side: fc.constantFrom('inside' as const, 'outside' as const),
+  }),
+  fc.record({
+    kind: fc.constant('compoundFold' as const),
+    fold: fc.constantFrom('petal' as const, 'squash' as const, 'rabbitEar' as const),
+    face: fc.tuple(gridUnit, gridUnit),
+    axis: fc.tuple(gridUnit, gridUnit),
+  }),
   fc
     .tuple(fc.array(fc.tuple(gridUnit, gridUnit, gridUnit, gridUnit), { minLength: 1, maxLength: 12 }), fc.constantFrom('valley' as const, 'mountain' as const))
     .map(([segments, sense]) => ({ kind: 'precrease' as const, segments: segments.flat(), sense })),

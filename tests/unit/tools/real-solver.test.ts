@@ -100,7 +100,7 @@ class RealContext implements ToolContext {
     return this.paper.hinges(face, w);
   }
   async planFold(face: number, edge: number, kind: CompoundFold): Promise<RecordedOperation> {
-    return operationOf(this.paper.planReverseFold(face, edge, kind === 'outsideReverse'));
+    return operationOf(this.paper.planFold(face, edge, kind));
   }
   async planCollapses(face: number, world: Vec3): Promise<{ operation: RecordedOperation; landing: Vec3 }[]> {
     return this.paper.planCollapses(face, world).map(({ operation, landing }) => ({ operation: operationOf(operation), landing }));

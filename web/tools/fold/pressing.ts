@@ -52,7 +52,7 @@ export class FoldPressing extends ToolState<FoldTool> {
   private async findHinges(g: FoldGesture): Promise<void> {
     const { ctx } = this.tool;
     try {
-      const { hinges, preferred } = await this.tool.track(ctx.hinges(g.hit.face, g.hit.world));
+      const { hinges, preferred } = await this.tool.track(ctx.hinges(g.hit.face, g.hit.world, this.tool.turnsFaceOver));
       if (!this.tool.isCurrent(g)) return;
       if (hinges.length === 0) {
         ctx.message(foldMessages.noCrease);
@@ -130,7 +130,7 @@ export class FoldPressing extends ToolState<FoldTool> {
       this.tool.setDisc(g, disc);
       this.tool.updateAngle(g.lastEvent); // moves made while the line was being found
       const kind = options.foldKind;
-      if (kind === 'insideReverse' || kind === 'outsideReverse') {
+      if (kind !== 'fold' && kind !== 'collapse') {
         // A compound fold: planned by the solver, previewed along the drag, made on release.
         g.planned = await this.tool.track(ctx.planFold(g.hit.face, hinge.edge, kind));
         if (!this.tool.isCurrent(g)) return;

@@ -1,0 +1,116 @@
+// The petal fold by mouse, as the crane's diagram draws it: on the
+// preliminary base, the kite creases (the bottom corner's angle bisected, as
+// the Crease tool snaps) and the top triangle's line, then "Petal fold" and
+// one straight drag of the front flap's bottom corner up to where it lands.
+
+import { expect, test, type Page } from '@playwright/test';
+import { openTsuru } from '../support/app';
+import { drawLine, footprintArea, foldOnto, isFlat, screenOf, settle, whereIs } from '../support/folding';
+
+type Point2 = readonly [number, number];
+
+test.describe.configure({ timeout: 180_000 });
+
+const K = Math.tan(Math.PI / 8) / 2;
+const distance = (p: readonly number[], q: readonly number[]) => Math.hypot(p[0]! - q[0]!, p[1]! - q[1]!, (p[2] ?? 0) - (q[2] ?? 0));
+
+/** The crane's steps 1–3: valley diagonals, mountain midlines (from the white side), collapsed by one drag. */
+async function preliminaryBase(page: Page): Promise<void> {
+  await page.locator('#crease-sense').selectOption('valley');
+  await drawLine(page, [0, 0], [1, 1]);
+  await page.keyboard.press('c');
+  await drawLine(page, [1, 0], [0, 1]);
+  await page.locator('#crease-sense').selectOption('mountain');
+  await page.keyboard.press('c');
+  await drawLine(page, [0.5, 0], [0.5, 1]);
+  await page.keyboard.press('c');
+  await drawLine(page, [0, 0.5], [1, 0.5]);
+  await page.locator('#crease-sense').selectOption('plain');
+  await page.locator('#fold-kind').selectOption('collapse');
+  await foldOnto(page, [0.95, 0.9], [0.1, 0.05]);
+  expect((await page.evaluate(() => window.tsuru.ops())).at(-1)!.kind).toBe('collapse');
+  await page.locator('#fold-kind').selectOption('fold');
+}
+
+/**
+ * Where a point of the table (z = 0) is on screen: seen from above, the
+ * plane maps to the screen affinely, fitted to three vertices of the model
+ * (where they are, and where they are seen).
+ */
+async function screenOfTable(page: Page, point: Point2): Promise<[number, number]> {
+  const vertices: Point2[] = [[0, 0], [0.5, 0.5], [0.5, 0]];
+  const world = await Promise.all(vertices.map((v) => whereIs(page, v)));
+  const screen = await Promise.all(vertices.map((v) => screenOf(page, v)));
+  const [a, b, c] = world as [number[], number[], number[]];
+  const [p, q, r] = screen as [number[], number[], number[]];
+  const [ux, uy, vx, vy] = [b[0]! - a[0]!, b[1]! - a[1]!, c[0]! - a[0]!, c[1]! - a[1]!];
+  const det = ux * vy - uy * vx;
+  const [dx, dy] = [point[0] - a[0]!, point[1] - a[1]!];
+  const s = (dx * vy - dy * vx) / det;
+  const t = (ux * dy - uy * dx) / det;
+  return [p[0]! + s * (q[0]! - p[0]!) + t * (r[0]! - p[0]!), p[1]! + s * (q[1]! - p[1]!) + t * (r[1]! - p[1]!)];
+}
+
+/** A fold line drawn with the Crease tool between two table points, each end a few pixels off so that snapping brings it back. */
+async function drawTableLine(page: Page, from: Point2, to: Point2): Promise<void> {
+  await page.keyboard.press('c');
+  const a = await screenOfTable(page, from);
+  const b = await screenOfTable(page, to);
+  await page.mouse.move(a[0] + 4, a[1] - 3);
+  await page.mouse.down();
+  await page.mouse.move((a[0] + b[0]) / 2, (a[1] + b[1]) / 2, { steps: 4 });
+  await page.mouse.move(b[0] + 3, b[1] + 4, { steps: 4 });
+  await page.mouse.up();
+  await settle(page);
+}
+
+test('a petal fold of the preliminary base by one drag: the front flap lifts, its sides fold in, flat', async ({ page }) => {
+  const log = await openTsuru(page);
+  await preliminaryBase(page);
+  // The kite creases: from the bottom corner, each snapped to the bisector of the angle between the
+  // base's side and its centre line, ending on the side; then the line across their ends.
+  await drawTableLine(page, [0, 0], [K, 0.5]);
+  await drawTableLine(page, [0, 0], [0.5, K]);
+  await drawTableLine(page, [K, 0.5], [0.5, K]);
+  // Each line cut every layer under it: four, four and eight.
+  expect((await page.evaluate(() => window.tsuru.state())).faces).toBe(24);
+  const kite = (await page.evaluate(() => window.tsuru.ops())).at(-3)!;
+  expect(kite.kind).toBe('crease');
+  // Snapped to the bisector: the crease ends on the side at K from the corner of the base.
+  const ends = (kite as { segments: number[] }).segments;
+  expect(Math.min(...[0, 1].map((k) => Math.hypot(ends[2 + 4 * k]! - K, ends[3 + 4 * k]! - 0.5)), 1)).toBeLessThan(1e-4);
+
+  await page.locator('#fold-kind').selectOption('petal');
+  // The front flap's bottom corner pressed, dragged straight up to where it lands: its mirror across the line.
+  const press: Point2 = [0.1, 0.12];
+  const line = 0.5 + K;
+  const shift = line - press[0] - press[1];
+  const landing: Point2 = [press[0] + shift, press[1] + shift];
+  const from = await screenOfTable(page, press);
+  const to = await screenOfTable(page, landing);
+  await page.mouse.move(from[0], from[1]);
+  await page.mouse.down();
+  await page.mouse.move(to[0], to[1], { steps: 16 });
+  await expect.poll(() => page.evaluate(() => window.tsuru.tool().state)).toBe('fold.compounding');
+  await page.mouse.up();
+  await settle(page);
+  const op = (await page.evaluate(() => window.tsuru.ops())).at(-1)!;
+  expect(op).toMatchObject({ kind: 'compoundFold', fold: 'petal' });
+  await expect(page.locator('#steps')).toContainText('Petal fold');
+  // One corner of the sheet (the front flap's) has gone up to the top of the long diamond; the others stay.
+  const corners = await Promise.all(([[0, 0], [1, 0], [1, 1], [0, 1]] as const).map((c) => whereIs(page, c)));
+  expect(corners.filter((c) => distance(c, [line, line, 0]) < 1e-4)).toHaveLength(1);
+  expect(corners.filter((c) => distance(c, [0, 0, 0]) < 1e-6)).toHaveLength(3);
+  // The base's side corners of the front flap meet in the middle of the line.
+  const sides = await Promise.all(([[0.5, 0], [1, 0.5], [0.5, 1], [0, 0.5]] as const).map((c) => whereIs(page, c)));
+  expect(sides.filter((c) => distance(c, [line / 2, line / 2, 0]) < 1e-4)).toHaveLength(2);
+  const file = await page.evaluate(() => window.tsuru.exportFold());
+  expect(isFlat(file, 1e-5)).toBe(true);
+  // The long diamond: the base (a quarter of the sheet) and two triangles up to the flap's tip.
+  expect(footprintArea(file)).toBeCloseTo(0.25 + 2 * 0.5 * 0.5 * K, 4);
+  // Undo: the base again.
+  await page.keyboard.press('Control+z');
+  await settle(page);
+  expect(distance(await whereIs(page, [1, 1]), [0, 0, 0]) + distance(await whereIs(page, [0, 0]), [0, 0, 0])).toBeLessThan(1e-6);
+  expect(log.errors).toEqual([]);
+});
