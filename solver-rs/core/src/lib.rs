@@ -7,6 +7,7 @@ pub mod collapses;
 pub mod hinges;
 pub mod import;
 pub mod kinematics;
+pub mod layer_order;
 pub mod layers;
 pub mod model;
 pub mod operation;

@@ -1,0 +1,89 @@
+//! Tsuru's layer-order solver on Flat-Folder's corpus: every crease pattern
+//! folded by reflection, its valid layer orders counted, and the count set
+//! beside the one Flat-Folder published.
+//!
+//! `cargo run --release -p tsuru-core --example corpus_layers [NUMBER…]`
+//! prints one row per pattern (file, faces, variables, states expected and
+//! found, milliseconds to build the constraints and to count) and a summary.
+//! Counts use Flat-Folder's per-component limit where its row has one.
+
+#[path = "../tests/common/flat_folder_corpus.rs"]
+mod corpus;
+
+use std::time::Instant;
+
+use tsuru_core::layer_order::{LayerDef, LayerError, LayerProblem};
+
+fn main() {
+    let dir = corpus::corpus_dir().expect("the corpus (set TSURU_CORPUS)");
+    let published = corpus::published(&dir);
+    let only: Vec<String> = std::env::args().skip(1).collect();
+    let def = LayerDef { max_guesses: 200_000_000, ..LayerDef::default() };
+    println!(
+        "{:<45} {:>6} {:>8} {:>8} {:>30} {:>30} {:>9} {:>9} {:>9}  match",
+        "file", "faces", "vars", "ff vars", "states expected", "states found", "setup ms", "count ms", "ff ms"
+    );
+    let (mut total_ms, mut ff_total_ms, mut matched, mut rows) = (0.0, 0.0, 0, 0);
+    let mut disagreements = Vec::new();
+    for path in corpus::fold_files(&dir) {
+        let number = corpus::number_of(&path);
+        if !only.is_empty() && !only.contains(&number) {
+            continue;
+        }
+        let Some(row) = published.iter().find(|r| r.number == number) else { continue };
+        let name = path.file_name().unwrap().to_string_lossy().to_string();
+        let t0 = Instant::now();
+        let state = corpus::flat_state_of_fold(&path);
+        let mut problem = LayerProblem::new(&state, &def);
+        let t1 = Instant::now();
+        let counts = problem.component_counts(row.limited.unwrap_or(u64::MAX));
+        let t2 = Instant::now();
+        let (setup_ms, count_ms) = ((t1 - t0).as_secs_f64() * 1e3, (t2 - t1).as_secs_f64() * 1e3);
+        let found = match &counts {
+            Ok(c) => c.iter().fold(1u128, |t, &x| t.saturating_mul(u128::from(x))).to_string(),
+            Err(LayerError::TooHard) => "too hard".to_string(),
+            Err(e) => format!("{e:?}"),
+        };
+        let ok = found == row.states.to_string();
+        let ff_ms = (row.setup_sec + row.solve_sec) * 1e3;
+        rows += 1;
+        matched += usize::from(ok);
+        total_ms += setup_ms + count_ms;
+        ff_total_ms += ff_ms;
+        if !ok {
+            disagreements.push(format!(
+                "{name}: expected {} found {found}; vars {} vs {}; taco-taco {} vs {}, taco-tortilla {} vs {}, tortilla-tortilla {} vs {}, transitivity {} vs {}; components {:?} vs {:?}",
+                row.states,
+                problem.stats.variables,
+                row.variables,
+                problem.stats.taco_taco,
+                row.taco_taco,
+                problem.stats.taco_tortilla,
+                row.taco_tortilla,
+                problem.stats.tortilla_tortilla,
+                row.tortilla_tortilla,
+                problem.stats.transitivity,
+                row.transitivity,
+                counts.as_ref().ok(),
+                row.component_assignments,
+            ));
+        }
+        println!(
+            "{:<45} {:>6} {:>8} {:>8} {:>30} {:>30} {:>9.2} {:>9.2} {:>9.1}  {}",
+            name,
+            problem.stats.faces,
+            problem.stats.variables,
+            row.variables,
+            row.states,
+            found,
+            setup_ms,
+            count_ms,
+            ff_ms,
+            if ok { "yes" } else { "NO" }
+        );
+    }
+    println!("\n{matched} of {rows} match; Tsuru {total_ms:.0} ms in all, Flat-Folder's published {ff_total_ms:.0} ms");
+    for d in disagreements {
+        println!("  {d}");
+    }
+}

@@ -1,0 +1,1281 @@
+//! The layer order of a flat folded state, solved exactly: for every two
+//! faces that overlap, which one is above.
+//!
+//! The method is Flat-Folder's (Jason Ku, "Flat-Folder: a flat-folded state
+//! solver"), written anew here over flat arrays:
+//!
+//! 1. **Variables** are the pairs of faces that overlap in the folded state
+//!    in more than a border. A variable is a Boolean: the lower-numbered face
+//!    of the pair is above (+z), or the other one is.
+//! 2. **Constraints**, each on a few variables and checked through a table of
+//!    its valid assignments (Flat-Folder's four kinds):
+//!    - *taco-taco*: two folded creases ("tacos") along one segment, their four
+//!      faces on the same side of it: the two folds nest or lie apart; they
+//!      never interleave, as two U's of paper joined at one line cannot.
+//!    - *taco-tortilla*: a face that continues across a folded crease's line
+//!      (the crease's segment runs through its interior, or it is joined flat
+//!      to a neighbour along the line) does not lie between the crease's two
+//!      faces.
+//!    - *tortilla-tortilla*: two flat joints ("tortillas") along one segment,
+//!      or a flat joint through the interior of a face: the sheets on either
+//!      side of the line keep one relation.
+//!    - *transitivity*: three faces with a common region are not ordered in a
+//!      cycle. Three faces that overlap pairwise but share no point may be
+//!      (three cards in a pinwheel), so only common regions count.
+//! 3. **Forced values**: a folded crease of known sense orders its two faces
+//!    (a valley puts their fronts together, a mountain their backs), as do
+//!    pairs the caller already knows. Unit propagation spreads them.
+//! 4. **Components**: the variables still free, split where no live
+//!    constraint joins them; each is searched on its own (backtracking with
+//!    propagation), so the number of orders is the product of the components'.
+//!
+//! Geometry is in the folding plane with one tolerance, a fraction of the
+//! state's bounding box ([`LayerDef::tolerance`]). Faces are general simple
+//! polygons: a non-convex face is cut into triangles, whose cut edges are
+//! not the face's border and so are not eroded (see [`Piece`]). Candidate
+//! pairs come from a sweep over bounding boxes, candidate triples and
+//! crossings from the intersection of two faces' sorted neighbour lists:
+//! the work grows with the number of overlaps, not with the square of the
+//! faces.
+//!
+//! glam and std only; nothing here knows [`Paper`] but the adapters at the
+//! end ([`flat_state_of`], [`order_of_layers`]).
+
+use std::sync::OnceLock;
+
+use glam::DVec2;
+
+use crate::model::Paper;
+
+/// A flat folded state seen from +z.
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct FlatState {
+    /// Each face's polygon in the folding plane (world x, y), either winding.
+    pub polygons: Vec<Vec<DVec2>>,
+    /// Whether the face is turned over: its front normal points to −z.
+    pub flipped: Vec<bool>,
+    pub hinges: Vec<Hinge>,
+}
+
+/// Two faces that share an edge, the edge's two world ends.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Hinge {
+    pub f: usize,
+    pub g: usize,
+    pub a: DVec2,
+    pub b: DVec2,
+    /// Folded (the faces stack, a "taco") or flat (they lie side by side, a
+    /// "tortilla"). The constraints read which it is from the geometry; the
+    /// flag says whether `sense` applies.
+    pub folded: bool,
+    /// For a folded hinge: +1 valley (the two faces' fronts come together),
+    /// −1 mountain, 0 free (the solver chooses). `Edge::sense`'s convention.
+    pub sense: i8,
+}
+
+/// A solved order.
+#[derive(Clone, Debug, Default, PartialEq, Eq)]
+pub struct LayerOrder {
+    /// (upper, lower) for every pair of overlapping faces, upper being nearer
+    /// +z; sorted by the pair (min, max), so [`LayerOrder::upper_of`] can
+    /// search it.
+    pub above: Vec<(usize, usize)>,
+}
+
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum LayerError {
+    /// No valid order exists; `faces` is a pair of faces (smaller first)
+    /// whose relation the constraints cannot settle.
+    NoOrder { faces: (usize, usize) },
+    /// The search ran past [`LayerDef::max_guesses`].
+    TooHard,
+}
+
+/// The solver's settings.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct LayerDef {
+    /// Geometric tolerance as a fraction of the larger side of the state's
+    /// bounding box (dimensionless). Two faces overlap when their common
+    /// region holds a disk of about this radius; a crease runs through a
+    /// face when it does so for more than this length. 10⁻⁶ of the unit
+    /// sheet is Tsuru's `LENGTH_TOLERANCE`.
+    pub tolerance: f64,
+    /// The most guesses (branching decisions, count) one solve or count may
+    /// make before it gives up with [`LayerError::TooHard`].
+    pub max_guesses: u64,
+}
+
+impl Default for LayerDef {
+    fn default() -> Self {
+        LayerDef { tolerance: 1e-6, max_guesses: 1_000_000 }
+    }
+}
+
+/// The size of the problem, in Flat-Folder's terms (its `instagram_data.csv`
+/// columns of the same names).
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub struct LayerStats {
+    pub faces: usize,
+    pub variables: usize,
+    pub taco_taco: usize,
+    pub taco_tortilla: usize,
+    pub tortilla_tortilla: usize,
+    pub transitivity: usize,
+    /// Independent components left after the forced values, and the part
+    /// they fixed counted as one (Flat-Folder's count); set by a solve or count.
+    pub components: usize,
+}
+
+/// Solves with the default [`LayerDef`]: an order in which every pair of
+/// `known` (upper, lower) holds (pairs of faces that do not overlap are
+/// ignored), or why there is none.
+pub fn solve(state: &FlatState, known: &[(usize, usize)]) -> Result<LayerOrder, LayerError> {
+    LayerProblem::new(state, &LayerDef::default()).solve(known)
+}
+
+/// The number of valid orders, counted up to `limit` (saturating: `limit`
+/// means "at least that many"); 0 when there is none.
+pub fn count_orders(state: &FlatState, limit: u64) -> Result<u64, LayerError> {
+    let counts = LayerProblem::new(state, &LayerDef::default()).component_counts(limit)?;
+    Ok(counts.iter().fold(1u64, |total, &c| total.saturating_mul(c).min(limit)))
+}
+
+impl LayerOrder {
+    /// The upper face of the pair f, g, if they overlap.
+    pub fn upper_of(&self, f: usize, g: usize) -> Option<usize> {
+        let key = (f.min(g), f.max(g));
+        self.above
+            .binary_search_by_key(&key, |&(u, l)| (u.min(l), u.max(l)))
+            .ok()
+            .map(|k| self.above[k].0)
+    }
+
+    /// A height per face, from 0 at the bottom of each stack, with
+    /// heights[upper] > heights[lower] for every pair of `above` (the longest
+    /// path from below): draw a face at `ε · height` along +z and no two
+    /// overlapping faces z-fight. A face that overlaps none is at 0. Pairwise
+    /// relations may form a cycle among faces that share no common region
+    /// (three faces in a pinwheel); no heights satisfy such a cycle, and the
+    /// lowest-numbered face still waiting is taken as the cycle's bottom.
+    pub fn heights(&self, face_count: usize) -> Vec<i32> {
+        let mut uppers: Vec<Vec<usize>> = vec![Vec::new(); face_count];
+        let mut waiting = vec![0usize; face_count];
+        for &(u, l) in &self.above {
+            uppers[l].push(u);
+            waiting[u] += 1;
+        }
+        let mut height = vec![0i32; face_count];
+        let mut done = vec![false; face_count];
+        let mut ready: Vec<usize> = (0..face_count).rev().filter(|&f| waiting[f] == 0).collect();
+        let mut next_stuck = 0;
+        for _ in 0..face_count {
+            let f = match ready.pop() {
+                Some(f) => f,
+                None => {
+                    while done[next_stuck] {
+                        next_stuck += 1;
+                    }
+                    next_stuck
+                }
+            };
+            if done[f] {
+                continue;
+            }
+            done[f] = true;
+            for &u in &uppers[f] {
+                height[u] = height[u].max(height[f] + 1);
+                if !done[u] {
+                    waiting[u] = waiting[u].saturating_sub(1);
+                    if waiting[u] == 0 {
+                        ready.push(u);
+                    }
+                }
+            }
+        }
+        height
+    }
+
+    /// The sense this order gives folded hinge `hinge`: +1 valley (the faces'
+    /// fronts together), −1 mountain; 0 when its faces do not overlap.
+    pub fn sense_of(&self, state: &FlatState, hinge: usize) -> i8 {
+        let h = &state.hinges[hinge];
+        match self.upper_of(h.f, h.g) {
+            // g above f is a valley when f's front faces +z (towards g).
+            Some(upper) => {
+                if (upper == h.g) != state.flipped[h.f] {
+                    1
+                } else {
+                    -1
+                }
+            }
+            None => 0,
+        }
+    }
+}
+
+// ---------------------------------------------------------------- geometry
+
+/// A convex part of a face, counter-clockwise. `border[i]` tells whether the
+/// edge from `points[i]` to `points[i + 1]` is the face's border (eroded by
+/// the tolerance in every overlap test) or a cut inside a non-convex face
+/// (widened by it instead, so that the parts of one face meet with overlap
+/// and a region astride a cut is still found).
+#[derive(Clone, Debug)]
+struct Piece {
+    points: Vec<DVec2>,
+    border: Vec<bool>,
+}
+
+fn signed_area(points: &[DVec2]) -> f64 {
+    let n = points.len();
+    0.5 * (0..n).map(|i| points[i].perp_dot(points[(i + 1) % n])).sum::<f64>()
+}
+
+fn distance_to_segment(p: DVec2, a: DVec2, b: DVec2) -> f64 {
+    crate::model::distance_to_segment(p, a, b)
+}
+
+/// The loop counter-clockwise, without repeated points (closer than `tol`).
+fn normalised_loop(polygon: &[DVec2], tol: f64) -> Vec<DVec2> {
+    let mut points: Vec<DVec2> = Vec::with_capacity(polygon.len());
+    for &p in polygon {
+        if points.last().is_none_or(|q: &DVec2| q.distance(p) > tol) {
+            points.push(p);
+        }
+    }
+    while points.len() > 1 && points[0].distance(*points.last().unwrap()) <= tol {
+        points.pop();
+    }
+    if signed_area(&points) < 0.0 {
+        points.reverse();
+    }
+    points
+}
+
+/// A counter-clockwise loop cut into convex pieces: itself when convex,
+/// else triangles by ear clipping.
+fn convex_pieces(points: &[DVec2], tol: f64) -> Vec<Piece> {
+    let n = points.len();
+    if n < 3 {
+        return Vec::new();
+    }
+    let turn = |a: DVec2, b: DVec2, c: DVec2| (b - a).perp_dot(c - b);
+    let convex = (0..n).all(|i| {
+        let (a, b, c) = (points[i], points[(i + 1) % n], points[(i + 2) % n]);
+        turn(a, b, c) >= -tol * (b - a).length().max((c - b).length())
+    });
+    if convex {
+        return vec![Piece { points: points.to_vec(), border: vec![true; n] }];
+    }
+    let mut ring: Vec<usize> = (0..n).collect();
+    let mut triangles: Vec<[DVec2; 3]> = Vec::new();
+    let mut guard = 0;
+    while ring.len() > 3 && guard < 4 * n * n {
+        guard += 1;
+        let m = ring.len();
+        let mut clipped = false;
+        for k in 0..m {
+            let (ia, ib, ic) = (ring[(k + m - 1) % m], ring[k], ring[(k + 1) % m]);
+            let (a, b, c) = (points[ia], points[ib], points[ic]);
+            let t = turn(a, b, c);
+            if t <= 0.0 {
+                continue;
+            }
+            let inside = ring.iter().any(|&j| {
+                if j == ia || j == ib || j == ic {
+                    return false;
+                }
+                let p = points[j];
+                (b - a).perp_dot(p - a) >= 0.0 && (c - b).perp_dot(p - b) >= 0.0 && (a - c).perp_dot(p - c) >= 0.0
+            });
+            if !inside {
+                triangles.push([a, b, c]);
+                ring.remove(k);
+                clipped = true;
+                break;
+            }
+        }
+        if !clipped {
+            // Degenerate (collinear) remains: drop the flattest vertex.
+            let k = (0..m)
+                .min_by(|&x, &y| {
+                    let t = |k: usize| turn(points[ring[(k + m - 1) % m]], points[ring[k]], points[ring[(k + 1) % m]]).abs();
+                    t(x).total_cmp(&t(y))
+                })
+                .unwrap_or(0);
+            ring.remove(k);
+        }
+    }
+    if ring.len() == 3 {
+        triangles.push([points[ring[0]], points[ring[1]], points[ring[2]]]);
+    }
+    let on_border = |p: DVec2, q: DVec2| {
+        let middle = 0.5 * (p + q);
+        (0..n).any(|i| distance_to_segment(middle, points[i], points[(i + 1) % n]) <= tol)
+    };
+    triangles
+        .into_iter()
+        .filter(|t| signed_area(t) > tol * tol)
+        .map(|t| Piece { border: (0..3).map(|i| on_border(t[i], t[(i + 1) % 3])).collect(), points: t.to_vec() })
+        .collect()
+}
+
+/// The part of convex `polygon` where `(b − a) × (x − a) ≥ offset · |b − a|`:
+/// left of the directed line a → b, moved `offset` to its left.
+fn clip_half_plane(polygon: &[DVec2], a: DVec2, b: DVec2, offset: f64, out: &mut Vec<DVec2>) {
+    out.clear();
+    let direction = b - a;
+    let length = direction.length();
+    if length == 0.0 {
+        out.extend_from_slice(polygon);
+        return;
+    }
+    let n = polygon.len();
+    let side = |x: DVec2| direction.perp_dot(x - a) / length - offset;
+    for i in 0..n {
+        let (p, q) = (polygon[i], polygon[(i + 1) % n]);
+        let (sp, sq) = (side(p), side(q));
+        if sp >= 0.0 {
+            out.push(p);
+        }
+        if (sp >= 0.0) != (sq >= 0.0) {
+            out.push(p + (q - p) * (sp / (sp - sq)));
+        }
+    }
+}
+
+/// Scratch polygons for clipping, reused across tests (no allocation per pair).
+#[derive(Default)]
+struct Clipper {
+    a: Vec<DVec2>,
+    b: Vec<DVec2>,
+}
+
+impl Clipper {
+    /// Clips `self.a` by every half-plane of `piece`: borders moved inwards by
+    /// `tol`, cuts outwards. False as soon as nothing is left.
+    fn clip_by(&mut self, piece: &Piece, tol: f64) -> bool {
+        let n = piece.points.len();
+        for i in 0..n {
+            let offset = if piece.border[i] { tol } else { -tol };
+            clip_half_plane(&self.a, piece.points[i], piece.points[(i + 1) % n], offset, &mut self.b);
+            std::mem::swap(&mut self.a, &mut self.b);
+            if self.a.len() < 3 {
+                return false;
+            }
+        }
+        true
+    }
+
+    /// Starts from `piece`'s box, grown past its widened cuts.
+    fn start(&mut self, piece: &Piece, tol: f64) {
+        let (lo, hi) = bounds(&piece.points);
+        let (lo, hi) = (lo - 2.0 * tol, hi + 2.0 * tol);
+        self.a.clear();
+        self.a.extend_from_slice(&[lo, DVec2::new(hi.x, lo.y), hi, DVec2::new(lo.x, hi.y)]);
+    }
+
+    fn has_area(&self, tol: f64) -> bool {
+        self.a.len() >= 3 && signed_area(&self.a) > tol * tol
+    }
+}
+
+fn bounds(points: &[DVec2]) -> (DVec2, DVec2) {
+    points.iter().fold((DVec2::INFINITY, DVec2::NEG_INFINITY), |(lo, hi), &p| (lo.min(p), hi.max(p)))
+}
+
+/// The common regions of two faces, eroded by the tolerance: one convex
+/// polygon per pair of their pieces that overlap. Empty when the faces
+/// meet only along a border (or not at all).
+fn common_regions(pf: &[Piece], pg: &[Piece], tol: f64, clipper: &mut Clipper) -> Vec<Vec<DVec2>> {
+    let mut regions = Vec::new();
+    for p in pf {
+        for q in pg {
+            clipper.start(p, tol);
+            if clipper.clip_by(p, tol) && clipper.clip_by(q, tol) && clipper.has_area(tol) {
+                regions.push(clipper.a.clone());
+            }
+        }
+    }
+    regions
+}
+
+/// Does one of `regions` (eroded common regions) reach into the eroded face `pieces`?
+fn regions_meet(regions: &[Vec<DVec2>], pieces: &[Piece], tol: f64, clipper: &mut Clipper) -> bool {
+    regions.iter().any(|region| {
+        pieces.iter().any(|piece| {
+            clipper.a.clear();
+            clipper.a.extend_from_slice(region);
+            clipper.clip_by(piece, tol) && clipper.has_area(tol)
+        })
+    })
+}
+
+/// Does the segment a–b run through the interior of the face (for more than
+/// `tol`, at more than `tol` from its border)?
+fn crosses_interior(a: DVec2, b: DVec2, pieces: &[Piece], tol: f64) -> bool {
+    let length = a.distance(b);
+    pieces.iter().any(|piece| {
+        let (mut t0, mut t1) = (0.0f64, 1.0f64);
+        let n = piece.points.len();
+        for i in 0..n {
+            let (p, q) = (piece.points[i], piece.points[(i + 1) % n]);
+            let direction = q - p;
+            let l = direction.length();
+            if l == 0.0 {
+                continue;
+            }
+            let offset = if piece.border[i] { tol } else { -tol };
+            let (sa, sb) = (direction.perp_dot(a - p) / l - offset, direction.perp_dot(b - p) / l - offset);
+            if sa < 0.0 && sb < 0.0 {
+                return false;
+            }
+            if sa < 0.0 {
+                t0 = t0.max(sa / (sa - sb));
+            } else if sb < 0.0 {
+                t1 = t1.min(sa / (sa - sb));
+            }
+        }
+        (t1 - t0) * length > tol
+    })
+}
+
+/// Do segments a–b and c–d lie on one line and share more than a point?
+fn collinear_overlap(a: DVec2, b: DVec2, c: DVec2, d: DVec2, tol: f64) -> bool {
+    let direction = b - a;
+    let length = direction.length();
+    if length <= tol || c.distance(d) <= tol {
+        return false;
+    }
+    let off_line = |p: DVec2| (direction.perp_dot(p - a) / length).abs() > tol;
+    if off_line(c) || off_line(d) {
+        return false;
+    }
+    let along = |p: DVec2| direction.dot(p - a) / length;
+    let (lo, hi) = (along(c).min(along(d)), along(c).max(along(d)));
+    hi.min(length) - lo.max(0.0) > tol
+}
+
+/// Which side of the directed line a → b face `loop_` (counter-clockwise)
+/// lies on near its edge along that segment: +1 left, −1 right.
+fn side_of_hinge(loop_: &[DVec2], a: DVec2, b: DVec2, tol: f64) -> i8 {
+    let n = loop_.len();
+    let direction = b - a;
+    for i in 0..n {
+        let (p, q) = (loop_[i], loop_[(i + 1) % n]);
+        if collinear_overlap(a, b, p, q, tol) {
+            // The face lies left of its own counter-clockwise edge p → q.
+            return if (q - p).dot(direction) > 0.0 { 1 } else { -1 };
+        }
+    }
+    let centroid = loop_.iter().sum::<DVec2>() / n.max(1) as f64;
+    if direction.perp_dot(centroid - a) >= 0.0 {
+        1
+    } else {
+        -1
+    }
+}
+
+// ------------------------------------------------------------- constraints
+
+/// A literal: variable `lit >> 1`, negated when `lit & 1`. Variable v is true
+/// when its pair's lower-numbered face is above the other.
+type Lit = u32;
+
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+#[repr(u8)]
+enum Kind {
+    /// Two literals equal (taco-tortilla, tortilla-tortilla).
+    Equal = 0,
+    /// r(a,b), r(b,c), r(c,a) not all equal: no cycle (transitivity).
+    NotCyclic = 1,
+    /// r(A,B), r(C,D), r(C,B), r(A,D), r(A,C), r(B,D): the heights of A, B,
+    /// C, D are a linear order in which {A,B} and {C,D} do not interleave.
+    TacoTaco = 2,
+}
+
+impl Kind {
+    fn arity(self) -> usize {
+        match self {
+            Kind::Equal => 2,
+            Kind::NotCyclic => 3,
+            Kind::TacoTaco => 6,
+        }
+    }
+}
+
+#[derive(Clone, Copy, Debug)]
+struct Constraint {
+    kind: Kind,
+    lits: [Lit; 6],
+}
+
+/// What a constraint says of a partial assignment of its literals.
+#[derive(Clone, Copy, Debug, Default)]
+struct Entry {
+    /// No completion is valid.
+    conflict: bool,
+    /// Every completion is valid (the constraint no longer binds anything).
+    satisfied: bool,
+    /// Literals not yet assigned that every valid completion gives one value.
+    forced_mask: u8,
+    forced_values: u8,
+}
+
+/// One table per kind, indexed by `known_mask | known_values << arity`.
+struct Tables {
+    entries: [Vec<Entry>; 3],
+}
+
+fn tables() -> &'static Tables {
+    static TABLES: OnceLock<Tables> = OnceLock::new();
+    TABLES.get_or_init(|| {
+        let equal: Vec<bool> = (0..4u32).map(|x| x == 0 || x == 3).collect();
+        let not_cyclic: Vec<bool> = (0..8u32).map(|x| x != 0 && x != 7).collect();
+        // Taco-taco: every linear order of A, B, C, D (0..4) with the two
+        // tacos not interleaved, as literal bits.
+        let pairs = [(0, 1), (2, 3), (2, 1), (0, 3), (0, 2), (1, 3)];
+        let mut taco_taco = vec![false; 64];
+        for order in permutations4() {
+            // order[k] = height of face k.
+            let between = |x: usize, lo: usize, hi: usize| {
+                let (lo, hi) = (order[lo].min(order[hi]), order[lo].max(order[hi]));
+                order[x] > lo && order[x] < hi
+            };
+            if between(2, 0, 1) != between(3, 0, 1) {
+                continue;
+            }
+            let bits = pairs
+                .iter()
+                .enumerate()
+                .fold(0usize, |bits, (i, &(x, y))| bits | (usize::from(order[x] > order[y]) << i));
+            taco_taco[bits] = true;
+        }
+        Tables { entries: [build_table(&equal), build_table(&not_cyclic), build_table(&taco_taco)] }
+    })
+}
+
+fn permutations4() -> Vec<[usize; 4]> {
+    let mut out = Vec::new();
+    for a in 0..4 {
+        for b in 0..4 {
+            for c in 0..4 {
+                for d in 0..4 {
+                    let p = [a, b, c, d];
+                    if (0..4).all(|i| (0..4).all(|j| i == j || p[i] != p[j])) {
+                        out.push(p);
+                    }
+                }
+            }
+        }
+    }
+    out
+}
+
+fn build_table(valid: &[bool]) -> Vec<Entry> {
+    let full = valid.len();
+    let arity = full.trailing_zeros() as usize;
+    let mut entries = vec![Entry::default(); full * full];
+    for mask in 0..full {
+        for values in 0..full {
+            if values & !mask != 0 {
+                continue;
+            }
+            let compatible: Vec<usize> = (0..full).filter(|&x| x & mask == values).collect();
+            let good: Vec<usize> = compatible.iter().copied().filter(|&x| valid[x]).collect();
+            let mut entry = Entry { conflict: good.is_empty(), satisfied: good.len() == compatible.len(), ..Entry::default() };
+            if !good.is_empty() {
+                for bit in 0..arity {
+                    if mask & (1 << bit) != 0 {
+                        continue;
+                    }
+                    let ones = good.iter().filter(|&&x| x & (1 << bit) != 0).count();
+                    if ones == 0 || ones == good.len() {
+                        entry.forced_mask |= 1 << bit;
+                        if ones > 0 {
+                            entry.forced_values |= 1 << bit;
+                        }
+                    }
+                }
+            }
+            entries[mask | values << arity] = entry;
+        }
+    }
+    entries
+}
+
+// ------------------------------------------------------------------ problem
+
+/// A flat state's variables and constraints, built once; solve or count it
+/// as often as needed (with different known pairs).
+pub struct LayerProblem {
+    /// The variables: pairs of overlapping faces, smaller first, sorted.
+    pub pairs: Vec<(u32, u32)>,
+    /// Per face, (other face, variable) for each face it overlaps, sorted.
+    neighbours: Vec<Vec<(u32, u32)>>,
+    constraints: Vec<Constraint>,
+    /// Constraints on each variable: `watch[watch_start[v]..watch_start[v + 1]]`.
+    watch_start: Vec<u32>,
+    watch: Vec<u32>,
+    /// Literals the hinges' senses make true.
+    forced: Vec<Lit>,
+    pub stats: LayerStats,
+    max_guesses: u64,
+}
+
+impl LayerProblem {
+    pub fn new(state: &FlatState, def: &LayerDef) -> Self {
+        let face_count = state.polygons.len();
+        let (lo, hi) = state
+            .polygons
+            .iter()
+            .flatten()
+            .fold((DVec2::INFINITY, DVec2::NEG_INFINITY), |(lo, hi), &p| (lo.min(p), hi.max(p)));
+        let size = (hi - lo).max_element();
+        let tol = def.tolerance * if size.is_finite() && size > 0.0 { size } else { 1.0 };
+
+        // Stage 1: faces as counter-clockwise loops cut into convex pieces.
+        let loops: Vec<Vec<DVec2>> = state.polygons.iter().map(|p| normalised_loop(p, tol)).collect();
+        let pieces: Vec<Vec<Piece>> = loops.iter().map(|l| convex_pieces(l, tol)).collect();
+        let boxes: Vec<(DVec2, DVec2)> = loops.iter().map(|l| bounds(l)).collect();
+
+        // Stage 2: overlapping pairs, by a sweep over the boxes' low x.
+        let mut clipper = Clipper::default();
+        let mut by_low_x: Vec<usize> = (0..face_count).filter(|&f| !pieces[f].is_empty()).collect();
+        by_low_x.sort_by(|&a, &b| boxes[a].0.x.total_cmp(&boxes[b].0.x).then(a.cmp(&b)));
+        let mut pairs: Vec<(u32, u32)> = Vec::new();
+        for (k, &f) in by_low_x.iter().enumerate() {
+            let (flo, fhi) = boxes[f];
+            for &g in &by_low_x[k + 1..] {
+                let (glo, ghi) = boxes[g];
+                if glo.x >= fhi.x - tol {
+                    break;
+                }
+                if glo.y >= fhi.y - tol || flo.y >= ghi.y - tol {
+                    continue;
+                }
+                if !common_regions(&pieces[f], &pieces[g], tol, &mut clipper).is_empty() {
+                    pairs.push((f.min(g) as u32, f.max(g) as u32));
+                }
+            }
+        }
+        pairs.sort_unstable();
+        let mut neighbours: Vec<Vec<(u32, u32)>> = vec![Vec::new(); face_count];
+        for (v, &(f, g)) in pairs.iter().enumerate() {
+            neighbours[f as usize].push((g, v as u32));
+            neighbours[g as usize].push((f, v as u32));
+        }
+        for list in &mut neighbours {
+            list.sort_unstable();
+        }
+        let var_of = |f: usize, g: usize| -> Option<u32> {
+            let list = &neighbours[f];
+            list.binary_search_by_key(&(g as u32), |&(h, _)| h).ok().map(|k| list[k].1)
+        };
+        // The literal "x above y".
+        let above = |x: usize, y: usize| -> Option<Lit> { var_of(x, y).map(|v| v << 1 | u32::from(x > y)) };
+
+        let mut stats = LayerStats { faces: face_count, variables: pairs.len(), ..LayerStats::default() };
+        let mut constraints: Vec<Constraint> = Vec::new();
+        let mut push = |kind: Kind, lits: &[Option<Lit>]| -> bool {
+            let Some(lits): Option<Vec<Lit>> = lits.iter().copied().collect() else { return false };
+            // A variable twice would tie a pair to itself: not a constraint of a real state.
+            let distinct = (0..lits.len()).all(|i| (0..i).all(|j| lits[i] >> 1 != lits[j] >> 1));
+            if !distinct {
+                return false;
+            }
+            let mut array = [0; 6];
+            array[..lits.len()].copy_from_slice(&lits);
+            constraints.push(Constraint { kind, lits: array });
+            true
+        };
+        let valid = |f: usize| f < face_count && !pieces[f].is_empty();
+
+        // Stage 3: hinges. Each face's side of its hinge's line decides taco
+        // (both on one side) or tortilla.
+        let hinges: Vec<(usize, &Hinge)> =
+            state.hinges.iter().enumerate().filter(|(_, h)| valid(h.f) && valid(h.g) && h.f != h.g).collect();
+        let sides: Vec<(i8, i8)> = hinges
+            .iter()
+            .map(|(_, h)| (side_of_hinge(&loops[h.f], h.a, h.b, tol), side_of_hinge(&loops[h.g], h.a, h.b, tol)))
+            .collect();
+        let mut face_hinges: Vec<Vec<u32>> = vec![Vec::new(); face_count];
+        for (k, (_, h)) in hinges.iter().enumerate() {
+            face_hinges[h.f].push(k as u32);
+            face_hinges[h.g].push(k as u32);
+        }
+        let common = |f: usize, g: usize| -> Vec<u32> {
+            let (a, b) = (&neighbours[f], &neighbours[g]);
+            let (mut i, mut j, mut out) = (0, 0, Vec::new());
+            while i < a.len() && j < b.len() {
+                match a[i].0.cmp(&b[j].0) {
+                    std::cmp::Ordering::Less => i += 1,
+                    std::cmp::Ordering::Greater => j += 1,
+                    std::cmp::Ordering::Equal => {
+                        out.push(a[i].0);
+                        i += 1;
+                        j += 1;
+                    }
+                }
+            }
+            out
+        };
+
+        // A hinge through a face's interior: that face is above both of the
+        // hinge's faces or below both (taco-tortilla when the hinge is folded,
+        // tortilla-tortilla when flat).
+        for (k, (_, h)) in hinges.iter().enumerate() {
+            let taco = sides[k].0 == sides[k].1;
+            for x in common(h.f, h.g) {
+                let x = x as usize;
+                if crosses_interior(h.a, h.b, &pieces[x], tol) && push(Kind::Equal, &[above(h.f, x), above(h.g, x)]) {
+                    if taco {
+                        stats.taco_tortilla += 1;
+                    } else {
+                        stats.tortilla_tortilla += 1;
+                    }
+                }
+            }
+        }
+
+        // Two hinges along one segment. Candidates: the hinges of the faces
+        // that overlap the first hinge's faces (a face on either side of the
+        // shared segment overlaps one of them).
+        let mut seen_with = vec![u32::MAX; hinges.len()];
+        for (k1, (_, h1)) in hinges.iter().enumerate() {
+            let mut candidates: Vec<u32> = Vec::new();
+            for &face in &[h1.f, h1.g] {
+                for &(x, _) in neighbours[face].iter() {
+                    candidates.extend(face_hinges[x as usize].iter().copied().filter(|&k2| k2 as usize > k1));
+                }
+            }
+            for k2 in candidates {
+                let k2 = k2 as usize;
+                if seen_with[k2] == k1 as u32 {
+                    continue;
+                }
+                seen_with[k2] = k1 as u32;
+                let h2 = hinges[k2].1;
+                let faces = [h1.f, h1.g, h2.f, h2.g];
+                if (0..4).any(|i| (0..i).any(|j| faces[i] == faces[j])) {
+                    continue;
+                }
+                if !collinear_overlap(h1.a, h1.b, h2.a, h2.b, tol) {
+                    continue;
+                }
+                // Sides of h2's faces in h1's direction.
+                let turn: i8 = if (h2.b - h2.a).dot(h1.b - h1.a) > 0.0 { 1 } else { -1 };
+                let (s1, s2) = sides[k1];
+                let (s3, s4) = (sides[k2].0 * turn, sides[k2].1 * turn);
+                let (taco1, taco2) = (s1 == s2, s3 == s4);
+                let (a, b, c, d) = (h1.f, h1.g, h2.f, h2.g);
+                match (taco1, taco2) {
+                    (true, true) => {
+                        if s1 == s3
+                            && push(
+                                Kind::TacoTaco,
+                                &[above(a, b), above(c, d), above(c, b), above(a, d), above(a, c), above(b, d)],
+                            )
+                        {
+                            stats.taco_taco += 1;
+                        }
+                    }
+                    (true, false) => {
+                        let x = if s3 == s1 { c } else { d };
+                        if push(Kind::Equal, &[above(a, x), above(b, x)]) {
+                            stats.taco_tortilla += 1;
+                        }
+                    }
+                    (false, true) => {
+                        let x = if s1 == s3 { a } else { b };
+                        if push(Kind::Equal, &[above(c, x), above(d, x)]) {
+                            stats.taco_tortilla += 1;
+                        }
+                    }
+                    (false, false) => {
+                        let (with_a, with_b) = if s3 == s1 { (c, d) } else { (d, c) };
+                        if push(Kind::Equal, &[above(a, with_a), above(b, with_b)]) {
+                            stats.tortilla_tortilla += 1;
+                        }
+                    }
+                }
+            }
+        }
+
+        // Transitivity: triples f < g < x with a common region.
+        for &(f, g) in &pairs {
+            let (f, g) = (f as usize, g as usize);
+            let third: Vec<u32> = common(f, g).into_iter().filter(|&x| x as usize > g).collect();
+            if third.is_empty() {
+                continue;
+            }
+            let regions = common_regions(&pieces[f], &pieces[g], tol, &mut clipper);
+            for x in third {
+                let x = x as usize;
+                if regions_meet(&regions, &pieces[x], tol, &mut clipper)
+                    && push(Kind::NotCyclic, &[above(f, g), above(g, x), above(x, f)])
+                {
+                    stats.transitivity += 1;
+                }
+            }
+        }
+
+        // Forced values: a folded hinge with a sense. Valley: the faces'
+        // fronts together, so g is above f when f's front faces +z.
+        let mut forced = Vec::new();
+        for (_, h) in &hinges {
+            if h.folded && h.sense != 0 {
+                let g_above = (h.sense > 0) != state.flipped[h.f];
+                let lit = if g_above { above(h.g, h.f) } else { above(h.f, h.g) };
+                forced.extend(lit);
+            }
+        }
+
+        // Watch lists, compressed.
+        let mut watch_start = vec![0u32; pairs.len() + 1];
+        for c in &constraints {
+            for &lit in &c.lits[..c.kind.arity()] {
+                watch_start[(lit >> 1) as usize + 1] += 1;
+            }
+        }
+        for v in 0..pairs.len() {
+            watch_start[v + 1] += watch_start[v];
+        }
+        let mut fill = watch_start.clone();
+        let mut watch = vec![0u32; watch_start[pairs.len()] as usize];
+        for (k, c) in constraints.iter().enumerate() {
+            for &lit in &c.lits[..c.kind.arity()] {
+                let v = (lit >> 1) as usize;
+                watch[fill[v] as usize] = k as u32;
+                fill[v] += 1;
+            }
+        }
+
+        LayerProblem { pairs, neighbours, constraints, watch_start, watch, forced, stats, max_guesses: def.max_guesses }
+    }
+
+    /// The variable of faces f and g, if they overlap.
+    pub fn variable(&self, f: usize, g: usize) -> Option<usize> {
+        let list = self.neighbours.get(f)?;
+        list.binary_search_by_key(&(g as u32), |&(h, _)| h).ok().map(|k| list[k].1 as usize)
+    }
+
+    /// An order in which every known (upper, lower) pair holds.
+    pub fn solve(&mut self, known: &[(usize, usize)]) -> Result<LayerOrder, LayerError> {
+        let mut search = Search::new(self);
+        search.start(known)?;
+        let components = search.components();
+        for component in &components {
+            if search.explore(component, 1, false)? == 0 {
+                return Err(search.no_order(component[0]));
+            }
+        }
+        let mut above: Vec<(usize, usize)> = self
+            .pairs
+            .iter()
+            .zip(&search.value)
+            .map(|(&(f, g), &value)| if value == TRUE { (f as usize, g as usize) } else { (g as usize, f as usize) })
+            .collect();
+        // Already sorted by pair (pairs are), kept so for `upper_of`.
+        above.shrink_to_fit();
+        self.stats.components = components.len() + 1;
+        Ok(LayerOrder { above })
+    }
+
+    /// The number of valid orders of each independent component, each counted
+    /// up to `limit` (Flat-Folder's `component_assignments`, without its
+    /// leading 1 for the forced part). Their product is the number of
+    /// orders; an empty list means exactly one (everything forced), a 0 in
+    /// it none.
+    pub fn component_counts(&mut self, limit: u64) -> Result<Vec<u64>, LayerError> {
+        let mut search = Search::new(self);
+        match search.start(&[]) {
+            Ok(()) => {}
+            Err(LayerError::NoOrder { .. }) => return Ok(vec![0]),
+            Err(e) => return Err(e),
+        }
+        let components = search.components();
+        let mut counts = Vec::with_capacity(components.len());
+        for component in &components {
+            let count = search.explore(component, limit.max(1), true)?;
+            counts.push(count);
+            if count == 0 {
+                break;
+            }
+        }
+        self.stats.components = components.len() + 1;
+        Ok(counts)
+    }
+}
+
+// ------------------------------------------------------------------- search
+
+const UNKNOWN: u8 = 0;
+const TRUE: u8 = 1;
+const FALSE: u8 = 2;
+
+/// Assignment with a trail: unit propagation, undo, and a backtracking
+/// enumeration of one component at a time.
+struct Search<'p> {
+    problem: &'p LayerProblem,
+    value: Vec<u8>,
+    trail: Vec<u32>,
+    /// Trail entries up to here have been propagated.
+    propagated: usize,
+    guesses: u64,
+}
+
+impl<'p> Search<'p> {
+    fn new(problem: &'p LayerProblem) -> Self {
+        Search { problem, value: vec![UNKNOWN; problem.pairs.len()], trail: Vec::new(), propagated: 0, guesses: 0 }
+    }
+
+    fn no_order(&self, v: u32) -> LayerError {
+        let (f, g) = self.problem.pairs[v as usize];
+        LayerError::NoOrder { faces: (f as usize, g as usize) }
+    }
+
+    /// Makes `lit` true; Err(variable) when it is already false.
+    fn assign(&mut self, lit: Lit) -> Result<(), u32> {
+        let v = lit >> 1;
+        let wanted = if lit & 1 == 0 { TRUE } else { FALSE };
+        match self.value[v as usize] {
+            UNKNOWN => {
+                self.value[v as usize] = wanted;
+                self.trail.push(v);
+                Ok(())
+            }
+            x if x == wanted => Ok(()),
+            _ => Err(v),
+        }
+    }
+
+    /// The table entry of constraint `c` under the current assignment.
+    fn entry(&self, c: &Constraint) -> Entry {
+        let arity = c.kind.arity();
+        let (mut mask, mut values) = (0usize, 0usize);
+        for (i, &lit) in c.lits[..arity].iter().enumerate() {
+            let value = self.value[(lit >> 1) as usize];
+            if value != UNKNOWN {
+                mask |= 1 << i;
+                if (value == TRUE) != (lit & 1 == 1) {
+                    values |= 1 << i;
+                }
+            }
+        }
+        tables().entries[c.kind as usize][mask | values << arity]
+    }
+
+    /// Unit propagation of everything assigned since the last call; Err(the
+    /// variable whose constraints clash).
+    fn propagate(&mut self) -> Result<(), u32> {
+        let problem = self.problem;
+        while self.propagated < self.trail.len() {
+            let v = self.trail[self.propagated] as usize;
+            self.propagated += 1;
+            let (start, end) = (problem.watch_start[v] as usize, problem.watch_start[v + 1] as usize);
+            for &c in &problem.watch[start..end] {
+                let constraint = &problem.constraints[c as usize];
+                let entry = self.entry(constraint);
+                if entry.conflict {
+                    return Err(v as u32);
+                }
+                if entry.forced_mask != 0 {
+                    for (i, &lit) in constraint.lits[..constraint.kind.arity()].iter().enumerate() {
+                        if entry.forced_mask & (1 << i) != 0 {
+                            let lit = if entry.forced_values & (1 << i) != 0 { lit } else { lit ^ 1 };
+                            self.assign(lit).map_err(|_| v as u32)?;
+                        }
+                    }
+                }
+            }
+        }
+        Ok(())
+    }
+
+    fn undo_to(&mut self, length: usize) {
+        for &v in &self.trail[length..] {
+            self.value[v as usize] = UNKNOWN;
+        }
+        self.trail.truncate(length);
+        self.propagated = length;
+    }
+
+    /// The hinges' senses and the known pairs, propagated.
+    fn start(&mut self, known: &[(usize, usize)]) -> Result<(), LayerError> {
+        let problem = self.problem;
+        for &lit in &problem.forced {
+            self.assign(lit).map_err(|v| self.no_order(v))?;
+        }
+        for &(upper, lower) in known {
+            if let Some(v) = problem.variable(upper, lower) {
+                let lit = (v as u32) << 1 | u32::from(upper > lower);
+                self.assign(lit).map_err(|v| self.no_order(v))?;
+            }
+        }
+        self.propagate().map_err(|v| self.no_order(v))
+    }
+
+    /// The free variables, grouped where a live constraint joins them, each
+    /// group in breadth-first order (so each guess propagates into the next);
+    /// smallest groups first.
+    fn components(&self) -> Vec<Vec<u32>> {
+        let problem = self.problem;
+        let mut seen = vec![false; problem.pairs.len()];
+        let mut components = Vec::new();
+        for first in 0..problem.pairs.len() {
+            if seen[first] || self.value[first] != UNKNOWN {
+                continue;
+            }
+            seen[first] = true;
+            let mut group = vec![first as u32];
+            let mut k = 0;
+            while k < group.len() {
+                let v = group[k] as usize;
+                k += 1;
+                for &c in &problem.watch[problem.watch_start[v] as usize..problem.watch_start[v + 1] as usize] {
+                    let constraint = &problem.constraints[c as usize];
+                    if self.entry(constraint).satisfied {
+                        continue;
+                    }
+                    for &lit in &constraint.lits[..constraint.kind.arity()] {
+                        let w = (lit >> 1) as usize;
+                        if !seen[w] && self.value[w] == UNKNOWN {
+                            seen[w] = true;
+                            group.push(w as u32);
+                        }
+                    }
+                }
+            }
+            components.push(group);
+        }
+        components.sort_by_key(Vec::len);
+        components
+    }
+
+    /// Enumerates the valid assignments of `component` up to `limit`, by
+    /// depth-first search with propagation. With `undo`, the assignment is
+    /// left as it was; without, the first solution found stays.
+    fn explore(&mut self, component: &[u32], limit: u64, undo: bool) -> Result<u64, LayerError> {
+        struct Frame {
+            /// Index in `component` of the variable guessed.
+            index: usize,
+            trail: usize,
+            second: bool,
+        }
+        let base = self.trail.len();
+        let mut frames: Vec<Frame> = Vec::new();
+        let mut count = 0u64;
+        let mut next = 0usize;
+        'descend: loop {
+            while next < component.len() && self.value[component[next] as usize] != UNKNOWN {
+                next += 1;
+            }
+            if next == component.len() {
+                count += 1;
+                if count >= limit {
+                    if undo {
+                        self.undo_to(base);
+                    }
+                    return Ok(count);
+                }
+            } else {
+                self.guesses += 1;
+                if self.guesses > self.problem.max_guesses {
+                    self.undo_to(base);
+                    return Err(LayerError::TooHard);
+                }
+                let trail = self.trail.len();
+                let v = component[next];
+                frames.push(Frame { index: next, trail, second: false });
+                if self.assign(v << 1).is_ok() && self.propagate().is_ok() {
+                    next += 1;
+                    continue 'descend;
+                }
+                self.undo_to(trail);
+                frames.last_mut().expect("just pushed").second = true;
+                if self.assign(v << 1 | 1).is_ok() && self.propagate().is_ok() {
+                    next += 1;
+                    continue 'descend;
+                }
+                self.undo_to(trail);
+                frames.pop();
+            }
+            // Backtrack to the latest guess with its second value untried.
+            loop {
+                let Some(frame) = frames.last_mut() else {
+                    self.undo_to(base);
+                    return Ok(count);
+                };
+                self.undo_to(frame.trail);
+                if !frame.second {
+                    frame.second = true;
+                    let v = component[frame.index];
+                    if self.assign(v << 1 | 1).is_ok() && self.propagate().is_ok() {
+                        next = frame.index + 1;
+                        continue 'descend;
+                    }
+                    self.undo_to(frame.trail);
+                }
+                frames.pop();
+            }
+        }
+    }
+}
+
+// ---------------------------------------------------- crease patterns, Paper
+
+/// The flat state of a crease pattern folded by reflection ("x-ray"
+/// folding): from face 0, walk across edges, reflecting across mountain,
+/// valley and unassigned ones and keeping flat ones. `vertices` are the
+/// crease pattern's points, `faces` their loops, `edges` the edges with
+/// FOLD's assignment letters (`M`, `V`, `U` fold; `F` stays flat; `B` and
+/// edges used by one face are the border). Face 0 keeps its place, front
+/// up; M/V senses as assigned, U free. Faces not reached stay unfolded.
+pub fn fold_crease_pattern(vertices: &[DVec2], faces: &[Vec<usize>], edges: &[[usize; 2]], assignments: &[u8]) -> FlatState {
+    use std::collections::HashMap;
+    let key = |u: usize, v: usize| (u.min(v), u.max(v));
+    let assignment: HashMap<(usize, usize), u8> =
+        edges.iter().zip(assignments).map(|(e, &a)| (key(e[0], e[1]), a.to_ascii_uppercase())).collect();
+    // The face on the left of each directed edge of a loop.
+    let mut face_of: HashMap<(usize, usize), usize> = HashMap::new();
+    for (f, loop_) in faces.iter().enumerate() {
+        for i in 0..loop_.len() {
+            face_of.insert((loop_[i], loop_[(i + 1) % loop_.len()]), f);
+        }
+    }
+    // Each face's map from the crease pattern to the folded plane: x ↦ m·x + t.
+    #[derive(Clone, Copy)]
+    struct Map {
+        m: [DVec2; 2],
+        t: DVec2,
+    }
+    impl Map {
+        fn apply(&self, p: DVec2) -> DVec2 {
+            self.m[0] * p.x + self.m[1] * p.y + self.t
+        }
+        fn flips(&self) -> bool {
+            self.m[0].perp_dot(self.m[1]) < 0.0
+        }
+    }
+    let reflect = |a: DVec2, b: DVec2| -> Map {
+        // Reflection across the line through a and b: x ↦ a + R(x − a),
+        // R = 2 d dᵀ − I with unit d.
+        let d = (b - a).normalize_or_zero();
+        let r = [DVec2::new(2.0 * d.x * d.x - 1.0, 2.0 * d.x * d.y), DVec2::new(2.0 * d.x * d.y, 2.0 * d.y * d.y - 1.0)];
+        Map { m: r, t: a - (r[0] * a.x + r[1] * a.y) }
+    };
+    let compose = |outer: &Map, inner: &Map| -> Map {
+        Map { m: [outer.m[0] * inner.m[0].x + outer.m[1] * inner.m[0].y, outer.m[0] * inner.m[1].x + outer.m[1] * inner.m[1].y], t: outer.apply(inner.t) }
+    };
+    let identity = Map { m: [DVec2::X, DVec2::Y], t: DVec2::ZERO };
+    let mut maps: Vec<Option<Map>> = vec![None; faces.len()];
+    if !faces.is_empty() {
+        maps[0] = Some(identity);
+    }
+    let mut queue = std::collections::VecDeque::from([0usize]);
+    let mut hinges = Vec::new();
+    while let Some(f) = queue.pop_front() {
+        let map = maps[f].expect("queued faces have a map");
+        let loop_ = &faces[f];
+        for i in 0..loop_.len() {
+            let (u, v) = (loop_[i], loop_[(i + 1) % loop_.len()]);
+            let Some(&g) = face_of.get(&(v, u)) else { continue };
+            let letter = assignment.get(&key(u, v)).copied().unwrap_or(b'F');
+            if letter == b'B' {
+                continue;
+            }
+            let folded = matches!(letter, b'M' | b'V' | b'U');
+            if maps[g].is_none() {
+                maps[g] = Some(if folded { compose(&map, &reflect(vertices[u], vertices[v])) } else { map });
+                queue.push_back(g);
+            }
+            if f < g {
+                let sense = match letter {
+                    b'V' => 1,
+                    b'M' => -1,
+                    _ => 0,
+                };
+                hinges.push(Hinge { f, g, a: map.apply(vertices[u]), b: map.apply(vertices[v]), folded, sense });
+            }
+        }
+    }
+    let maps: Vec<Map> = maps.into_iter().map(|m| m.unwrap_or(identity)).collect();
+    FlatState {
+        polygons: faces.iter().zip(&maps).map(|(loop_, map)| loop_.iter().map(|&v| map.apply(vertices[v])).collect()).collect(),
+        flipped: maps.iter().map(Map::flips).collect(),
+        hinges,
+    }
+}
+
+/// How far (world units) a vertex may lie off the plane z = z₀ for the
+/// paper to count as flat.
+pub const FLAT_PLANE_TOLERANCE: f64 = 1e-6;
+
+/// The flat state of a paper folded flat onto a plane z = const (where
+/// Tsuru's folds and turn-overs leave it): each face's world polygon, its
+/// turn-over from its normal, and a hinge per crease, folded when its fold
+/// angle is at least a right angle, with the angle's sign as its sense.
+/// None when some vertex is off the plane.
+pub fn flat_state_of(paper: &Paper) -> Option<FlatState> {
+    let z0 = paper.pos.first()?.z;
+    if paper.pos.iter().any(|p| (p.z - z0).abs() > FLAT_PLANE_TOLERANCE) {
+        return None;
+    }
+    let polygons = paper
+        .faces
+        .iter()
+        .map(|face| face.vertices.iter().map(|&v| paper.pos[v as usize].truncate()).collect())
+        .collect();
+    let flipped = (0..paper.faces.len() as u32).map(|f| paper.face_normal(f).z < 0.0).collect();
+    let hinges = paper
+        .edges
+        .iter()
+        .filter(|e| e.is_crease())
+        .map(|e| {
+            let folded = e.fold_angle.abs() >= 0.5 * std::f64::consts::PI;
+            Hinge {
+                f: e.faces[0] as usize,
+                g: e.faces[1] as usize,
+                a: paper.pos[e.a as usize].truncate(),
+                b: paper.pos[e.b as usize].truncate(),
+                folded,
+                sense: if !folded {
+                    0
+                } else if e.fold_angle > 0.0 {
+                    1
+                } else {
+                    -1
+                },
+            }
+        })
+        .collect();
+    Some(FlatState { polygons, flipped, hinges })
+}
+
+/// The order Tsuru's `layer` fields give now, as (upper, lower) for every
+/// pair of overlapping faces of the flat state whose drawn heights differ
+/// (a face is drawn at `layer` along its front normal, so at
+/// `layer · sign(normal.z)` along +z; see `layers::face_orders`). Empty
+/// when the paper is not flat.
+pub fn order_of_layers(paper: &Paper) -> Vec<(usize, usize)> {
+    let Some(state) = flat_state_of(paper) else { return Vec::new() };
+    let problem = LayerProblem::new(&state, &LayerDef::default());
+    let height = |f: u32| {
+        let layer = paper.faces[f as usize].layer;
+        if state.flipped[f as usize] {
+            -layer
+        } else {
+            layer
+        }
+    };
+    problem
+        .pairs
+        .iter()
+        .filter_map(|&(f, g)| match height(f).cmp(&height(g)) {
+            std::cmp::Ordering::Greater => Some((f as usize, g as usize)),
+            std::cmp::Ordering::Less => Some((g as usize, f as usize)),
+            std::cmp::Ordering::Equal => None,
+        })
+        .collect()
+}
