@@ -18,7 +18,13 @@ fn main() {
     let dir = corpus::corpus_dir().expect("the corpus (set TSURU_CORPUS)");
     let published = corpus::published(&dir);
     let only: Vec<String> = std::env::args().skip(1).collect();
-    let def = LayerDef { max_guesses: 200_000_000, ..LayerDef::default() };
+    // TSURU_TOLERANCE sets the geometric tolerance (a fraction of the
+    // sheet); "flat-folder" takes each pattern's from Flat-Folder's `eps`.
+    let setting = std::env::var("TSURU_TOLERANCE").unwrap_or_default();
+    let fixed: Option<f64> = setting.parse().ok();
+    let per_pattern = setting == "flat-folder";
+    let default = LayerDef::default().tolerance;
+    println!("tolerance: {}", if per_pattern { "Flat-Folder's per pattern".to_string() } else { format!("{}", fixed.unwrap_or(default)) });
     println!(
         "{:<45} {:>6} {:>8} {:>8} {:>30} {:>30} {:>9} {:>9} {:>9}  match",
         "file", "faces", "vars", "ff vars", "states expected", "states found", "setup ms", "count ms", "ff ms"
@@ -32,6 +38,8 @@ fn main() {
         }
         let Some(row) = published.iter().find(|r| r.number == number) else { continue };
         let name = path.file_name().unwrap().to_string_lossy().to_string();
+        let tolerance = if per_pattern { corpus::flat_folder_tolerance(&path, row.eps) } else { fixed.unwrap_or(default) };
+        let def = LayerDef { max_guesses: 200_000_000, tolerance };
         let t0 = Instant::now();
         let state = corpus::flat_state_of_fold(&path);
         let mut problem = LayerProblem::new(&state, &def);

@@ -218,8 +218,7 @@ impl LayerOrder {
 /// A convex part of a face, counter-clockwise. `border[i]` tells whether the
 /// edge from `points[i]` to `points[i + 1]` is the face's border (eroded by
 /// the tolerance in every overlap test) or a cut inside a non-convex face
-/// (widened by it instead, so that the parts of one face meet with overlap
-/// and a region astride a cut is still found).
+/// (kept where it is: a region astride a cut has a part in each piece).
 #[derive(Clone, Debug)]
 struct Piece {
     points: Vec<DVec2>,
@@ -344,6 +343,19 @@ fn clip_half_plane(polygon: &[DVec2], a: DVec2, b: DVec2, offset: f64, out: &mut
     }
 }
 
+/// How far a piece's half-plane is moved inwards: a border by the
+/// tolerance; a cut outwards by a thousandth of it, so that a segment or
+/// region lying on the cut is found in one of its two pieces despite
+/// rounding, while a thin piece's cut, widened, does not reach past the
+/// face's border by anything near the tolerance.
+fn piece_offset(border: bool, tol: f64) -> f64 {
+    if border {
+        tol
+    } else {
+        -1e-3 * tol
+    }
+}
+
 /// Scratch polygons for clipping, reused across tests (no allocation per pair).
 #[derive(Default)]
 struct Clipper {
@@ -357,7 +369,7 @@ impl Clipper {
     fn clip_by(&mut self, piece: &Piece, tol: f64) -> bool {
         let n = piece.points.len();
         for i in 0..n {
-            let offset = if piece.border[i] { tol } else { -tol };
+            let offset = piece_offset(piece.border[i], tol);
             clip_half_plane(&self.a, piece.points[i], piece.points[(i + 1) % n], offset, &mut self.b);
             std::mem::swap(&mut self.a, &mut self.b);
             if self.a.len() < 3 {
@@ -367,7 +379,7 @@ impl Clipper {
         true
     }
 
-    /// Starts from `piece`'s box, grown past its widened cuts.
+    /// Starts from `piece`'s box, grown past its (slightly widened) cuts.
     fn start(&mut self, piece: &Piece, tol: f64) {
         let (lo, hi) = bounds(&piece.points);
         let (lo, hi) = (lo - 2.0 * tol, hi + 2.0 * tol);
@@ -425,7 +437,7 @@ fn crosses_interior(a: DVec2, b: DVec2, pieces: &[Piece], tol: f64) -> bool {
             if l == 0.0 {
                 continue;
             }
-            let offset = if piece.border[i] { tol } else { -tol };
+            let offset = piece_offset(piece.border[i], tol);
             let (sa, sb) = (direction.perp_dot(a - p) / l - offset, direction.perp_dot(b - p) / l - offset);
             if sa < 0.0 && sb < 0.0 {
                 return false;
@@ -729,6 +741,7 @@ impl LayerProblem {
             for x in common(h.f, h.g) {
                 let x = x as usize;
                 if crosses_interior(h.a, h.b, &pieces[x], tol) && push(Kind::Equal, &[above(h.f, x), above(h.g, x)]) {
+                    if std::env::var("TSURU_LAYER_DEBUG").is_ok() { eprintln!("DBG cross {} {} {} {}", h.f, h.g, x, taco); }
                     if taco {
                         stats.taco_tortilla += 1;
                     } else {
@@ -771,6 +784,7 @@ impl LayerProblem {
                 let (a, b, c, d) = (h1.f, h1.g, h2.f, h2.g);
                 match (taco1, taco2) {
                     (true, true) => {
+                        if s1 == s3 && std::env::var("TSURU_LAYER_DEBUG").is_ok() { eprintln!("DBG tt {} {} {} {}", a, b, c, d); }
                         if s1 == s3
                             && push(
                                 Kind::TacoTaco,
@@ -782,18 +796,21 @@ impl LayerProblem {
                     }
                     (true, false) => {
                         let x = if s3 == s1 { c } else { d };
+                        if std::env::var("TSURU_LAYER_DEBUG").is_ok() { eprintln!("DBG line {} {} {}", a, b, x); }
                         if push(Kind::Equal, &[above(a, x), above(b, x)]) {
                             stats.taco_tortilla += 1;
                         }
                     }
                     (false, true) => {
                         let x = if s1 == s3 { a } else { b };
+                        if std::env::var("TSURU_LAYER_DEBUG").is_ok() { eprintln!("DBG line {} {} {}", c, d, x); }
                         if push(Kind::Equal, &[above(c, x), above(d, x)]) {
                             stats.taco_tortilla += 1;
                         }
                     }
                     (false, false) => {
                         let (with_a, with_b) = if s3 == s1 { (c, d) } else { (d, c) };
+                        if std::env::var("TSURU_LAYER_DEBUG").is_ok() { eprintln!("DBG toto {} {} {} {}", a, b, with_a, with_b); }
                         if push(Kind::Equal, &[above(a, with_a), above(b, with_b)]) {
                             stats.tortilla_tortilla += 1;
                         }
@@ -1126,14 +1143,21 @@ impl<'p> Search<'p> {
 // ---------------------------------------------------- crease patterns, Paper
 
 /// The flat state of a crease pattern folded by reflection ("x-ray"
-/// folding): from face 0, walk across edges, reflecting across mountain,
-/// valley and unassigned ones and keeping flat ones. `vertices` are the
-/// crease pattern's points, `faces` their loops, `edges` the edges with
-/// FOLD's assignment letters (`M`, `V`, `U` fold; `F` stays flat; `B` and
-/// edges used by one face are the border). Face 0 keeps its place, front
-/// up; M/V senses as assigned, U free. Faces not reached stay unfolded.
+/// folding). `vertices` are the crease pattern's points, `faces` their
+/// loops, `edges` the edges with FOLD's assignment letters (`M`, `V`, `U`
+/// fold; `F` stays flat; `B` and edges used by one face are the border).
+/// Face 0 keeps its place, front up; M/V senses as assigned, U free.
+///
+/// The walk crosses the longest edges first (a maximum spanning tree of the
+/// faces by edge length) and gives every vertex one folded point, from the
+/// first face that reaches it: each face is placed by the folded ends of
+/// the edge it is entered through, so a crease pattern flat-foldable only
+/// to its printed precision keeps its faces joined (each a little off its
+/// exact shape) instead of opening gaps where two walks meet, and long
+/// edges carry its directions with the least error. Faces not reached stay
+/// where the crease pattern has them.
 pub fn fold_crease_pattern(vertices: &[DVec2], faces: &[Vec<usize>], edges: &[[usize; 2]], assignments: &[u8]) -> FlatState {
-    use std::collections::HashMap;
+    use std::collections::{BinaryHeap, HashMap};
     let key = |u: usize, v: usize| (u.min(v), u.max(v));
     let assignment: HashMap<(usize, usize), u8> =
         edges.iter().zip(assignments).map(|(e, &a)| (key(e[0], e[1]), a.to_ascii_uppercase())).collect();
@@ -1144,51 +1168,51 @@ pub fn fold_crease_pattern(vertices: &[DVec2], faces: &[Vec<usize>], edges: &[[u
             face_of.insert((loop_[i], loop_[(i + 1) % loop_.len()]), f);
         }
     }
-    // Each face's map from the crease pattern to the folded plane: x ↦ m·x + t.
-    #[derive(Clone, Copy)]
-    struct Map {
-        m: [DVec2; 2],
-        t: DVec2,
-    }
-    impl Map {
-        fn apply(&self, p: DVec2) -> DVec2 {
-            self.m[0] * p.x + self.m[1] * p.y + self.t
-        }
-        fn flips(&self) -> bool {
-            self.m[0].perp_dot(self.m[1]) < 0.0
-        }
-    }
-    let reflect = |a: DVec2, b: DVec2| -> Map {
-        // Reflection across the line through a and b: x ↦ a + R(x − a),
-        // R = 2 d dᵀ − I with unit d.
-        let d = (b - a).normalize_or_zero();
-        let r = [DVec2::new(2.0 * d.x * d.x - 1.0, 2.0 * d.x * d.y), DVec2::new(2.0 * d.x * d.y, 2.0 * d.y * d.y - 1.0)];
-        Map { m: r, t: a - (r[0] * a.x + r[1] * a.y) }
-    };
-    let compose = |outer: &Map, inner: &Map| -> Map {
-        Map { m: [outer.m[0] * inner.m[0].x + outer.m[1] * inner.m[0].y, outer.m[0] * inner.m[1].x + outer.m[1] * inner.m[1].y], t: outer.apply(inner.t) }
-    };
-    let identity = Map { m: [DVec2::X, DVec2::Y], t: DVec2::ZERO };
-    let mut maps: Vec<Option<Map>> = vec![None; faces.len()];
-    if !faces.is_empty() {
-        maps[0] = Some(identity);
-    }
-    let mut queue = std::collections::VecDeque::from([0usize]);
+    let mut folded: Vec<Option<DVec2>> = vec![None; vertices.len()];
+    let mut flipped = vec![false; faces.len()];
+    let mut reached = vec![false; faces.len()];
     let mut hinges = Vec::new();
-    while let Some(f) = queue.pop_front() {
-        let map = maps[f].expect("queued faces have a map");
+    // (squared length of the entry edge, −sequence: the earliest of equals
+    // first, face, entry edge's ends, turned over).
+    let mut queue: BinaryHeap<(OrderedLength, std::cmp::Reverse<usize>, usize, usize, usize, bool)> = BinaryHeap::new();
+    if let Some(root) = faces.first().filter(|l| l.len() >= 2) {
+        let (u, v) = (root[0], root[1]);
+        folded[u] = Some(vertices[u]);
+        folded[v] = Some(vertices[v]);
+        queue.push((OrderedLength(f64::INFINITY), std::cmp::Reverse(0), 0, u, v, false));
+    }
+    let mut sequence = 1;
+    while let Some((_, _, f, u, v, turned)) = queue.pop() {
+        if reached[f] {
+            continue;
+        }
+        reached[f] = true;
+        flipped[f] = turned;
+        // The face's frame: the entry edge as it lies in the crease pattern
+        // and as it lies folded; a turned face is mirrored across it.
+        let (pu, fu) = (vertices[u], folded[u].expect("an entry edge is folded"));
+        let x = (vertices[v] - pu).normalize_or_zero();
+        let xf = (folded[v].expect("an entry edge is folded") - fu).normalize_or_zero();
+        let mirror = if turned { -1.0 } else { 1.0 };
         let loop_ = &faces[f];
+        for &w in loop_ {
+            if folded[w].is_none() {
+                let d = vertices[w] - pu;
+                folded[w] = Some(fu + xf * d.dot(x) + xf.perp() * (d.dot(x.perp()) * mirror));
+            }
+        }
         for i in 0..loop_.len() {
-            let (u, v) = (loop_[i], loop_[(i + 1) % loop_.len()]);
-            let Some(&g) = face_of.get(&(v, u)) else { continue };
-            let letter = assignment.get(&key(u, v)).copied().unwrap_or(b'F');
+            let (a, b) = (loop_[i], loop_[(i + 1) % loop_.len()]);
+            let Some(&g) = face_of.get(&(b, a)) else { continue };
+            let letter = assignment.get(&key(a, b)).copied().unwrap_or(b'F');
             if letter == b'B' {
                 continue;
             }
-            let folded = matches!(letter, b'M' | b'V' | b'U');
-            if maps[g].is_none() {
-                maps[g] = Some(if folded { compose(&map, &reflect(vertices[u], vertices[v])) } else { map });
-                queue.push_back(g);
+            let folds = matches!(letter, b'M' | b'V' | b'U');
+            if !reached[g] {
+                let length = vertices[a].distance_squared(vertices[b]);
+                queue.push((OrderedLength(length), std::cmp::Reverse(sequence), g, a, b, turned != folds));
+                sequence += 1;
             }
             if f < g {
                 let sense = match letter {
@@ -1196,15 +1220,27 @@ pub fn fold_crease_pattern(vertices: &[DVec2], faces: &[Vec<usize>], edges: &[[u
                     b'M' => -1,
                     _ => 0,
                 };
-                hinges.push(Hinge { f, g, a: map.apply(vertices[u]), b: map.apply(vertices[v]), folded, sense });
+                hinges.push((Hinge { f, g, a: DVec2::ZERO, b: DVec2::ZERO, folded: folds, sense }, a, b));
             }
         }
     }
-    let maps: Vec<Map> = maps.into_iter().map(|m| m.unwrap_or(identity)).collect();
+    let at = |v: usize| folded[v].unwrap_or(vertices[v]);
     FlatState {
-        polygons: faces.iter().zip(&maps).map(|(loop_, map)| loop_.iter().map(|&v| map.apply(vertices[v])).collect()).collect(),
-        flipped: maps.iter().map(Map::flips).collect(),
-        hinges,
+        polygons: faces.iter().map(|loop_| loop_.iter().map(|&v| at(v)).collect()).collect(),
+        flipped,
+        hinges: hinges.into_iter().map(|(h, a, b)| Hinge { a: at(a), b: at(b), ..h }).collect(),
+    }
+}
+
+/// A length ordered for the walk's queue (lengths are never NaN).
+#[derive(Clone, Copy, PartialEq, PartialOrd)]
+struct OrderedLength(f64);
+
+impl Eq for OrderedLength {}
+
+impl Ord for OrderedLength {
+    fn cmp(&self, other: &Self) -> std::cmp::Ordering {
+        self.0.total_cmp(&other.0)
     }
 }
 

@@ -31,6 +31,8 @@ pub struct Published {
     pub tortilla_tortilla: usize,
     pub transitivity: usize,
     pub components: usize,
+    /// Flat-Folder's tolerance: the shortest edge over 2^eps.
+    pub eps: i32,
     /// "no limit", or the per-component limit the count was made with.
     pub limited: Option<u64>,
     /// The number of valid orders (can pass 2⁶⁴).
@@ -49,7 +51,7 @@ pub fn published(dir: &Path) -> Vec<Published> {
     let (number, title, faces, variables) = (column("number"), column("title"), column("faces"), column("variables"));
     let (tt, tto, toto, trans) = (column("taco-taco"), column("taco-tortilla"), column("tortilla-tortilla"), column("transitivity"));
     let (components, limited, states, assignments) = (column("components"), column("limited"), column("states"), column("component_assignments"));
-    let (solve_sec, setup_sec) = (column("solve_sec"), column("setup_sec"));
+    let (solve_sec, setup_sec, eps) = (column("solve_sec"), column("setup_sec"), column("eps"));
     lines
         .filter(|l| !l.trim().is_empty())
         .map(|line| {
@@ -66,6 +68,7 @@ pub fn published(dir: &Path) -> Vec<Published> {
                 tortilla_tortilla: int(toto),
                 transitivity: int(trans),
                 components: int(components),
+                eps: int(eps) as i32,
                 limited: cells[limited].trim().parse().ok(),
                 states: cells[states].trim().parse().unwrap_or(0),
                 component_assignments: cells[assignments].split('|').filter_map(|x| x.parse().ok()).collect(),
@@ -94,6 +97,19 @@ pub fn number_of(path: &Path) -> String {
 
 /// A FOLD crease pattern folded flat by reflection.
 pub fn flat_state_of_fold(path: &Path) -> FlatState {
+    read_fold(path).0
+}
+
+/// The tolerance Flat-Folder used for a pattern, as a fraction of its
+/// folded state's bounding box: its shortest edge over 2^eps.
+pub fn flat_folder_tolerance(path: &Path, eps: i32) -> f64 {
+    let (state, shortest) = read_fold(path);
+    let (lo, hi) = state.polygons.iter().flatten().fold((DVec2::INFINITY, DVec2::NEG_INFINITY), |(lo, hi), &p| (lo.min(p), hi.max(p)));
+    shortest / 2f64.powi(eps) / (hi - lo).max_element()
+}
+
+/// The folded state and the crease pattern's shortest edge.
+fn read_fold(path: &Path) -> (FlatState, f64) {
     let text = std::fs::read_to_string(path).expect("a FOLD file");
     let fold: serde_json::Value = serde_json::from_str(&text).expect("FOLD is JSON");
     let vertices: Vec<DVec2> = fold["vertices_coords"]
@@ -119,5 +135,6 @@ pub fn flat_state_of_fold(path: &Path) -> FlatState {
         .iter()
         .map(|a| a.as_str().and_then(|s| s.bytes().next()).unwrap_or(b'U'))
         .collect();
-    fold_crease_pattern(&vertices, &faces, &edges, &assignments)
+    let shortest = edges.iter().map(|e| vertices[e[0]].distance(vertices[e[1]])).fold(f64::INFINITY, f64::min);
+    (fold_crease_pattern(&vertices, &faces, &edges, &assignments), shortest)
 }
