@@ -8,6 +8,7 @@ pub mod compound_folds;
 pub mod hinges;
 pub mod import;
 pub mod kinematics;
+pub mod layer_order;
 pub mod layers;
 pub mod model;
 pub mod operation;
