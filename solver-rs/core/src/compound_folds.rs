@@ -61,6 +61,9 @@ pub enum CompoundError {
     Impossible,
     /// The search ran out of steps.
     TooComplex,
+    /// No order of the layers allows the fold: these two faces would have
+    /// to pass through each other.
+    Blocked { faces: (FaceId, FaceId) },
 }
 
 impl CompoundError {
@@ -70,18 +73,24 @@ impl CompoundError {
             CompoundError::NotACrease => "not-a-hinge",
             CompoundError::Impossible => "cannot-fold",
             CompoundError::TooComplex => "too-complex",
+            CompoundError::Blocked { .. } => "blocked",
         }
     }
 }
 
 impl std::fmt::Display for CompoundError {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        f.write_str(match self {
-            CompoundError::NotFlat => "a compound fold needs the model lying flat",
-            CompoundError::NotACrease => "the face does not turn about that crease",
-            CompoundError::Impossible => "the paper cannot fold flat that way: no creases let this face turn over",
-            CompoundError::TooComplex => "too many creases to work out this fold",
-        })
+        match self {
+            CompoundError::NotFlat => f.write_str("a compound fold needs the model lying flat"),
+            CompoundError::NotACrease => f.write_str("the face does not turn about that crease"),
+            CompoundError::Impossible => f.write_str("the paper cannot fold flat that way: no creases let this face turn over"),
+            CompoundError::TooComplex => f.write_str("too many creases to work out this fold"),
+            CompoundError::Blocked { faces } => write!(
+                f,
+                "the paper cannot fold that way: layers {} and {} would have to pass through each other",
+                faces.0, faces.1
+            ),
+        }
     }
 }
 
@@ -234,25 +243,85 @@ impl Search<'_> {
     }
 }
 
-/// The creases a planned fold drives, with their angles (radians): an
-/// unfolding crease to 0; the pressed crease `e` to the half turn that lifts
-/// face `f` towards the viewer; every other crease that folds to the half
-/// turn of its sense (a valley where it has none).
-pub fn targets(paper: &Paper, plan: &CompoundFold, f: FaceId, e: EdgeId) -> Vec<(EdgeId, f64)> {
+/// The creases a planned fold drives, with their angles (radians), and the
+/// layer of every face after it: an unfolding crease goes to 0; every crease
+/// that folds goes to the half turn its place in the layers asks for. The
+/// layers come from the exact solver (`crate::layer_order`) on the flat
+/// state after the fold: the pressed crease `e` lifts face `f` towards the
+/// viewer; the faces that stay keep their order, and so (reversed, when
+/// their motion turns them over) do faces that move together. Refused,
+/// naming two faces that would have to pass through each other, when no
+/// order of the layers allows the fold.
+pub fn targets(paper: &Paper, plan: &CompoundFold, f: FaceId, e: EdgeId) -> Result<Layered, CompoundError> {
     let pi = std::f64::consts::PI;
-    plan.changes
+    let lift = crate::kinematics::half_turn_towards(paper, e, f, glam::DVec3::Z).unwrap_or(pi);
+    let changed: std::collections::HashMap<EdgeId, bool> = plan.changes.iter().copied().collect();
+    let turns_over = |g: usize| plan.motions[g].matrix2.determinant() < 0.0;
+    let flat = |v: u32| DVec2::new(paper.pos[v as usize].x, paper.pos[v as usize].y);
+    let polygons = paper
+        .faces
+        .iter()
+        .enumerate()
+        .map(|(g, face)| face.vertices.iter().map(|&v| plan.motions[g].transform_point2(flat(v))).collect())
+        .collect();
+    let flipped = (0..paper.faces.len()).map(|g| (paper.face_normal(g as FaceId).z < 0.0) != turns_over(g)).collect();
+    let mut hinges = Vec::new();
+    let mut hinge_of = std::collections::HashMap::new();
+    for (k, edge) in paper.edges.iter().enumerate() {
+        if !edge.is_crease() {
+            continue;
+        }
+        let k = k as EdgeId;
+        let was_folded = edge.fold_angle.abs() >= FLAT_ANGLE;
+        let folded = was_folded != changed.contains_key(&k);
+        let sense = match (folded, changed.contains_key(&k)) {
+            (false, _) => 0,
+            (true, false) => edge.fold_angle.signum() as i8,
+            (true, true) if k == e => lift.signum() as i8,
+            (true, true) => 0,
+        };
+        let motion = plan.motions[edge.faces[0] as usize];
+        hinge_of.insert(k, hinges.len());
+        hinges.push(crate::layer_order::Hinge {
+            f: edge.faces[0] as usize,
+            g: edge.faces[1] as usize,
+            a: motion.transform_point2(flat(edge.a)),
+            b: motion.transform_point2(flat(edge.b)),
+            folded,
+            sense,
+        });
+    }
+    let state = crate::layer_order::FlatState { polygons, flipped, hinges };
+    // The order the faces keep: those that stay, and those that move together.
+    let together = |g: usize, h: usize| same(plan.motions[g], plan.motions[h]);
+    let known: Vec<(usize, usize)> = crate::layer_order::order_of_layers(paper)
+        .into_iter()
+        .filter(|&(u, l)| together(u, l))
+        .map(|(u, l)| if turns_over(u) { (l, u) } else { (u, l) })
+        .collect();
+    let order = crate::layer_order::solve(&state, &known)
+        .or_else(|_| crate::layer_order::solve(&state, &[]))
+        .map_err(|error| match error {
+            crate::layer_order::LayerError::NoOrder { faces } => CompoundError::Blocked { faces: (faces.0 as FaceId, faces.1 as FaceId) },
+            crate::layer_order::LayerError::TooHard => CompoundError::TooComplex,
+        })?;
+    let targets = plan
+        .changes
         .iter()
         .map(|&(k, folds)| {
-            let angle = if !folds {
-                0.0
-            } else if k == e {
-                crate::kinematics::half_turn_towards(paper, e, f, glam::DVec3::Z).unwrap_or(pi)
-            } else if paper.edges[k as usize].sense < 0 {
-                -pi
-            } else {
-                pi
-            };
-            (k, angle)
+            let angle = if folds { pi * f64::from(order.sense_of(&state, hinge_of[&k])) } else { 0.0 };
+            (k, if folds && angle == 0.0 { lift } else { angle })
         })
-        .collect()
+        .collect();
+    let heights = order.heights(paper.faces.len());
+    let layers = heights.iter().zip(&state.flipped).map(|(&h, &flipped)| if flipped { -h } else { h }).collect();
+    Ok(Layered { targets, layers })
+}
+
+/// What a planned fold drives: each changing crease with its angle
+/// (radians), and every face's layer after it.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Layered {
+    pub targets: Vec<(EdgeId, f64)>,
+    pub layers: Vec<i32>,
 }

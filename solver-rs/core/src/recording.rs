@@ -158,14 +158,15 @@ pub fn locate_reverse_fold(paper: &Paper, face: [i64; 2], axis: [i64; 2], outsid
     reverse_fold_targets(paper, f, &line, outside).map_err(|e| OperationError::new(e.reason(), e.to_string()))
 }
 
-/// A recorded compound fold found again: the face that stays still and the
-/// creases that change, with their angles (radians).
-pub fn locate_compound_fold(paper: &Paper, face: [i64; 2], axis: [i64; 2]) -> Result<(FaceId, Vec<(EdgeId, f64)>), OperationError> {
+/// A recorded compound fold found again: the face that stays still, the
+/// creases that change, with their angles (radians), and every face's layer after it.
+pub fn locate_compound_fold(paper: &Paper, face: [i64; 2], axis: [i64; 2]) -> Result<(FaceId, crate::compound_folds::Layered), OperationError> {
     let not_there = || OperationError::new("not-there", "this fold refers to paper that is not there");
+    let refused = |e: crate::compound_folds::CompoundError| OperationError::new(e.reason(), e.to_string());
     let f = paper.face_at_cp(point_of(face)).ok_or_else(not_there)?;
     let e = crease_at_cp(paper, point_of(axis)).ok_or_else(not_there)?;
-    let plan = crate::compound_folds::plan(paper, f, e).map_err(|e| OperationError::new(e.reason(), e.to_string()))?;
-    Ok((plan.fixed, crate::compound_folds::targets(paper, &plan, f, e)))
+    let plan = crate::compound_folds::plan(paper, f, e).map_err(refused)?;
+    Ok((plan.fixed, crate::compound_folds::targets(paper, &plan, f, e).map_err(refused)?))
 }
 
 /// A recorded hinge fold found again: the pressed face, a crease of the
@@ -341,8 +342,11 @@ pub fn apply(sheet: &mut Sheet, op: &Operation) -> Result<Applied, OperationErro
             Ok(Applied::default())
         }
         &Operation::CompoundFold { face, axis, .. } => {
-            let (fixed, targets) = locate_compound_fold(&sheet.paper, face, axis)?;
-            sheet.fold_creases(fixed, &targets)?;
+            let (fixed, layered) = locate_compound_fold(&sheet.paper, face, axis)?;
+            sheet.fold_creases(fixed, &layered.targets)?;
+            for (face, layer) in sheet.paper.faces.iter_mut().zip(layered.layers) {
+                face.layer = layer;
+            }
             Ok(Applied::default())
         }
     }
@@ -650,7 +654,10 @@ impl Folding {
         let (f, targets) = match *op {
             Operation::Collapse { face, ref segments, ref angles } => locate_collapse(&self.sheet.paper, face, segments, angles)?,
             Operation::ReverseFold { face, axis, outside } => locate_reverse_fold(&self.sheet.paper, face, axis, outside)?,
-            Operation::CompoundFold { face, axis, .. } => locate_compound_fold(&self.sheet.paper, face, axis)?,
+            Operation::CompoundFold { face, axis, .. } => {
+                let (fixed, layered) = locate_compound_fold(&self.sheet.paper, face, axis)?;
+                (fixed, layered.targets)
+            }
             _ => return Err(OperationError::new("not-a-collapse", "the operation is not a collapse")),
         };
         self.settle_finish();

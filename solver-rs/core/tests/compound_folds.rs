@@ -9,6 +9,7 @@ use glam::{DVec2, DVec3};
 use tsuru_core::collapses::collapses;
 use tsuru_core::compound_folds::plan;
 use tsuru_core::model::{FaceId, Paper};
+use tsuru_core::layer_order::{flat_state_of, order_of_layers, solve, LayerDef, LayerProblem};
 use tsuru_core::operation::{CompoundKind, Operation};
 use tsuru_core::recording::{Folding, Gesture};
 
@@ -47,6 +48,19 @@ fn top_face_at(paper: &Paper, p: DVec2) -> FaceId {
         })
         .max_by_key(|&f| paper.faces[f as usize].layer * if paper.face_normal(f).z < 0.0 { -1 } else { 1 })
         .expect("a face there")
+}
+
+/// Whether the layers as drawn are a valid order of the flat paper: every two
+/// overlapping faces at different heights, and no crease's sense, no face
+/// through a fold, contradicted (the exact solver accepts them as given).
+fn layers_valid(paper: &Paper) -> Result<(), String> {
+    let state = flat_state_of(paper).ok_or("not flat")?;
+    let drawn = order_of_layers(paper);
+    let pairs = LayerProblem::new(&state, &LayerDef::default()).pairs.len();
+    if drawn.len() != pairs {
+        return Err(format!("{} of {pairs} overlapping pairs at one height", pairs - drawn.len()));
+    }
+    solve(&state, &drawn).map(|_| ()).map_err(|e| format!("{e:?}"))
 }
 
 fn vertex_at(paper: &Paper, cp: [f64; 2]) -> usize {
@@ -112,6 +126,14 @@ fn a_petal_fold_lifts_the_front_flap_and_folds_its_sides_in() {
         .filter(|&&cp| paper.pos[vertex_at(paper, cp)].distance(middle) < 1e-5)
         .count();
     assert_eq!(at_middle, 2);
+    // The layers: a valid order, the lifted flap on top of the paper it covers.
+    layers_valid(paper).unwrap();
+}
+
+#[test]
+fn the_preliminary_base_has_a_valid_order_of_layers() {
+    let folding = base_with_petal_creases();
+    layers_valid(&folding.sheet.paper).unwrap();
 }
 
 #[test]
