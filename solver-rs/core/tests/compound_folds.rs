@@ -151,3 +151,50 @@ fn every_line_of_the_pressed_face_can_be_planned_or_is_refused_with_a_reason() {
         }
     }
 }
+
+/// The face pressed and the crease it turns over for the petal fold of the
+/// front flap: the topmost face at the world point `at`, and its crease on
+/// the line x + y = `line` (seen in the world now).
+fn petal_press(paper: &Paper, at: DVec2, on_line: impl Fn(DVec3) -> bool) -> (FaceId, u32) {
+    let pressed = top_face_at(paper, at);
+    let hinge = *paper.faces[pressed as usize]
+        .edges
+        .iter()
+        .find(|&&e| {
+            let edge = &paper.edges[e as usize];
+            on_line(paper.pos[edge.a as usize]) && on_line(paper.pos[edge.b as usize])
+        })
+        .expect("the pressed face is on the line");
+    (pressed, hinge)
+}
+
+#[test]
+fn turned_over_the_back_flap_petal_folds_too_the_bird_base() {
+    let mut folding = base_with_petal_creases();
+    let line = 0.5 + K;
+    for side in 0..2 {
+        let paper = &folding.sheet.paper;
+        // The front flap's bottom corner: at the origin, or (turned over) at x = line.
+        let corner_x = if side == 0 { 0.0 } else { line };
+        let at = DVec2::new(if side == 0 { 0.15 } else { line - 0.15 }, 0.2);
+        let on_line = |p: DVec3| {
+            let x = if side == 0 { p.x } else { line - p.x };
+            (x + p.y - line).abs() < 1e-4
+        };
+        let (pressed, hinge) = petal_press(paper, at, on_line);
+        let op = folding.plan_compound_fold(CompoundKind::Petal, pressed, hinge).unwrap_or_else(|e| panic!("petal {side}: {e:?}"));
+        folding.commit(&Gesture::Recorded(op)).unwrap();
+        folding.settle_finish();
+        layers_valid(&folding.sheet.paper).unwrap();
+        let _ = corner_x;
+        if side == 0 {
+            folding.commit(&Gesture::TurnOver).unwrap();
+            folding.settle_finish();
+        }
+    }
+    let paper = &folding.sheet.paper;
+    // Two corners up at the petals' tips, two down at the legs' (turned over: x mirrored).
+    let tips = [[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0]].iter().filter(|&&c| paper.pos[vertex_at(paper, c)].distance(DVec3::new(0.0, line, 0.0)) < 1e-4).count();
+    let legs = [[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0]].iter().filter(|&&c| paper.pos[vertex_at(paper, c)].distance(DVec3::new(line, 0.0, 0.0)) < 1e-4).count();
+    assert_eq!((tips, legs), (2, 2));
+}
