@@ -137,14 +137,28 @@ export function snapPoint(input: SnapInput): SnapResult {
   );
 }
 
-/** The angle-section input for a line starting at vertex `vertex`, from the visible geometry; null if the vertex is not visible. */
+/**
+ * Vertices this close on screen (CSS px) are one corner to the eye: the
+ * corners of several layers lying on one another (a folded base's open
+ * corner, a flap folded over at its corner).
+ */
+export const coincidentVertexPx = 0.5;
+
+/**
+ * The angle-section input for a line starting at vertex `vertex`, from the
+ * visible geometry; null if the vertex is not visible. The directions are
+ * those of every visible edge that ends at the corner seen there, whichever
+ * layer's vertex it ends at: a flap folded over at the corner shows its own
+ * edges there, and the layer beside it its own.
+ */
 export function snapStartAt(vertex: number, geometry: ScreenGeometry): SnapStart | null {
   const v = geometry.vertices.find((candidate) => candidate.id === vertex);
   if (!v) return null;
+  const here = (end: SnapEdgeEnd) => end.vertex === vertex || distance(end.screen, v.screen) <= coincidentVertexPx;
   const directions: ScreenPoint[] = [];
   for (const edge of geometry.edges) {
-    if (edge.a.vertex === vertex) directions.push(minus(edge.b.screen, edge.a.screen));
-    else if (edge.b.vertex === vertex) directions.push(minus(edge.a.screen, edge.b.screen));
+    if (here(edge.a)) directions.push(minus(edge.b.screen, edge.a.screen));
+    else if (here(edge.b)) directions.push(minus(edge.a.screen, edge.b.screen));
   }
   return { vertex, point: v.screen, directions };
 }

@@ -105,11 +105,14 @@ pub fn stacked(paper: &Paper, f: FaceId, g: FaceId) -> bool {
 /// group is shifted past the stationary stack. `landing` maps a point of the
 /// rotated face as it was before to the direction it travelled at mid-fold.
 pub fn stack_moved_faces(paper: &mut Paper, before: &[DVec3], rotated: FaceId, landing: impl Fn(DVec3) -> DVec3) {
+    // A vertex of the fold line turns in place, off by no more than twice
+    // its distance from the axis (a line of creases holds vertices within
+    // LINE_TOLERANCE of it): a still face that shares it has not moved.
     let moved_vertex: Vec<bool> = paper
         .pos
         .iter()
         .zip(before)
-        .map(|(p, q)| p.distance(*q) > 1e-6)
+        .map(|(p, q)| p.distance(*q) > 2.0 * crate::hinges::LINE_TOLERANCE)
         .collect();
     let face_count = paper.faces.len() as FaceId;
     let moved: Vec<bool> = (0..face_count)

@@ -210,6 +210,28 @@ describe('snapping to angle sections at the start vertex', () => {
     expect(r.creasePattern![1]).toBeCloseTo(2, 9);
   });
 
+  it('takes the edges of every layer whose corner lies there: a flap folded over at the corner and the layer beside it', () => {
+    // Two vertices at one corner (0, 0): the flap's (id 1), with edges at 22.5° and 45° above the x axis, and the
+    // layer's beside it (id 2), with edges at 45° and 90°. The bisector between 45° and 90° is 67.5°.
+    const at = (deg: number): ScreenPoint => polar({ x: 0, y: 0 }, -deg, 100);
+    const end = (vertex: number, screen: ScreenPoint) => ({ vertex, screen, creasePattern: [0, 0] as const });
+    const geometry: ScreenGeometry = {
+      vertices: [{ id: 1, screen: { x: 0, y: 0 }, creasePattern: [1, 1] }],
+      edges: [
+        { id: 0, a: end(1, { x: 0, y: 0 }), b: end(3, at(22.5)) },
+        { id: 1, a: end(4, at(45)), b: end(1, { x: 0, y: 0 }) },
+        { id: 2, a: end(2, { x: 0.1, y: -0.1 }), b: end(5, at(45)) },
+        { id: 3, a: end(2, { x: 0.1, y: -0.1 }), b: end(6, at(90)) },
+      ],
+    };
+    const s = snapStartAt(1, geometry)!;
+    expect(s.directions).toHaveLength(4);
+    const r = snapPoint({ cursor: polar({ x: 0, y: 0 }, -67.5, 80, 4), geometry, start: s });
+    expect(r.guide).toMatchObject({ kind: 'angle', n: 2, k: 1 });
+    // A vertex a few pixels away is another corner.
+    expect(snapStartAt(1, { ...geometry, edges: [...geometry.edges, { id: 4, a: end(7, { x: 3, y: 0 }), b: end(8, at(120)) }] })!.directions).toHaveLength(4);
+  });
+
   it('has no angle sections without a start vertex', () => {
     expect(snapPoint({ cursor: polar(corner, -45, 70, 4), geometry: square }).guide.kind).toBe('free');
   });
