@@ -64,7 +64,7 @@ export async function precreaseAndCollapse(page: Page): Promise<void> {
  */
 export async function tableView(page: Page, still: readonly Point2[]): Promise<(world: readonly number[]) => [number, number]> {
   const [p, q, r] = (await Promise.all(still.map((s) => screenOf(page, s)))) as [[number, number], [number, number], [number, number]];
-  const [a, b, c] = (await Promise.all(still.map((s) => whereIs(page, s)))) as [number[], number[], number[]];
+  const [a, b, c] = (await Promise.all(still.map((s) => whereIs(page, s)))) as [number, number, number][];
   const [ux, uy, vx, vy] = [b[0]! - a[0]!, b[1]! - a[1]!, c[0]! - a[0]!, c[1]! - a[1]!];
   const det = ux * vy - uy * vx;
   expect(Math.abs(det), 'three still points not on one line').toBeGreaterThan(1e-3);
