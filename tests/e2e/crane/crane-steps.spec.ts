@@ -4,9 +4,13 @@
 // 7–10 from the bird base a share link opens. The gestures live in
 // ../support/crane.ts, one function per step, asserting as they go.
 
-import { expect, test } from '@playwright/test';
-import { openTsuru } from '../support/app';
-import { gestures, kiteFoldsAndUnfold, precreaseAndCollapse } from '../support/crane';
+import { expect, test, type Page } from '@playwright/test';
+import { readFileSync } from 'node:fs';
+import { openTsuru, tsuruReady, type ConsoleLog } from '../support/app';
+import { gestures, kiteFoldsAndUnfold, narrowLegs, precreaseAndCollapse } from '../support/crane';
+import { isFlat, whereIs } from '../support/folding';
+import { parseGallerySequence } from '../../../web/sequence/gallery';
+import { encodeShareFragment } from '../../../web/sequence/share-link';
 
 test.describe.configure({ timeout: 300_000 });
 
@@ -16,4 +20,39 @@ test('step 4: on the preliminary base, kite folds and the top triangle folded do
   await kiteFoldsAndUnfold(page, 'front');
   console.log('gestures', JSON.stringify([...gestures]));
   expect(log.errors).toEqual([]);
+});
+
+/** The bird base as a user gets it: the link of the gallery crane's first 10 operations, opened and skipped to its end. */
+async function openBirdBase(page: Page): Promise<ConsoleLog> {
+  const json: unknown = JSON.parse(readFileSync(new URL('../../../public/gallery/crane.json', import.meta.url), 'utf8'));
+  const ops = parseGallerySequence(json).steps.slice(0, 10).map((s) => s.operation);
+  // 4 creases, the square-base collapse, 3 creases, 2 petal collapses.
+  expect(ops.map((op) => op.kind)).toEqual(['crease', 'crease', 'crease', 'crease', 'collapse', 'crease', 'crease', 'crease', 'collapse', 'collapse']);
+  const log = await openTsuru(page, `/${encodeShareFragment(ops)}`);
+  await page.locator('#step-skip').click();
+  await tsuruReady(page);
+  expect(await page.evaluate(() => window.tsuru.steps())).toEqual({ position: 10, length: 10, playing: false });
+  return log;
+}
+
+/** The bird base of the gallery: its points, as crease-pattern points (the legs' tip, the petals' tip, the side corners). */
+const bird = { bottom: [1, 0], top: [0, 0], sides: [[0.7928934097290039, 0.5], [0.2071065902709961, 0.5]] } as const;
+
+test('the bird base a share link opens: a long diamond, flat, legs at the bottom and petals at the top', async ({ page }) => {
+  const log = await openBirdBase(page);
+  const file = await page.evaluate(() => window.tsuru.exportFold());
+  expect(isFlat(file, 1e-6)).toBe(true);
+  const [bottom, top] = [await whereIs(page, bird.bottom), await whereIs(page, bird.top)];
+  expect(await whereIs(page, [0, 1])).toEqual(bottom.map((c) => expect.closeTo(c, 6)));
+  expect(await whereIs(page, [1, 1])).toEqual(top.map((c) => expect.closeTo(c, 6)));
+  expect(log.errors).toEqual([]);
+});
+
+// Blocked (see the report): from the bird base's leg tip, the bisector the Crease tool offers between the lower
+// edge and the centre line crosses the petal's hinge 1.4 px from that edge's midpoint, and a division point takes
+// precedence over an angle ray in the snapping order, so the line snaps to "1/2" and the edge would land 0.004
+// off the centre line. Steps 8–10 follow step 7.
+test.fixme('steps 7–10 by mouse from the bird base: the legs narrowed front and back, neck and tail reversed up, the head, the wings', async ({ page }) => {
+  await openBirdBase(page);
+  await narrowLegs(page, { bottom: bird.bottom, top: bird.top, sides: [bird.sides[0], bird.sides[1]] }, 'front');
 });

@@ -64,7 +64,7 @@ export async function precreaseAndCollapse(page: Page): Promise<void> {
  */
 export async function tableView(page: Page, still: readonly Point2[]): Promise<(world: readonly number[]) => [number, number]> {
   const [p, q, r] = (await Promise.all(still.map((s) => screenOf(page, s)))) as [[number, number], [number, number], [number, number]];
-  const [a, b, c] = (await Promise.all(still.map((s) => whereIs(page, s)))) as [number, number, number][];
+  const [a, b, c] = (await Promise.all(still.map((s) => whereIsNear(page, s)))) as [number, number, number][];
   const [ux, uy, vx, vy] = [b[0]! - a[0]!, b[1]! - a[1]!, c[0]! - a[0]!, c[1]! - a[1]!];
   const det = ux * vy - uy * vx;
   expect(Math.abs(det), 'three still points not on one line').toBeGreaterThan(1e-3);
@@ -245,4 +245,70 @@ export function creasesAlong(file: FoldFile, a: Point2, b: Point2): { assignment
     .map((edge, e) => ({ edge, e }))
     .filter(({ edge }) => on(coords[edge[0]!]!) && on(coords[edge[1]!]!))
     .map(({ e }) => ({ assignment: file.edges_assignment![e]!, angle: file.edges_foldAngle![e]! }));
+}
+
+/** Where the vertex nearest the crease-pattern point (within 1e-5: a point of a line drawn by hand, on the 2⁻²⁰ grid) lies now. */
+export async function whereIsNear(page: Page, point: Point2): Promise<[number, number, number]> {
+  const file = await page.evaluate(() => window.tsuru.exportFold());
+  const d = file.vertices_coords!.map((c) => Math.hypot(c[0]! - point[0], c[1]! - point[1]));
+  const v = d.indexOf(Math.min(...d));
+  expect(d[v], `a vertex near ${point.join(', ')}`).toBeLessThan(1e-5);
+  return file.file_frames[0]!.vertices_coords![v] as [number, number, number];
+}
+
+/** Where the ray from `origin` along the bisector of the angle between the directions to `a` and `b` meets the segment p–q (xy). */
+function bisectorMeets(origin: readonly number[], a: readonly number[], b: readonly number[], p: readonly number[], q: readonly number[]): [number, number] {
+  const unit = (v: readonly number[]) => {
+    const l = Math.hypot(v[0]! - origin[0]!, v[1]! - origin[1]!);
+    return [(v[0]! - origin[0]!) / l, (v[1]! - origin[1]!) / l];
+  };
+  const [ua, ub] = [unit(a), unit(b)];
+  const d = [ua[0]! + ub[0]!, ua[1]! + ub[1]!];
+  const e = [q[0]! - p[0]!, q[1]! - p[1]!];
+  const w = [p[0]! - origin[0]!, p[1]! - origin[1]!];
+  // origin + r d = p + s e
+  const det = d[0]! * -e[1]! - d[1]! * -e[0]!;
+  const r = (w[0]! * -e[1]! - w[1]! * -e[0]!) / det;
+  return [origin[0]! + r * d[0]!, origin[1]! + r * d[1]!];
+}
+
+/** The world positions of every vertex of the folded form, from an export. */
+async function foldedVertices(page: Page): Promise<number[][]> {
+  const file = await page.evaluate(() => window.tsuru.exportFold());
+  return file.file_frames[0]!.vertices_coords!;
+}
+
+/**
+ * Crane step 7 on one side of the bird base opened from a link: the lower
+ * edges of the top layer (both sides of the lower half) folded to the
+ * centre line, each line drawn from the bottom point along the bisector the
+ * Crease tool offers there, to the line between the side corners, and the
+ * flap dragged straight onto where it lands. `bottom`, `top`: crease-pattern
+ * points at the lower and upper points of the diamond; `sides`: at its side
+ * corners.
+ */
+export async function narrowLegs(page: Page, bird: { bottom: Point2; top: Point2; sides: [Point2, Point2] }, side: 'front' | 'back'): Promise<void> {
+  begin(`7 narrow the legs (${side})`);
+  const still = [bird.bottom, bird.top, bird.sides[0]];
+  const view = await tableView(page, still);
+  const [open, top] = [await whereIs(page, bird.bottom), await whereIs(page, bird.top)];
+  const corners = [await whereIsNear(page, bird.sides[0]), await whereIsNear(page, bird.sides[1])];
+  for (const [i, corner] of corners.entries()) {
+    const end = bisectorMeets(open, corner, top, corners[0]!, corners[1]!);
+    await page.keyboard.press('c');
+    await creaseSnapped(page, await screenOf(page, bird.bottom), view(end), ['corner', '1/2 angle']);
+    count(2);
+    const middle = lerp(corners[0]!, corners[1]!, 0.5);
+    const press = lerp(lerp(open, corner, 0.85), middle, 0.04);
+    const landing = mirror(press, xy(open), end);
+    const before = await foldedVertices(page);
+    expect(Math.abs((await dragFold(page, view(press), view(landing)))!), `narrowing fold ${i + 1} lands flat`).toBe(180);
+    count();
+    const after = await foldedVertices(page);
+    // The lower edge lies on the centre line: every vertex that was at the side corner and moved.
+    const moved = before.map((p, v) => ({ p, q: after[v]! })).filter(({ p, q }) => distance(p, corner) < 1e-6 && distance(p, q) > 1e-3);
+    expect(moved.length, 'the side corner of the flap moved').toBeGreaterThan(0);
+    for (const { q } of moved) expect(offLine(q, open, top)).toBeLessThan(1e-5);
+    expect(isFlat(await page.evaluate(() => window.tsuru.exportFold()), 1e-6)).toBe(true);
+  }
 }
