@@ -5,7 +5,8 @@
 // Order of preference, each tried only when the ones before found nothing
 // within the threshold (CSS pixels, so constant at any zoom):
 //   1. a vertex;
-//   2. a point dividing an edge into n equal parts, n = 2, then 4, then 3;
+//   2. a point dividing an edge into n equal parts, n = 2, then 4, then 3
+//      (unless an angle ray of 3. crosses an edge nearer the cursor);
 //   3. when the line starts at a vertex: a direction dividing the angle
 //      between consecutive edges there (the sector the cursor is in) into n
 //      equal parts, n = 2, 4, 3 — the cursor is projected onto that ray, and
@@ -128,13 +129,16 @@ export function snapPoint(input: SnapInput): SnapResult {
   const { cursor, geometry } = input;
   const threshold = input.thresholdPx ?? defaultSnapThresholdPx;
   if (input.enabled === false) return free(cursor);
-  return (
-    snapToVertex(cursor, geometry, threshold) ??
-    snapToDivision(cursor, geometry, threshold) ??
-    (input.start ? snapToAngle(cursor, input.start, geometry, threshold) : null) ??
-    snapToEdge(cursor, geometry, threshold) ??
-    free(cursor)
-  );
+  const vertex = snapToVertex(cursor, geometry, threshold);
+  if (vertex) return vertex;
+  const division = snapToDivision(cursor, geometry, threshold);
+  const angle = input.start ? snapToAngle(cursor, input.start, geometry, threshold) : null;
+  // A division and an angle ray crossing an edge both close by (a bisector
+  // that meets an edge a pixel from its middle): the one the cursor is at.
+  if (division && angle?.guide.kind === 'angle' && angle.guide.onEdge) {
+    return distance(cursor, angle.point) < distance(cursor, division.point) ? angle : division;
+  }
+  return division ?? angle ?? snapToEdge(cursor, geometry, threshold) ?? free(cursor);
 }
 
 /**

@@ -210,6 +210,22 @@ describe('snapping to angle sections at the start vertex', () => {
     expect(r.creasePattern![1]).toBeCloseTo(2, 9);
   });
 
+  it('a ray crossing an edge nearer the cursor than a division point of it wins; farther, the division wins', () => {
+    // The edge x = 200 from (200, −203) to (200, 197): its middle is (200, −3).
+    const geometry: ScreenGeometry = {
+      vertices: [{ id: 0, screen: { x: 0, y: 0 }, creasePattern: [0, 0] }],
+      edges: [{ id: 9, a: { vertex: 5, screen: { x: 200, y: -203 }, creasePattern: [2, 3] }, b: { vertex: 6, screen: { x: 200, y: 197 }, creasePattern: [2, -1] } }],
+    };
+    // A start whose bisector is the −1° ray: edges at 0° and −2°.
+    const s = { vertex: 0, point: { x: 0, y: 0 }, directions: [{ x: 1, y: 0 }, { x: Math.cos((-2 * Math.PI) / 180), y: Math.sin((-2 * Math.PI) / 180) }] };
+    const crossing = { x: 200, y: -200 * Math.tan(Math.PI / 180) }; // (200, −3.49): 0.49 px from the middle
+    const nearRay = snapPoint({ cursor: { x: 199, y: crossing.y - 0.1 }, geometry, start: s });
+    expect(nearRay.guide).toMatchObject({ kind: 'angle', n: 2, onEdge: { edge: 9 } });
+    expect(nearRay.point.y).toBeCloseTo(crossing.y, 9);
+    const nearMiddle = snapPoint({ cursor: { x: 199, y: -2.9 }, geometry, start: s });
+    expect(nearMiddle.guide).toMatchObject({ kind: 'division', n: 2 });
+  });
+
   it('takes the edges of every layer whose corner lies there: a flap folded over at the corner and the layer beside it', () => {
     // Two vertices at one corner (0, 0): the flap's (id 1), with edges at 22.5° and 45° above the x axis, and the
     // layer's beside it (id 2), with edges at 45° and 90°. The bisector between 45° and 90° is 67.5°.
