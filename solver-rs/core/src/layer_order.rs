@@ -741,7 +741,6 @@ impl LayerProblem {
             for x in common(h.f, h.g) {
                 let x = x as usize;
                 if crosses_interior(h.a, h.b, &pieces[x], tol) && push(Kind::Equal, &[above(h.f, x), above(h.g, x)]) {
-                    if std::env::var("TSURU_LAYER_DEBUG").is_ok() { eprintln!("DBG cross {} {} {} {}", h.f, h.g, x, taco); }
                     if taco {
                         stats.taco_tortilla += 1;
                     } else {
@@ -784,7 +783,6 @@ impl LayerProblem {
                 let (a, b, c, d) = (h1.f, h1.g, h2.f, h2.g);
                 match (taco1, taco2) {
                     (true, true) => {
-                        if s1 == s3 && std::env::var("TSURU_LAYER_DEBUG").is_ok() { eprintln!("DBG tt {} {} {} {}", a, b, c, d); }
                         if s1 == s3
                             && push(
                                 Kind::TacoTaco,
@@ -796,21 +794,18 @@ impl LayerProblem {
                     }
                     (true, false) => {
                         let x = if s3 == s1 { c } else { d };
-                        if std::env::var("TSURU_LAYER_DEBUG").is_ok() { eprintln!("DBG line {} {} {}", a, b, x); }
                         if push(Kind::Equal, &[above(a, x), above(b, x)]) {
                             stats.taco_tortilla += 1;
                         }
                     }
                     (false, true) => {
                         let x = if s1 == s3 { a } else { b };
-                        if std::env::var("TSURU_LAYER_DEBUG").is_ok() { eprintln!("DBG line {} {} {}", c, d, x); }
                         if push(Kind::Equal, &[above(c, x), above(d, x)]) {
                             stats.taco_tortilla += 1;
                         }
                     }
                     (false, false) => {
                         let (with_a, with_b) = if s3 == s1 { (c, d) } else { (d, c) };
-                        if std::env::var("TSURU_LAYER_DEBUG").is_ok() { eprintln!("DBG toto {} {} {} {}", a, b, with_a, with_b); }
                         if push(Kind::Equal, &[above(a, with_a), above(b, with_b)]) {
                             stats.tortilla_tortilla += 1;
                         }
