@@ -197,10 +197,13 @@ fn tsuru_s_book_fold_solves_to_the_order_its_layers_give() {
 }
 
 /// Patterns of Flat-Folder's corpus that build and count fast enough for
-/// every `cargo test` (their release times are a few milliseconds).
+/// every `cargo test`: 53 of the 156, each built and counted in under
+/// 12 ms in release, 0.2 s in debug (the whole corpus: `corpus_layers`).
 const FAST_PATTERNS: &[&str] = &[
-    "001", "007", "009", "013", "015", "043", "045", "051", "067", "093", "121", "163", "191", "197", "293", "295", "297",
-    "301", "303", "315", "317", "341",
+    "001", "007", "009", "013", "015", "043", "045", "049", "051", "067", "069", "071", "093", "103",
+    "107", "113", "121", "133", "135", "141", "151", "153", "163", "167", "171", "179", "183", "187",
+    "191", "197", "213", "223", "225", "227", "241", "249", "253", "257", "259", "267", "275", "281",
+    "293", "295", "297", "301", "303", "315", "317", "327", "337", "341", "359",
 ];
 
 #[test]
