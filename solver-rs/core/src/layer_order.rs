@@ -1228,10 +1228,16 @@ pub fn fold_crease_pattern(vertices: &[DVec2], faces: &[Vec<usize>], edges: &[[u
 }
 
 /// A length ordered for the walk's queue (lengths are never NaN).
-#[derive(Clone, Copy, PartialEq, PartialOrd)]
+#[derive(Clone, Copy, PartialEq)]
 struct OrderedLength(f64);
 
 impl Eq for OrderedLength {}
+
+impl PartialOrd for OrderedLength {
+    fn partial_cmp(&self, other: &Self) -> Option<std::cmp::Ordering> {
+        Some(self.cmp(other))
+    }
+}
 
 impl Ord for OrderedLength {
     fn cmp(&self, other: &Self) -> std::cmp::Ordering {
