@@ -412,14 +412,24 @@ fn common_regions(pf: &[Piece], pg: &[Piece], tol: f64, clipper: &mut Clipper) -
     regions
 }
 
-/// Does one of `regions` (eroded common regions) reach into the eroded face `pieces`?
-fn regions_meet(regions: &[Vec<DVec2>], pieces: &[Piece], tol: f64, clipper: &mut Clipper) -> bool {
-    regions.iter().any(|region| {
-        pieces.iter().any(|piece| {
-            clipper.a.clear();
-            clipper.a.extend_from_slice(region);
-            clipper.clip_by(piece, tol) && clipper.has_area(tol)
-        })
+/// Does one of `regions` (eroded common regions, with their boxes) reach
+/// into the eroded face `pieces` (its box `face_box`)?
+fn regions_meet(
+    regions: &[Vec<DVec2>],
+    region_boxes: &[(DVec2, DVec2)],
+    face_box: (DVec2, DVec2),
+    pieces: &[Piece],
+    tol: f64,
+    clipper: &mut Clipper,
+) -> bool {
+    regions.iter().zip(region_boxes).any(|(region, &(lo, hi))| {
+        let apart = lo.x >= face_box.1.x || face_box.0.x >= hi.x || lo.y >= face_box.1.y || face_box.0.y >= hi.y;
+        !apart
+            && pieces.iter().any(|piece| {
+                clipper.a.clear();
+                clipper.a.extend_from_slice(region);
+                clipper.clip_by(piece, tol) && clipper.has_area(tol)
+            })
     })
 }
 
@@ -690,14 +700,16 @@ impl LayerProblem {
         let mut stats = LayerStats { faces: face_count, variables: pairs.len(), ..LayerStats::default() };
         let mut constraints: Vec<Constraint> = Vec::new();
         let mut push = |kind: Kind, lits: &[Option<Lit>]| -> bool {
-            let Some(lits): Option<Vec<Lit>> = lits.iter().copied().collect() else { return false };
+            let mut array = [0; 6];
+            for (slot, lit) in array.iter_mut().zip(lits) {
+                let Some(lit) = *lit else { return false };
+                *slot = lit;
+            }
             // A variable twice would tie a pair to itself: not a constraint of a real state.
-            let distinct = (0..lits.len()).all(|i| (0..i).all(|j| lits[i] >> 1 != lits[j] >> 1));
-            if !distinct {
+            let n = lits.len();
+            if (0..n).any(|i| (0..i).any(|j| array[i] >> 1 == array[j] >> 1)) {
                 return false;
             }
-            let mut array = [0; 6];
-            array[..lits.len()].copy_from_slice(&lits);
             constraints.push(Constraint { kind, lits: array });
             true
         };
@@ -716,7 +728,9 @@ impl LayerProblem {
             face_hinges[h.f].push(k as u32);
             face_hinges[h.g].push(k as u32);
         }
-        let common = |f: usize, g: usize| -> Vec<u32> {
+        // The faces x that overlap both f and g, with the variables of (f, x)
+        // and (g, x): a merge of the two sorted neighbour lists.
+        let common = |f: usize, g: usize| -> Vec<(u32, u32, u32)> {
             let (a, b) = (&neighbours[f], &neighbours[g]);
             let (mut i, mut j, mut out) = (0, 0, Vec::new());
             while i < a.len() && j < b.len() {
@@ -724,7 +738,7 @@ impl LayerProblem {
                     std::cmp::Ordering::Less => i += 1,
                     std::cmp::Ordering::Greater => j += 1,
                     std::cmp::Ordering::Equal => {
-                        out.push(a[i].0);
+                        out.push((a[i].0, a[i].1, b[j].1));
                         i += 1;
                         j += 1;
                     }
@@ -732,15 +746,19 @@ impl LayerProblem {
             }
             out
         };
+        // The literal "x above y" of their variable v.
+        let literal = |x: usize, y: usize, v: u32| -> Option<Lit> { Some(v << 1 | u32::from(x > y)) };
 
         // A hinge through a face's interior: that face is above both of the
         // hinge's faces or below both (taco-tortilla when the hinge is folded,
         // tortilla-tortilla when flat).
         for (k, (_, h)) in hinges.iter().enumerate() {
             let taco = sides[k].0 == sides[k].1;
-            for x in common(h.f, h.g) {
+            for (x, fx, gx) in common(h.f, h.g) {
                 let x = x as usize;
-                if crosses_interior(h.a, h.b, &pieces[x], tol) && push(Kind::Equal, &[above(h.f, x), above(h.g, x)]) {
+                if crosses_interior(h.a, h.b, &pieces[x], tol)
+                    && push(Kind::Equal, &[literal(h.f, x, fx), literal(h.g, x, gx)])
+                {
                     if taco {
                         stats.taco_tortilla += 1;
                     } else {
@@ -815,17 +833,18 @@ impl LayerProblem {
         }
 
         // Transitivity: triples f < g < x with a common region.
-        for &(f, g) in &pairs {
+        for (fg, &(f, g)) in pairs.iter().enumerate() {
             let (f, g) = (f as usize, g as usize);
-            let third: Vec<u32> = common(f, g).into_iter().filter(|&x| x as usize > g).collect();
+            let third: Vec<(u32, u32, u32)> = common(f, g).into_iter().filter(|&(x, _, _)| x as usize > g).collect();
             if third.is_empty() {
                 continue;
             }
             let regions = common_regions(&pieces[f], &pieces[g], tol, &mut clipper);
-            for x in third {
+            let region_boxes: Vec<(DVec2, DVec2)> = regions.iter().map(|r| bounds(r)).collect();
+            for (x, fx, gx) in third {
                 let x = x as usize;
-                if regions_meet(&regions, &pieces[x], tol, &mut clipper)
-                    && push(Kind::NotCyclic, &[above(f, g), above(g, x), above(x, f)])
+                if regions_meet(&regions, &region_boxes, boxes[x], &pieces[x], tol, &mut clipper)
+                    && push(Kind::NotCyclic, &[literal(f, g, fg as u32), literal(g, x, gx), literal(x, f, fx)])
                 {
                     stats.transitivity += 1;
                 }
