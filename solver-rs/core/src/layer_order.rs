@@ -98,7 +98,10 @@ pub struct LayerDef {
     /// bounding box (dimensionless). Two faces overlap when their common
     /// region holds a disk of about this radius; a crease runs through a
     /// face when it does so for more than this length. 10⁻⁶ of the unit
-    /// sheet is Tsuru's `LENGTH_TOLERANCE`.
+    /// sheet is Tsuru's `LENGTH_TOLERANCE`; at it, 155 of Flat-Folder's 156
+    /// corpus patterns get its published counts (the 156th, an imprecise
+    /// crease pattern with two folds 4·10⁻⁷ apart that it holds distinct,
+    /// needs 10⁻⁷, at which three others with coarser imprecision fail).
     pub tolerance: f64,
     /// The most guesses (branching decisions, count) one solve or count may
     /// make before it gives up with [`LayerError::TooHard`].
