@@ -173,7 +173,7 @@ fn tsuru_book_fold() -> Folding {
     folding.settle_finish();
     let press = DVec3::new(0.9, 0.5, 0.0);
     let flap = face_at(&folding.sheet, [0.9, 0.5]);
-    let (hinges, _) = folding.hinges(flap, press);
+    let (hinges, _) = folding.hinges(flap, press, false);
     let edge = hinges.iter().find(|h| h.line.direction.x.abs() < 1e-9).expect("the midline is a hinge").edge;
     turn_flap(&mut folding, flap, edge, Layers::Lifted, press, std::f64::consts::PI);
     folding
