@@ -393,10 +393,9 @@ export abstract class Tool<TStateId extends string> {
     return !event[this.options.snapOffModifier];
   }
 
-  /** Whether the Fold tool makes a compound fold that turns the pressed face over one of its own creases (petal, squash, rabbit ear). */
+  /** Whether the Fold tool makes a compound fold that turns the pressed face over one of its own creases (a petal fold). */
   get turnsFaceOver(): boolean {
-    const kind = this.options.foldKind;
-    return kind === 'petal' || kind === 'squash' || kind === 'rabbitEar';
+    return this.options.foldKind === 'petal';
   }
 
   /** Whether a fold goes behind (a mountain fold as seen): the toggle, reversed while the modifier is held. */

@@ -1,7 +1,8 @@
-//! Compound folds by hand — a petal fold, a squash fold, a rabbit-ear fold:
-//! the pressed face turns over one of its creases, flat, and the rest of
-//! the paper moves as little as it must, folding and unfolding whatever
-//! creases that takes.
+//! Compound folds by hand — the petal fold: the pressed face turns over one
+//! of its creases, flat, and the rest of the paper moves as little as it
+//! must, folding and unfolding whatever creases that takes. (A squash fold
+//! is not the least motion: folding the flap over whole moves less paper
+//! than opening it, so it needs a further choice of the person's.)
 //!
 //! In a flat state every face lies in the table's plane, and a flat fold
 //! moves each face by a motion of the plane: the identity (it stays), or a

@@ -74,29 +74,25 @@ pub enum Operation {
     CompoundFold { kind: CompoundKind, face: [i64; 2], axis: [i64; 2] },
 }
 
-/// What a person chose a compound fold as: the name in the step list (the
-/// engine plans each the same way, see `crate::compound_folds`).
+/// What a person chose a compound fold as: the name in the step list. The
+/// kind byte leaves room for others planned the same way (a squash or a
+/// rabbit-ear fold needs more than the least motion; see
+/// `crate::compound_folds`).
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum CompoundKind {
     Petal,
-    Squash,
-    RabbitEar,
 }
 
 impl CompoundKind {
     pub fn code(self) -> u64 {
         match self {
             CompoundKind::Petal => 0,
-            CompoundKind::Squash => 1,
-            CompoundKind::RabbitEar => 2,
         }
     }
 
     pub fn from_code(code: u64) -> Option<CompoundKind> {
         match code {
             0 => Some(CompoundKind::Petal),
-            1 => Some(CompoundKind::Squash),
-            2 => Some(CompoundKind::RabbitEar),
             _ => None,
         }
     }

@@ -131,7 +131,7 @@ impl PaperHandle {
         Ok(encode_operation(&self.folding.plan_reverse_fold(face, edge, outside).map_err(operation_error)?))
     }
 
-    /// Plans a compound fold (kind 0 petal, 1 squash, 2 rabbit ear) turning
+    /// Plans a compound fold (kind 0: a petal fold) turning
     /// face `face` over its crease `edge`, flat, the paper round it folding
     /// as little as it must: the operation's bytes, to preview with
     /// `collapseFrame` and commit with `commitOperation`.
