@@ -8,7 +8,7 @@ import { describe, expect, it } from 'vitest';
 import { GRID, recordCreasePattern, type RecordedOperation } from '../../web/sequence/recorded-operation';
 import { decodeShareFragment, encodeLog, operationBytes, operationOf } from '../../web/sequence/share-link';
 import { LogReplay, PaperError, type Paper as PaperType } from '../../web/solver/paper';
-import { loadSolver } from './support/real-wasm';
+import { loadSolver, replayed } from './support/real-wasm';
 
 const Paper = loadSolver();
 const apply = (paper: PaperType, op: RecordedOperation) => paper.apply(operationBytes(op));
@@ -28,6 +28,23 @@ describe('recorded operations', () => {
     while (replay.step());
     expect([replay.done, replay.total]).toEqual([7, 7]);
     replay.free();
+  });
+
+  it('the golden link of the petal fold (compound fold, tag 9) replays: one corner of the square base goes up to the long diamond\'s tip', async () => {
+    const { default: golden } = await import('./sequence/fixtures/share-links.json');
+    const entry = golden.find((e) => e.note.includes('compoundFold'))!;
+    const ops = decodeShareFragment(entry.link);
+    expect(ops.at(-1)).toMatchObject({ kind: 'compoundFold', fold: 'petal' });
+    const paper = replayed(ops);
+    const cp = paper.creasePatternPositions();
+    const pos = paper.positions();
+    const corners = [0, 1, 2, 3].map((v) => [pos[3 * v]!, pos[3 * v + 1]!, pos[3 * v + 2]!]);
+    expect(Array.from(cp.subarray(0, 8))).toEqual([0, 0, 1, 0, 1, 1, 0, 1]);
+    const tip = 0.5 + Math.tan(Math.PI / 8) / 2;
+    expect(corners.filter(([x, y]) => Math.hypot(x! - tip, y! - tip) < 1e-4)).toHaveLength(1);
+    expect(corners.filter(([x, y]) => Math.hypot(x!, y!) < 1e-6)).toHaveLength(3);
+    expect(Math.max(...corners.map((c) => Math.abs(c[2]!)))).toBeLessThan(1e-6);
+    paper.free();
   });
 
   it('a crease pattern from a file lays on a fresh sheet exactly as the file opens, and only there', () => {
