@@ -51,7 +51,13 @@ export function probeSourceOf(scene: Omit<ProbeSource, 'viewSize'>, canvas: HTML
     get sheetVersion() {
       return scene.sheetVersion;
     },
-    viewSize: () => ({ width: canvas.clientWidth, height: canvas.clientHeight }),
+    // The fractional box, as pointer positions and `worldToCss` measure it:
+    // clientWidth/clientHeight are rounded, and a canvas 470.64 px high
+    // measured as 471 put a line's snapped end 0.2 px off where it was drawn.
+    viewSize: () => {
+      const box = canvas.getBoundingClientRect();
+      return { width: box.width, height: box.height };
+    },
   };
 }
 
