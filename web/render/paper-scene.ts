@@ -410,7 +410,11 @@ export class PaperScene {
     const height = this.canvas.clientHeight;
     if (width === 0 || height === 0) return;
     this.renderer.setSize(width, height, false);
-    this.camera.aspect = width / height;
+    // The aspect of the box as pointer events and `worldToCss` measure it
+    // (clientHeight is rounded): otherwise the view is stretched a hair on
+    // screen, and a line snapped to halve an angle there misses it on paper.
+    const box = this.canvas.getBoundingClientRect();
+    this.camera.aspect = box.width > 0 && box.height > 0 ? box.width / box.height : width / height;
     this.camera.updateProjectionMatrix();
     this.requestRender();
   }
