@@ -99,17 +99,24 @@ pub fn stacked(paper: &Paper, f: FaceId, g: FaceId) -> bool {
     convex_overlap(&project(paper, f, u, v), &project(paper, g, u, v))
 }
 
+/// How far (world units) a vertex must travel in a rotation for its faces to
+/// count as moved by it.
+const MOVED: f64 = 1e-4;
+
 /// After a rotation: the faces that moved and now lie in one plane with faces
 /// that did not are stacked onto them, on the side they came from. The moved
 /// faces turned over as a group, so their own order is already reversed; the
 /// group is shifted past the stationary stack. `landing` maps a point of the
 /// rotated face as it was before to the direction it travelled at mid-fold.
 pub fn stack_moved_faces(paper: &mut Paper, before: &[DVec3], rotated: FaceId, landing: impl Fn(DVec3) -> DVec3) {
+    // A vertex on the fold's line a hair off the axis (the springs leave
+    // them within about 1e-6 of it) moves by twice that in a half turn: not
+    // enough to carry its still faces along with the folded ones.
     let moved_vertex: Vec<bool> = paper
         .pos
         .iter()
         .zip(before)
-        .map(|(p, q)| p.distance(*q) > 1e-6)
+        .map(|(p, q)| p.distance(*q) > MOVED)
         .collect();
     let face_count = paper.faces.len() as FaceId;
     let moved: Vec<bool> = (0..face_count)

@@ -57,6 +57,59 @@ export async function foldOnto(page: Page, press: Point2, onto: Point2, options:
   return snapped;
 }
 
+/**
+ * Folds part way, as a person lifts a flap until the disc reads the angle:
+ * presses the sheet point `press` and drags it a pixel at a time in a
+ * straight line towards where the sheet point `towards` is seen (best: the
+ * foot of the press on the fold line, so that the drag chooses that line);
+ * if the disc does not read `degrees` on the way, the pointer goes on from
+ * there across the drag, to and fro, as a hand feels for the angle. The
+ * angle snaps within a few degrees of it. Shift folds behind. Returns the
+ * disc's label at the release.
+ */
+export async function foldUntil(page: Page, press: Point2, towards: Point2, degrees: number, options: { shift?: boolean } = {}): Promise<string> {
+  const a = await screenOf(page, press);
+  const b = await screenOf(page, towards);
+  const length = Math.hypot(b[0] - a[0], b[1] - a[1]);
+  const along = [(b[0] - a[0]) / length, (b[1] - a[1]) / length] as const;
+  const label = new RegExp(`^(Valley|Mountain) ${degrees}°$`);
+  // The disc's label, once the drag has chosen the line and the rotation has begun.
+  const reading = () => page.evaluate(() => (window.tsuru.tool().state === 'fold.rotating' ? (window.tsuru.tool().disc?.label ?? '') : ''));
+  const path: [number, number][] = [];
+  for (let px = 1; px <= length; px++) path.push([a[0] + px * along[0], a[1] + px * along[1]]);
+  for (let k = 1; k <= 60; k++) {
+    const across = (k % 2 === 1 ? 1 : -1) * Math.ceil(k / 2);
+    path.push([b[0] - across * along[1], b[1] + across * along[0]]);
+  }
+  await page.mouse.move(a[0], a[1]);
+  if (options.shift) await page.keyboard.down('Shift');
+  await page.mouse.down();
+  let read = '';
+  for (const [x, y] of path) {
+    await page.mouse.move(x, y);
+    read = await reading();
+    if (label.test(read)) break;
+  }
+  expect(read, `the disc reads ${degrees}°`).toMatch(label);
+  await page.mouse.up();
+  if (options.shift) await page.keyboard.up('Shift');
+  await settle(page);
+  return read;
+}
+
+/** The foot of sheet point `p` on the line through sheet points `a` and `b`. */
+export function footOn(p: Point2, a: Point2, b: Point2): [number, number] {
+  const [dx, dy] = [b[0] - a[0], b[1] - a[1]];
+  const t = ((p[0] - a[0]) * dx + (p[1] - a[1]) * dy) / (dx * dx + dy * dy);
+  return [a[0] + t * dx, a[1] + t * dy];
+}
+
+/** The sheet point `p` mirrored across the line through sheet points `a` and `b`: where a flat fold along that line puts it. */
+export function mirrored(p: Point2, a: Point2, b: Point2): [number, number] {
+  const foot = footOn(p, a, b);
+  return [2 * foot[0] - p[0], 2 * foot[1] - p[1]];
+}
+
 /** Where the vertex at a crease-pattern point lies now: its coordinates in the exported folded form. */
 export async function whereIs(page: Page, point: Point2): Promise<[number, number, number]> {
   const file = await page.evaluate(() => window.tsuru.exportFold());
