@@ -1,6 +1,10 @@
 // Every gallery model replays in the real solver to a sound final state,
 // and that state is pinned: a change of the solver that changes how a
-// gallery model folds shows up here.
+// gallery model folds shows up here. The airplane, the cup and the
+// waterbomb base were folded by mouse in the page (scripts/gallery/
+// make.spec.ts; tests/e2e/gallery-by-hand checks that their gestures still
+// record these files), so their geometry is a hand's: flat folds land
+// where the snapped lines put them, to the 2⁻²⁰ grid of the log.
 
 import { readFileSync } from 'node:fs';
 import { describe, expect, it } from 'vitest';
@@ -18,11 +22,22 @@ function hash(values: Float64Array): string {
 }
 
 const pinned: Record<string, string> = {
-  airplane: '19f0197a155e7063',
-  cup: 'ac2bae10279f3aa5',
-  waterbomb: 'aecf402ddf14cac8',
+  airplane: '531ba89390f477fd',
+  cup: 'b995c747f641a9c5',
+  waterbomb: '5a8a7964432dcc32',
   crane: 'e583fe87d749226b',
 };
+
+/** The world point of the vertex at crease-pattern point (u, v). */
+function vertexAt(paper: PaperType, u: number, v: number): [number, number, number] {
+  const cp = paper.creasePatternPositionsF64();
+  const pos = paper.positionsF64();
+  for (let k = 0; k < cp.length / 2; k++) if (Math.hypot(cp[2 * k]! - u, cp[2 * k + 1]! - v) < 1e-5) return [pos[3 * k]!, pos[3 * k + 1]!, pos[3 * k + 2]!];
+  throw new Error(`no vertex at (${u}, ${v})`);
+}
+
+const near = (p: readonly number[], q: readonly number[], tolerance: number) =>
+  expect(Math.hypot(p[0]! - q[0]!, p[1]! - q[1]!, (p[2] ?? 0) - (q[2] ?? 0)), `${p.join(', ')} near ${q.join(', ')}`).toBeLessThan(tolerance);
 
 /** The world point of the vertex at a crease-pattern corner, in the crane's frame (see below). */
 function craneFrame(paper: PaperType) {
@@ -41,6 +56,52 @@ function craneFrame(paper: PaperType) {
 
 /** What each model must look like at the end, from its final positions. */
 const looks: Partial<Record<string, (paper: PaperType) => void>> = {
+  airplane(paper) {
+    // The dart: the body flat in the sheet's plane along the keel (the
+    // centre line, x = 0.5, nose at the top), each wing folded along the
+    // line from the nose to the middle of the bottom edge and standing
+    // square to the body, the near one towards the viewer and the far one
+    // behind, mirror images of each other.
+    const t = Math.tan(Math.PI / 8);
+    near(vertexAt(paper, 0.5, 1), [0.5, 1, 0], 1e-9);
+    near(vertexAt(paper, 0.5, 0), [0.5, 0, 0], 1e-9);
+    const cp = paper.creasePatternPositionsF64();
+    const pos = paper.positionsF64();
+    for (let k = 0; k < cp.length / 2; k++) {
+      const [u, v] = [cp[2 * k]!, cp[2 * k + 1]!];
+      // The far wing is the near one mirrored through the body's plane.
+      near(vertexAt(paper, 1 - u, v), [pos[3 * k]!, pos[3 * k + 1]!, -pos[3 * k + 2]!], 1e-5);
+      // The near half (u > 0.5) towards the viewer, the far half behind; the body within the springs' noise of its plane.
+      expect(pos[3 * k + 2]! * Math.sign(u - 0.5)).toBeGreaterThan(-1e-5);
+    }
+    for (const f of faceGeometry(paper)) {
+      const lifted = f.world.some((p) => Math.abs(p[2]) > 1e-4);
+      // A face is in the body's plane, or a wing's face square to it.
+      expect(Math.abs(f.normal[2])).toBeCloseTo(lifted ? 0 : 1, 5);
+    }
+    // The wing's tip, where the edges folded to the centre line meet the
+    // bottom edge, stands as far from the body as it lay from the wing's line.
+    const tip = (t / 2) / Math.hypot(1, t / 2);
+    expect(vertexAt(paper, 0.5 + t, 0)[2]).toBeCloseTo(tip, 5);
+    expect(vertexAt(paper, 0.5 - t, 0)[2]).toBeCloseTo(-tip, 5);
+    expect(paper.faceCount()).toBe(16);
+  },
+  cup(paper) {
+    // Flat: the triangle's two corners folded across (each tip on the
+    // opposite edge, where the other corner's line meets it), the flaps of
+    // its right angle folded down front and behind onto them. Seen from
+    // above, inside the box [√2 − 1, 1] × [0, 2 − √2], half of it.
+    const s = Math.SQRT2 - 1;
+    for (const f of faceGeometry(paper)) for (const p of f.world) expect(Math.abs(p[2])).toBeLessThan(1e-9);
+    expect(hullAreaXY(paper)).toBeCloseTo(s * s, 5);
+    near(vertexAt(paper, 1, 1), [1 - s, 0, 0], 1e-5);
+    near(vertexAt(paper, 0, 0), [1, s, 0], 2e-5);
+    near(vertexAt(paper, 0, 1), [1 - s, s, 0], 2e-5);
+    near(vertexAt(paper, 1, 0), [1 - s, s, 0], 2e-5);
+    expect(maekawaFailures(paper)).toEqual([]);
+    expect(faceGeometry(paper).filter((f) => f.normal[2] > 0.999).length).toBe(4);
+    expect(faceGeometry(paper).filter((f) => f.normal[2] < -0.999).length).toBe(4);
+  },
   waterbomb(paper) {
     // Flat in the sheet's plane: a right triangle with the sheet's side as
     // its hypotenuse and the sheet's centre as its apex, a quarter of the
@@ -57,8 +118,10 @@ const looks: Partial<Record<string, (paper: PaperType) => void>> = {
     // Four flaps meet at the apex: the diagonals fold one way, the
     // horizontal centre line the other (Maekawa: M − V = ±2).
     expect(creaseKindsAt(paper, 0.5, 0.5)).toEqual([4, 2]);
-    expect(faceGeometry(paper).filter((f) => f.normal[2] > 0.999).length).toBe(4);
-    expect(faceGeometry(paper).filter((f) => f.normal[2] < -0.999).length).toBe(4);
+    // The front and back triangles and the four halves of the sides tucked
+    // in between (the vertical midline is not creased: nothing folds there).
+    expect(faceGeometry(paper).filter((f) => f.normal[2] > 0.999).length).toBe(3);
+    expect(faceGeometry(paper).filter((f) => f.normal[2] < -0.999).length).toBe(3);
   },
   crane(paper) {
     const { corner, all } = craneFrame(paper);
@@ -117,7 +180,7 @@ describe('the gallery', () => {
       const paper = replayed(sequence.steps.map((s) => s.operation));
       const positions = paper.positionsF64();
       expect(positions.every(Number.isFinite)).toBe(true);
-      expect(paper.maxSpringError()).toBeLessThanOrEqual(1e-3);
+      expect(paper.maxSpringError()).toBeLessThanOrEqual(1e-5);
       expect(paper.faceCount()).toBeGreaterThan(sequence.steps.length / 2);
       expect(worstFaceDefect(paper)).toBeLessThan(1e-6);
       looks[name]?.(paper);
