@@ -1,5 +1,5 @@
 // Gallery sequences: models folded in Tsuru, shipped in public/gallery/
-// (made by scripts/gallery/make.mjs). A file is a titled operation log with
+// (made by `npm run gallery`: scripts/gallery/make.spec.ts by mouse, make.mjs the crane). A file is a titled operation log with
 // a caption per step, checked like any other untrusted input.
 
 import * as v from 'valibot';
