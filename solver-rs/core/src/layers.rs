@@ -107,7 +107,8 @@ pub fn stacked(paper: &Paper, f: FaceId, g: FaceId) -> bool {
 pub fn stack_moved_faces(paper: &mut Paper, before: &[DVec3], rotated: FaceId, landing: impl Fn(DVec3) -> DVec3) {
     // A vertex of the fold line turns in place, off by no more than twice
     // its distance from the axis (a line of creases holds vertices within
-    // LINE_TOLERANCE of it): a still face that shares it has not moved.
+    // LINE_TOLERANCE of it; the springs leave them about 1e-6 off): a still
+    // face that shares it has not moved.
     let moved_vertex: Vec<bool> = paper
         .pos
         .iter()
