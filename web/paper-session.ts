@@ -176,7 +176,7 @@ export class PaperSession {
   }
   /**
    * Plans a compound fold of `face` about its crease `edge` — a reverse fold
-   * of the tip beyond the line, or a petal fold
+   * of the tip beyond the line, or a petal fold or an open sink
    * turning the face over it; throws, saying why, when it cannot be made.
    */
   async planFold(face: number, edge: number, fold: CompoundFold): Promise<Extract<RecordedOperation, { kind: 'reverseFold' | 'compoundFold' }>> {

@@ -72,8 +72,8 @@ const senseCode = (sense: CreaseSense | undefined): number | undefined => (sense
 const layerCodes: Record<Layers, number> = { lifted: 0, flap: 1, all: 2 };
 
 /** The compound folds planned as the least motion (solver-rs/core/src/compound_folds.rs), by their engine codes. */
-export type CompoundFoldKind = 'petal';
-const compoundCodes: Record<CompoundFoldKind, number> = { petal: 0 };
+export type CompoundFoldKind = 'petal' | 'openSink';
+const compoundCodes: Record<CompoundFoldKind, number> = { petal: 0, openSink: 1 };
 /** The compound folds the Fold tool makes by one drag about a line: a reverse fold of the tip beyond it, or one of those. */
 export type CompoundFold = 'insideReverse' | 'outsideReverse' | CompoundFoldKind;
 
@@ -451,8 +451,8 @@ export class Paper {
   }
   /**
    * Plans a compound fold of `face` about its crease `edge`: a reverse fold
-   * of the tip beyond the line (inside or outside), or a petal fold turning
-   * the face over it. The operation's bytes.
+   * of the tip beyond the line (inside or outside), or a petal fold or an
+   * open sink turning the face over it. The operation's bytes.
    */
   planFold(face: number, edge: number, fold: CompoundFold): Uint8Array {
     return call(() => {

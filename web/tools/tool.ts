@@ -393,9 +393,9 @@ export abstract class Tool<TStateId extends string> {
     return !event[this.options.snapOffModifier];
   }
 
-  /** Whether the Fold tool makes a compound fold that turns the pressed face over one of its own creases (a petal fold). */
+  /** Whether the Fold tool makes a compound fold that turns the pressed face over one of its own creases (a petal fold, an open sink). */
   get turnsFaceOver(): boolean {
-    return this.options.foldKind === 'petal';
+    return this.options.foldKind === 'petal' || this.options.foldKind === 'openSink';
   }
 
   /** Whether a fold goes behind (a mountain fold as seen): the toggle, reversed while the modifier is held. */

@@ -29,6 +29,11 @@ const FLAT: f64 = 1e-6;
 /// motions composed of a few reflections across them agree to some 1e-5
 /// (`hinges::LINE_TOLERANCE`, the same allowance for creases on one line).
 const SAME: f64 = crate::hinges::LINE_TOLERANCE;
+/// The layer solver's settings for Tsuru's own flat states: faces that meet
+/// along a crease drawn by hand overlap by up to about 1e-6 (the grid the
+/// creases end on), so overlaps and crossings are read to 1e-5 of the
+/// model's size — above that noise, far below any flap a person folds.
+const LAYERS: crate::layer_order::LayerDef = crate::layer_order::LayerDef { tolerance: 1e-5, max_guesses: 1_000_000 };
 /// The search gives up after visiting this many partial choices.
 const MAX_NODES: usize = 200_000;
 
@@ -244,16 +249,30 @@ impl Search<'_> {
     }
 }
 
+/// How the layers of the paper that moves go, given the same motions.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Layering {
+    /// As a hand lifts a flap: the pressed face comes up towards the viewer,
+    /// and paper that moves together turns over together (its layers
+    /// reversed): a petal fold.
+    Lift,
+    /// Turned inside out into the layers it lay between: paper that moves
+    /// together keeps its order as seen, and its folds between moving faces
+    /// change sense where that needs: an open sink.
+    Sink,
+}
+
 /// The creases a planned fold drives, with their angles (radians), and the
 /// layer of every face after it: an unfolding crease goes to 0; every crease
-/// that folds goes to the half turn its place in the layers asks for. The
-/// layers come from the exact solver (`crate::layer_order`) on the flat
-/// state after the fold: the pressed crease `e` lifts face `f` towards the
-/// viewer; the faces that stay keep their order, and so (reversed, when
-/// their motion turns them over) do faces that move together. Refused,
-/// naming two faces that would have to pass through each other, when no
-/// order of the layers allows the fold.
-pub fn targets(paper: &Paper, plan: &CompoundFold, f: FaceId, e: EdgeId) -> Result<Layered, CompoundError> {
+/// that folds goes to the half turn its place in the layers asks for (and,
+/// sinking, a fold between moving faces turns to the other sense where the
+/// layers ask for it). The layers come from the exact solver
+/// (`crate::layer_order`) on the flat state after the fold: the faces that
+/// stay keep their order, and the faces that move together keep theirs as
+/// `layering` says. Refused, naming two faces that would have to pass
+/// through each other, when no order of the layers allows the fold.
+pub fn targets(paper: &Paper, plan: &CompoundFold, f: FaceId, e: EdgeId, layering: Layering) -> Result<Layered, CompoundError> {
+    let sink = layering == Layering::Sink;
     let pi = std::f64::consts::PI;
     let lift = crate::kinematics::half_turn_towards(paper, e, f, glam::DVec3::Z).unwrap_or(pi);
     let changed: std::collections::HashMap<EdgeId, bool> = plan.changes.iter().copied().collect();
@@ -275,10 +294,12 @@ pub fn targets(paper: &Paper, plan: &CompoundFold, f: FaceId, e: EdgeId) -> Resu
         let k = k as EdgeId;
         let was_folded = edge.fold_angle.abs() >= FLAT_ANGLE;
         let folded = was_folded != changed.contains_key(&k);
+        let inside_moving = plan.moves(edge.faces[0]) && plan.moves(edge.faces[1]);
         let sense = match (folded, changed.contains_key(&k)) {
             (false, _) => 0,
+            (true, false) if sink && inside_moving => 0,
             (true, false) => edge.fold_angle.signum() as i8,
-            (true, true) if k == e => lift.signum() as i8,
+            (true, true) if k == e && !sink => lift.signum() as i8,
             (true, true) => 0,
         };
         let motion = plan.motions[edge.faces[0] as usize];
@@ -295,18 +316,28 @@ pub fn targets(paper: &Paper, plan: &CompoundFold, f: FaceId, e: EdgeId) -> Resu
     let state = crate::layer_order::FlatState { polygons, flipped, hinges };
     // The order the faces keep: those that stay, and those that move together.
     let together = |g: usize, h: usize| same(plan.motions[g], plan.motions[h]);
-    let known: Vec<(usize, usize)> = crate::layer_order::order_of_layers(paper)
-        .into_iter()
-        .filter(|&(u, l)| together(u, l))
-        .map(|(u, l)| if turns_over(u) { (l, u) } else { (u, l) })
-        .collect();
-    let order = crate::layer_order::solve(&state, &known)
-        .or_else(|_| crate::layer_order::solve(&state, &[]))
+    let drawn = crate::layer_order::order_of_layers(paper);
+    let kept = |moving: bool| -> Vec<(usize, usize)> {
+        drawn
+            .iter()
+            .copied()
+            .filter(|&(u, l)| together(u, l) && plan.moves(u as FaceId) == moving)
+            .map(|(u, l)| if turns_over(u) && !sink { (l, u) } else { (u, l) })
+            .collect()
+    };
+    let (moving, still) = (kept(true), kept(false));
+    let both: Vec<(usize, usize)> = moving.iter().chain(&still).copied().collect();
+    // The order of the paper that stays is a preference; that of the paper that
+    // moves is what a sink is (inside out), so it is never dropped.
+    let mut problem = crate::layer_order::LayerProblem::new(&state, &LAYERS);
+    let order = problem
+        .solve(&both)
+        .or_else(|_| problem.solve(if sink { &moving } else { &[] }))
         .map_err(|error| match error {
             crate::layer_order::LayerError::NoOrder { faces } => CompoundError::Blocked { faces: (faces.0 as FaceId, faces.1 as FaceId) },
             crate::layer_order::LayerError::TooHard => CompoundError::TooComplex,
         })?;
-    let targets = plan
+    let mut targets: Vec<(EdgeId, f64)> = plan
         .changes
         .iter()
         .map(|&(k, folds)| {
@@ -314,6 +345,16 @@ pub fn targets(paper: &Paper, plan: &CompoundFold, f: FaceId, e: EdgeId) -> Resu
             (k, if folds && angle == 0.0 { lift } else { angle })
         })
         .collect();
+    if sink {
+        // Folds between moving faces that the layers turn inside out.
+        for (k, edge) in paper.edges.iter().enumerate() {
+            let k = k as EdgeId;
+            let sense = if edge.is_crease() && !changed.contains_key(&k) { order.sense_of(&state, hinge_of[&k]) } else { 0 };
+            if sense != 0 && edge.fold_angle.abs() >= FLAT_ANGLE && sense != edge.fold_angle.signum() as i8 {
+                targets.push((k, pi * f64::from(sense)));
+            }
+        }
+    }
     let heights = order.heights(paper.faces.len());
     let layers = heights.iter().zip(&state.flipped).map(|(&h, &flipped)| if flipped { -h } else { h }).collect();
     Ok(Layered { targets, layers })

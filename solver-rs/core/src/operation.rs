@@ -74,25 +74,29 @@ pub enum Operation {
     CompoundFold { kind: CompoundKind, face: [i64; 2], axis: [i64; 2] },
 }
 
-/// What a person chose a compound fold as: the name in the step list. The
-/// kind byte leaves room for others planned the same way (a squash or a
-/// rabbit-ear fold needs more than the least motion; see
-/// `crate::compound_folds`).
+/// What a person chose a compound fold as, planned as the least motion
+/// (`crate::compound_folds`): a petal fold lifts the pressed face towards
+/// the viewer; an open sink turns the paper that moves inside out, in
+/// between the layers it lay on. (A squash or a rabbit-ear fold needs more
+/// than the least motion; the kind byte leaves room.)
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum CompoundKind {
     Petal,
+    OpenSink,
 }
 
 impl CompoundKind {
     pub fn code(self) -> u64 {
         match self {
             CompoundKind::Petal => 0,
+            CompoundKind::OpenSink => 1,
         }
     }
 
     pub fn from_code(code: u64) -> Option<CompoundKind> {
         match code {
             0 => Some(CompoundKind::Petal),
+            1 => Some(CompoundKind::OpenSink),
             _ => None,
         }
     }

@@ -160,13 +160,17 @@ pub fn locate_reverse_fold(paper: &Paper, face: [i64; 2], axis: [i64; 2], outsid
 
 /// A recorded compound fold found again: the face that stays still, the
 /// creases that change, with their angles (radians), and every face's layer after it.
-pub fn locate_compound_fold(paper: &Paper, face: [i64; 2], axis: [i64; 2]) -> Result<(FaceId, crate::compound_folds::Layered), OperationError> {
+pub fn locate_compound_fold(paper: &Paper, kind: CompoundKind, face: [i64; 2], axis: [i64; 2]) -> Result<(FaceId, crate::compound_folds::Layered), OperationError> {
     let not_there = || OperationError::new("not-there", "this fold refers to paper that is not there");
     let refused = |e: crate::compound_folds::CompoundError| OperationError::new(e.reason(), e.to_string());
     let f = paper.face_at_cp(point_of(face)).ok_or_else(not_there)?;
     let e = crease_at_cp(paper, point_of(axis)).ok_or_else(not_there)?;
     let plan = crate::compound_folds::plan(paper, f, e).map_err(refused)?;
-    Ok((plan.fixed, crate::compound_folds::targets(paper, &plan, f, e).map_err(refused)?))
+    let layering = match kind {
+        CompoundKind::Petal => crate::compound_folds::Layering::Lift,
+        CompoundKind::OpenSink => crate::compound_folds::Layering::Sink,
+    };
+    Ok((plan.fixed, crate::compound_folds::targets(paper, &plan, f, e, layering).map_err(refused)?))
 }
 
 /// A recorded hinge fold found again: the pressed face, a crease of the
@@ -341,8 +345,8 @@ pub fn apply(sheet: &mut Sheet, op: &Operation) -> Result<Applied, OperationErro
             sheet.fold_creases(fixed, &targets)?;
             Ok(Applied::default())
         }
-        &Operation::CompoundFold { face, axis, .. } => {
-            let (fixed, layered) = locate_compound_fold(&sheet.paper, face, axis)?;
+        &Operation::CompoundFold { kind, face, axis } => {
+            let (fixed, layered) = locate_compound_fold(&sheet.paper, kind, face, axis)?;
             sheet.fold_creases(fixed, &layered.targets)?;
             for (face, layer) in sheet.paper.faces.iter_mut().zip(layered.layers) {
                 face.layer = layer;
@@ -654,8 +658,8 @@ impl Folding {
         let (f, targets) = match *op {
             Operation::Collapse { face, ref segments, ref angles } => locate_collapse(&self.sheet.paper, face, segments, angles)?,
             Operation::ReverseFold { face, axis, outside } => locate_reverse_fold(&self.sheet.paper, face, axis, outside)?,
-            Operation::CompoundFold { face, axis, .. } => {
-                let (fixed, layered) = locate_compound_fold(&self.sheet.paper, face, axis)?;
+            Operation::CompoundFold { kind, face, axis } => {
+                let (fixed, layered) = locate_compound_fold(&self.sheet.paper, kind, face, axis)?;
                 (fixed, layered.targets)
             }
             _ => return Err(OperationError::new("not-a-collapse", "the operation is not a collapse")),
@@ -705,7 +709,7 @@ impl Folding {
     /// planned) when the paper cannot fold flat that way.
     pub fn plan_compound_fold(&self, kind: CompoundKind, face: FaceId, edge: EdgeId) -> Result<Operation, OperationError> {
         let (inside, axis) = line_fold_points(&self.sheet.paper, face, edge)?;
-        locate_compound_fold(&self.sheet.paper, grid_point(inside), grid_point(axis))?;
+        locate_compound_fold(&self.sheet.paper, kind, grid_point(inside), grid_point(axis))?;
         Ok(Operation::CompoundFold { kind, face: grid_point(inside), axis: grid_point(axis) })
     }
 }

@@ -198,3 +198,72 @@ fn turned_over_the_back_flap_petal_folds_too_the_bird_base() {
     let legs = [[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0]].iter().filter(|&&c| paper.pos[vertex_at(paper, c)].distance(DVec3::new(line, 0.0, 0.0)) < 1e-4).count();
     assert_eq!((tips, legs), (2, 2));
 }
+
+/// The preliminary base (as `base_with_petal_creases` makes it, before the kite lines), and a line
+/// across its closed top point, x + y = `at`, creased through every layer.
+fn base_with_sink_line(at: f64) -> Folding {
+    let mut folding = Folding::default();
+    for (a, b, sense) in [([0.0, 0.0], [1.0, 1.0], 1), ([1.0, 0.0], [0.0, 1.0], 1), ([0.5, 0.0], [0.5, 1.0], -1), ([0.0, 0.5], [1.0, 0.5], -1)] {
+        folding.commit(&Gesture::fold_line(top_line(a, b), sense)).unwrap();
+    }
+    folding.settle_finish();
+    let f = common::face_at(&folding.sheet, [0.95, 0.9]);
+    let base = collapses(&folding.sheet.paper, f, DVec3::new(0.95, 0.9, 0.0))
+        .into_iter()
+        .find(|c| c.landing.length() < 0.15)
+        .expect("the square base");
+    folding.sheet.fold_creases(base.fixed, &base.targets).unwrap();
+    folding.commit(&Gesture::Crease(top_line([at - 0.55, 0.55], [0.55, at - 0.55]))).unwrap();
+    folding.settle_finish();
+    folding
+}
+
+/// The faces whose folded outline holds the world point `p`, from the top down.
+fn stack_at(paper: &Paper, p: DVec2) -> Vec<FaceId> {
+    let mut faces: Vec<FaceId> = (0..paper.faces.len() as FaceId)
+        .filter(|&f| {
+            let loop_: Vec<DVec2> = paper.faces[f as usize].vertices.iter().map(|&v| paper.pos[v as usize].truncate()).collect();
+            let n = loop_.len();
+            let sides: Vec<f64> = (0..n).map(|k| (loop_[(k + 1) % n] - loop_[k]).perp_dot(p - loop_[k])).collect();
+            sides.iter().all(|&s| s > 1e-9) || sides.iter().all(|&s| s < -1e-9)
+        })
+        .collect();
+    faces.sort_by_key(|&f| std::cmp::Reverse(paper.faces[f as usize].layer * if paper.face_normal(f).z < 0.0 { -1 } else { 1 }));
+    faces
+}
+
+#[test]
+fn an_open_sink_turns_the_top_point_of_the_square_base_inside_out_between_its_layers() {
+    let at = 0.8;
+    let mut folding = base_with_sink_line(at);
+    let paper = &folding.sheet.paper;
+    let near_tip = DVec2::new(0.46, 0.42);
+    let on_line = |p: DVec3| (p.x + p.y - at).abs() < 1e-4;
+    let (pressed, hinge) = petal_press(paper, near_tip, on_line);
+    // What a plain fold of the point does, for comparison: the same motion, the point on top.
+    let mut folded = folding.clone();
+    let op = folded.plan_compound_fold(CompoundKind::Petal, pressed, hinge).unwrap();
+    folded.commit(&Gesture::Recorded(op)).unwrap();
+    let op = folding.plan_compound_fold(CompoundKind::OpenSink, pressed, hinge).unwrap();
+    assert!(matches!(op, Operation::CompoundFold { kind: CompoundKind::OpenSink, .. }));
+    folding.commit(&Gesture::Recorded(op)).unwrap();
+    folding.settle_finish();
+    let paper = &folding.sheet.paper;
+    // The closed point (the sheet's centre) goes down to its mirror across the line; the corners stay.
+    let centre = paper.pos[vertex_at(paper, [0.5, 0.5])];
+    assert!(centre.distance(DVec3::new(at - 0.5, at - 0.5, 0.0)) < 1e-5, "{centre}");
+    for corner in [[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0]] {
+        assert!(paper.pos[vertex_at(paper, corner)].length() < 1e-6);
+    }
+    assert!(paper.pos.iter().all(|p| p.z.abs() < 1e-6));
+    layers_valid(paper).unwrap();
+    // Sunk: where the point now lies, the base's own layers are outermost, above and below it;
+    // folded plainly, the point lies on top.
+    let moved = |paper: &Paper, f: FaceId| paper.face_cp_centroid(f).distance(DVec2::new(0.5, 0.5)) < 0.25;
+    let inside = DVec2::new(at - 0.5 + 0.03, at - 0.5 + 0.05);
+    let sunk = stack_at(paper, inside);
+    assert!(sunk.len() >= 6, "{sunk:?}");
+    assert!(!moved(paper, sunk[0]) && !moved(paper, *sunk.last().unwrap()), "{:?}", sunk.iter().map(|&f| paper.face_cp_centroid(f)).collect::<Vec<_>>());
+    let plain = stack_at(&folded.sheet.paper, inside);
+    assert!(moved(&folded.sheet.paper, plain[0]));
+}

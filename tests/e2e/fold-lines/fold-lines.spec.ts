@@ -6,7 +6,7 @@
 
 import { expect, test, type Page } from '@playwright/test';
 import { openTsuru, screenPixels } from '../support/app';
-import { drawLine, footprintArea, foldOnto, isFlat, layersAt, screenOf, settle, whereIs } from '../support/folding';
+import { affineFit, drawLine, footprintArea, foldOnto, isFlat, layersAt, screenOf, settle, whereIs } from '../support/folding';
 
 type Point2 = readonly [number, number];
 
@@ -238,15 +238,7 @@ test('hovering with the Fold tool tints what a press there would fold, and only 
  * lie where they were made (`still`, each at its crease-pattern place).
  */
 async function screenOfTable(page: Page, still: readonly Point2[], point: Point2): Promise<[number, number]> {
-  const [p, q, r] = await Promise.all(still.map((s) => screenOf(page, s)));
-  const [a, b, c] = still as [Point2, Point2, Point2];
-  // point = a + s (b − a) + t (c − a), then s and t mapped to the screen.
-  const [ux, uy, vx, vy] = [b[0] - a[0], b[1] - a[1], c[0] - a[0], c[1] - a[1]];
-  const det = ux * vy - uy * vx;
-  const [dx, dy] = [point[0] - a[0], point[1] - a[1]];
-  const s = (dx * vy - dy * vx) / det;
-  const t = (ux * dy - uy * dx) / det;
-  return [p![0] + s * (q![0] - p![0]) + t * (r![0] - p![0]), p![1] + s * (q![1] - p![1]) + t * (r![1] - p![1])];
+  return affineFit(still, await Promise.all(still.map((s) => screenOf(page, s))))(point);
 }
 
 test('precreasing as with paper: folded and unfolded, the creases remember, and the sheet collapses into the preliminary base', async ({ page }) => {

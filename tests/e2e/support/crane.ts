@@ -6,7 +6,7 @@
 // can replay it.
 
 import { expect, type Page } from '@playwright/test';
-import { drawLine, footprintArea, foldOnto, isFlat, screenOf, settle, whereIs } from './folding';
+import { affineFit, drawLine, footprintArea, foldOnto, isFlat, screenOf, settle, whereIs } from './folding';
 import type { FoldFile } from '../../../web/fold-export';
 
 type Point2 = readonly [number, number];
@@ -63,18 +63,9 @@ export async function precreaseAndCollapse(page: Page): Promise<void> {
  * camera and the paper's still part stay as they are.
  */
 export async function tableView(page: Page, still: readonly Point2[]): Promise<(world: readonly number[]) => [number, number]> {
-  const [p, q, r] = (await Promise.all(still.map((s) => screenOf(page, s)))) as [[number, number], [number, number], [number, number]];
-  const [a, b, c] = (await Promise.all(still.map((s) => whereIsNear(page, s)))) as [number, number, number][];
-  const [ux, uy, vx, vy] = [b[0]! - a[0]!, b[1]! - a[1]!, c[0]! - a[0]!, c[1]! - a[1]!];
-  const det = ux * vy - uy * vx;
-  expect(Math.abs(det), 'three still points not on one line').toBeGreaterThan(1e-3);
-  return (world) => {
-    // world = a + s (b − a) + t (c − a), then s and t mapped to the screen.
-    const [dx, dy] = [world[0]! - a[0]!, world[1]! - a[1]!];
-    const s = (dx * vy - dy * vx) / det;
-    const t = (ux * dy - uy * dx) / det;
-    return [p[0] + s * (q[0] - p[0]) + t * (r[0] - p[0]), p[1] + s * (q[1] - p[1]) + t * (r[1] - p[1])];
-  };
+  const screen = await Promise.all(still.map((s) => screenOf(page, s)));
+  const world = await Promise.all(still.map((s) => whereIsNear(page, s)));
+  return affineFit(world, screen);
 }
 
 /** The guide labels shown now ("corner", "1/2 angle", …), the line's start first. */
@@ -205,7 +196,8 @@ export async function kiteFoldsAndUnfold(page: Page, side: 'front'): Promise<voi
   await page.keyboard.press('c');
   await creaseSnapped(page, await screen(kiteEnds[0]!), await screen(kiteEnds[1]!), ['corner', 'corner']);
   count(2);
-  const press = lerp(top, open, 0.06);
+  // Off the centre line: a press on a crease could take the face on either side of it.
+  const press = lerp(lerp(top, open, 0.08), kiteEnds[0]!, 0.15);
   const landing = mirror(press, kiteEnds[0]!, kiteEnds[1]!);
   expect(Math.abs((await dragFold(page, await screen(press), await screen(landing)))!)).toBe(180);
   count();

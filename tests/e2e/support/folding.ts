@@ -157,3 +157,23 @@ export function layersAt(file: FoldFile, [x, y]: Point2): number {
     return inside;
   }).length;
 }
+
+/**
+ * The affine map of the plane that sends three points `from` (x, y) to three
+ * points `to`: how the table (z = 0) is seen from above, fitted to three of
+ * its points and where they are on screen.
+ */
+export function affineFit(from: readonly (readonly number[])[], to: readonly (readonly number[])[]): (point: readonly number[]) => [number, number] {
+  const [a, b, c] = from as [readonly number[], readonly number[], readonly number[]];
+  const [p, q, r] = to as [readonly number[], readonly number[], readonly number[]];
+  const [ux, uy, vx, vy] = [b[0]! - a[0]!, b[1]! - a[1]!, c[0]! - a[0]!, c[1]! - a[1]!];
+  const det = ux * vy - uy * vx;
+  expect(Math.abs(det), 'three points not on one line').toBeGreaterThan(1e-3);
+  return (point) => {
+    // point = a + s (b − a) + t (c − a), then s and t mapped across.
+    const [dx, dy] = [point[0]! - a[0]!, point[1]! - a[1]!];
+    const s = (dx * vy - dy * vx) / det;
+    const t = (ux * dy - uy * dx) / det;
+    return [p[0]! + s * (q[0]! - p[0]!) + t * (r[0]! - p[0]!), p[1]! + s * (q[1]! - p[1]!) + t * (r[1]! - p[1]!)];
+  };
+}

@@ -1,11 +1,13 @@
-// The petal fold by mouse, as the crane's diagram draws it: on the
+// Compound folds by mouse. The petal fold, as the crane's diagram draws it: on the
 // preliminary base, the kite creases (the bottom corner's angle bisected, as
 // the Crease tool snaps) and the top triangle's line, then "Petal fold" and
 // one straight drag of the front flap's bottom corner up to where it lands.
+// The open sink: a line across the base's closed point, then "Open sink" and
+// one drag of the point down across it.
 
 import { expect, test, type Page } from '@playwright/test';
 import { openTsuru } from '../support/app';
-import { drawLine, footprintArea, foldOnto, isFlat, screenOf, settle, whereIs } from '../support/folding';
+import { affineFit, drawLine, footprintArea, foldOnto, isFlat, screenOf, settle, whereIs } from '../support/folding';
 
 type Point2 = readonly [number, number];
 
@@ -32,23 +34,18 @@ async function preliminaryBase(page: Page): Promise<void> {
   await page.locator('#fold-kind').selectOption('fold');
 }
 
-/**
- * Where a point of the table (z = 0) is on screen: seen from above, the
- * plane maps to the screen affinely, fitted to three vertices of the model
- * (where they are, and where they are seen).
- */
+/** Where a point of the table (z = 0) is on screen, fitted to three vertices of the base as far from a line as can be. */
 async function screenOfTable(page: Page, point: Point2): Promise<[number, number]> {
-  const vertices: Point2[] = [[0, 0], [0.5, 0.5], [0.5, 0]];
-  const world = await Promise.all(vertices.map((v) => whereIs(page, v)));
-  const screen = await Promise.all(vertices.map((v) => screenOf(page, v)));
-  const [a, b, c] = world as [number[], number[], number[]];
-  const [p, q, r] = screen as [number[], number[], number[]];
-  const [ux, uy, vx, vy] = [b[0]! - a[0]!, b[1]! - a[1]!, c[0]! - a[0]!, c[1]! - a[1]!];
-  const det = ux * vy - uy * vx;
-  const [dx, dy] = [point[0] - a[0]!, point[1] - a[1]!];
-  const s = (dx * vy - dy * vx) / det;
-  const t = (ux * dy - uy * dx) / det;
-  return [p[0]! + s * (q[0]! - p[0]!) + t * (r[0]! - p[0]!), p[1]! + s * (q[1]! - p[1]!) + t * (r[1]! - p[1]!)];
+  const candidates: Point2[] = [[0, 0], [0.5, 0.5], [0.5, 0], [0, 0.5], [1, 0.5], [0.5, 1]];
+  const places = await Promise.all(candidates.map((v) => whereIs(page, v)));
+  const area = ([i, j, k]: number[]) => {
+    const [a, b, c] = [places[i!]!, places[j!]!, places[k!]!];
+    return Math.abs((b[0] - a[0]) * (c[1] - a[1]) - (b[1] - a[1]) * (c[0] - a[0]));
+  };
+  const triples = candidates.flatMap((_, i) => candidates.flatMap((_, j) => candidates.map((_, k) => [i, j, k]))).filter(([i, j, k]) => i! < j! && j! < k!);
+  const best = triples.reduce((x, y) => (area(y) > area(x) ? y : x));
+  const screen = await Promise.all(best.map((i) => screenOf(page, candidates[i]!)));
+  return affineFit(best.map((i) => places[i]!), screen)(point);
 }
 
 /** A fold line drawn with the Crease tool between two table points, each end a few pixels off so that snapping brings it back. */
@@ -77,7 +74,7 @@ test('a petal fold of the preliminary base by one drag: the front flap lifts, it
   const kite = (await page.evaluate(() => window.tsuru.ops())).at(-3)!;
   expect(kite.kind).toBe('crease');
   // Snapped to the bisector: the crease ends on the side at K from the corner of the base.
-  const ends = (kite as { segments: number[] }).segments;
+  const ends = kite.kind === 'crease' ? kite.segments : [];
   expect(Math.min(...[0, 1].map((k) => Math.hypot(ends[2 + 4 * k]! - K, ends[3 + 4 * k]! - 0.5)), 1)).toBeLessThan(1e-4);
 
   await page.locator('#fold-kind').selectOption('petal');
@@ -112,5 +109,36 @@ test('a petal fold of the preliminary base by one drag: the front flap lifts, it
   await page.keyboard.press('Control+z');
   await settle(page);
   expect(distance(await whereIs(page, [1, 1]), [0, 0, 0]) + distance(await whereIs(page, [0, 0]), [0, 0, 0])).toBeLessThan(1e-6);
+  expect(log.errors).toEqual([]);
+});
+
+test('an open sink of the square base\'s closed point by one drag: the point turns inside out between the layers, flat', async ({ page }) => {
+  const log = await openTsuru(page);
+  await preliminaryBase(page);
+  // A line across the closed point (the sheet's centre, at the top of the base), through every layer:
+  // between the middles of the base's upper sides, where the line's ends snap.
+  const at = 0.75;
+  await drawTableLine(page, [at - 0.5, 0.5], [0.5, at - 0.5]);
+  await page.locator('#fold-kind').selectOption('openSink');
+  // The point pressed near its tip and pushed straight down across the line to where its tip goes.
+  const from = await screenOfTable(page, [0.45, 0.41]);
+  const to = await screenOfTable(page, [at - 0.41, at - 0.45]);
+  await page.mouse.move(from[0], from[1]);
+  await page.mouse.down();
+  await page.mouse.move(to[0], to[1], { steps: 16 });
+  await expect.poll(() => page.evaluate(() => window.tsuru.tool().state)).toBe('fold.compounding');
+  await page.mouse.up();
+  await settle(page);
+  expect((await page.evaluate(() => window.tsuru.ops())).at(-1)).toMatchObject({ kind: 'compoundFold', fold: 'openSink' });
+  await expect(page.locator('#steps')).toContainText('Open sink');
+  // The centre of the sheet is now inside, at its mirror across the line; the corners stay; flat.
+  expect(distance(await whereIs(page, [0.5, 0.5]), [at - 0.5, at - 0.5, 0])).toBeLessThan(1e-4);
+  for (const corner of [[0, 0], [1, 0], [1, 1], [0, 1]] as const) expect(distance(await whereIs(page, corner), [0, 0, 0])).toBeLessThan(1e-6);
+  expect(isFlat(await page.evaluate(() => window.tsuru.exportFold()), 1e-5)).toBe(true);
+  // Sunk, not folded over: the base's outline is all there is to see (a square of side ½, cut at the line).
+  expect(footprintArea(await page.evaluate(() => window.tsuru.exportFold()))).toBeCloseTo(0.25 - 0.5 * (1 - at) ** 2, 4);
+  await page.keyboard.press('Control+z');
+  await settle(page);
+  expect(distance(await whereIs(page, [0.5, 0.5]), [0.5, 0.5, 0])).toBeLessThan(1e-6);
   expect(log.errors).toEqual([]);
 });
