@@ -61,7 +61,14 @@ async function drawTableLine(page: Page, from: Point2, to: Point2): Promise<void
   await settle(page);
 }
 
-test('a petal fold of the preliminary base by one drag: the front flap lifts, its sides fold in, flat', async ({ page }) => {
+/**
+ * Where a table point goes when the petal-folded base turns over: half a turn
+ * about the vertical line through the middle of the model (from x = 0 to the
+ * petal's tip at x = ½ + K).
+ */
+const mirrored = ([x, y]: Point2): [number, number] => [0.5 + K - x, y];
+
+test('petal folds by one drag each: the front flap lifts and its sides fold in, flat; turned over, the back one: the bird base', async ({ page }) => {
   const log = await openTsuru(page);
   await preliminaryBase(page);
   // The kite creases: from the bottom corner, each snapped to the bisector of the angle between the
@@ -105,6 +112,27 @@ test('a petal fold of the preliminary base by one drag: the front flap lifts, it
   expect(isFlat(file, 1e-5)).toBe(true);
   // The long diamond: the base (a quarter of the sheet) and two triangles up to the flap's tip.
   expect(footprintArea(file)).toBeCloseTo(0.25 + 2 * 0.5 * 0.5 * K, 4);
+  // Turned over, the same drag on the other side: the bird base.
+  await page.locator('#turn-over').click();
+  await settle(page);
+  const from2 = await screenOfTable(page, mirrored(press));
+  const to2 = await screenOfTable(page, mirrored(landing));
+  await page.mouse.move(from2[0], from2[1]);
+  await page.mouse.down();
+  await page.mouse.move(to2[0], to2[1], { steps: 16 });
+  await expect.poll(() => page.evaluate(() => window.tsuru.tool().state)).toBe('fold.compounding');
+  await page.mouse.up();
+  await settle(page);
+  expect((await page.evaluate(() => window.tsuru.ops())).map((o) => o.kind).slice(-3)).toEqual(['compoundFold', 'turnOver', 'compoundFold']);
+  const birdCorners = await Promise.all(([[0, 0], [1, 0], [1, 1], [0, 1]] as const).map((c) => whereIs(page, c)));
+  const top = mirrored([line, line]);
+  expect(birdCorners.filter((c) => distance(c, [top[0], top[1], 0]) < 1e-4)).toHaveLength(2);
+  expect(birdCorners.filter((c) => distance(c, [...mirrored([0, 0]), 0]) < 1e-4)).toHaveLength(2);
+  expect(isFlat(await page.evaluate(() => window.tsuru.exportFold()), 1e-5)).toBe(true);
+  await page.keyboard.press('Control+z');
+  await settle(page);
+  await page.keyboard.press('Control+z');
+  await settle(page);
   // Undo: the base again.
   await page.keyboard.press('Control+z');
   await settle(page);
