@@ -30,7 +30,8 @@
 //!    propagation), so the number of orders is the product of the components'.
 //!
 //! Geometry is in the folding plane with one tolerance, a fraction of the
-//! state's bounding box ([`LayerDef::tolerance`]). Faces are general simple
+//! state's bounding box ([`LayerDef::tolerance`]); points closer than it are
+//! made one first. Faces are general simple
 //! polygons: a non-convex face is cut into triangles, whose cut edges are
 //! not the face's border and so are not eroded (see [`Piece`]). Candidate
 //! pairs come from a sweep over bounding boxes, candidate triples and
@@ -95,13 +96,19 @@ pub enum LayerError {
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct LayerDef {
     /// Geometric tolerance as a fraction of the larger side of the state's
-    /// bounding box (dimensionless). Two faces overlap when their common
-    /// region holds a disk of about this radius; a crease runs through a
-    /// face when it does so for more than this length. 10⁻⁶ of the unit
-    /// sheet is Tsuru's `LENGTH_TOLERANCE`; at it, 155 of Flat-Folder's 156
-    /// corpus patterns get its published counts (the 156th, an imprecise
-    /// crease pattern with two folds 4·10⁻⁷ apart that it holds distinct,
-    /// needs 10⁻⁷, at which three others with coarser imprecision fail).
+    /// bounding box (dimensionless). Points closer than it are one point;
+    /// two faces overlap when their common region holds a disk of about
+    /// this radius; a crease runs through a face when it does so for more
+    /// than this length; two hinges lie along one segment when each end of
+    /// one is this close to the other's line. 10⁻⁵: ten times Tsuru's
+    /// noise — its creases end on the 2⁻²⁰ grid (about 10⁻⁶), and a vertex
+    /// shared by several layers lies up to that far apart in each, so at
+    /// 10⁻⁶ a tortilla along a taco of the crane's petal fold was seen or
+    /// not as the noise fell (`tests/bird_base_e2e.rs`). At 10⁻⁵ as at
+    /// 10⁻⁶, 155 of Flat-Folder's 156 corpus patterns get its published
+    /// counts (the 156th, an imprecise crease pattern with two folds
+    /// 4·10⁻⁷ apart that it holds distinct, needs 10⁻⁷, at which three
+    /// others with coarser imprecision fail).
     pub tolerance: f64,
     /// The most guesses (branching decisions, count) one solve or count may
     /// make before it gives up with [`LayerError::TooHard`].
@@ -110,7 +117,7 @@ pub struct LayerDef {
 
 impl Default for LayerDef {
     fn default() -> Self {
-        LayerDef { tolerance: 1e-6, max_guesses: 1_000_000 }
+        LayerDef { tolerance: 1e-5, max_guesses: 1_000_000 }
     }
 }
 
@@ -235,6 +242,57 @@ fn signed_area(points: &[DVec2]) -> f64 {
 
 fn distance_to_segment(p: DVec2, a: DVec2, b: DVec2) -> f64 {
     crate::model::distance_to_segment(p, a, b)
+}
+
+/// The state with every point (polygon corners, hinge ends) moved onto the
+/// first point, in order of x then y, within `tol` of it: points the
+/// tolerance cannot tell apart become one, so that two hinges meeting at a
+/// vertex share it exactly and a face's corner on a hinge's end is on it.
+/// A grid of cells `tol` wide finds the neighbours.
+fn snap_points(state: &FlatState, tol: f64) -> FlatState {
+    use std::collections::HashMap;
+    let mut points: Vec<DVec2> = state.polygons.iter().flatten().copied().collect();
+    for h in &state.hinges {
+        points.push(h.a);
+        points.push(h.b);
+    }
+    let mut order: Vec<usize> = (0..points.len()).collect();
+    order.sort_by(|&i, &j| points[i].x.total_cmp(&points[j].x).then(points[i].y.total_cmp(&points[j].y)));
+    let cell_of = |p: DVec2| ((p.x / tol).floor() as i64, (p.y / tol).floor() as i64);
+    let mut representatives: HashMap<(i64, i64), Vec<DVec2>> = HashMap::new();
+    let mut snapped = points.clone();
+    if tol > 0.0 && tol.is_finite() {
+        for &i in &order {
+            let p = points[i];
+            if !p.is_finite() {
+                continue;
+            }
+            let (cx, cy) = cell_of(p);
+            let mut found: Option<DVec2> = None;
+            'cells: for dx in -1..=1 {
+                for dy in -1..=1 {
+                    if let Some(list) = representatives.get(&(cx + dx, cy + dy)) {
+                        if let Some(&r) = list.iter().find(|r| r.distance(p) <= tol) {
+                            found = Some(r);
+                            break 'cells;
+                        }
+                    }
+                }
+            }
+            match found {
+                Some(r) => snapped[i] = r,
+                None => representatives.entry((cx, cy)).or_default().push(p),
+            }
+        }
+    }
+    let mut next = snapped.into_iter();
+    let polygons = state.polygons.iter().map(|p| p.iter().map(|_| next.next().expect("a point")).collect()).collect();
+    let hinges = state
+        .hinges
+        .iter()
+        .map(|h| Hinge { a: next.next().expect("a point"), b: next.next().expect("a point"), ..*h })
+        .collect();
+    FlatState { polygons, flipped: state.flipped.clone(), hinges }
 }
 
 /// The loop counter-clockwise, without repeated points (closer than `tol`).
@@ -658,6 +716,13 @@ impl LayerProblem {
             .fold((DVec2::INFINITY, DVec2::NEG_INFINITY), |(lo, hi), &p| (lo.min(p), hi.max(p)));
         let size = (hi - lo).max_element();
         let tol = def.tolerance * if size.is_finite() && size > 0.0 { size } else { 1.0 };
+
+        // Stage 0: points closer than the tolerance made one (faces' corners
+        // and hinges' ends alike), so that every test below sees one point
+        // where the state's noise left several (Tsuru's creases end on a grid,
+        // and a vertex shared by several layers lies a little apart in each).
+        let snapped = snap_points(state, tol);
+        let state = &snapped;
 
         // Stage 1: faces as counter-clockwise loops cut into convex pieces.
         let loops: Vec<Vec<DVec2>> = state.polygons.iter().map(|p| normalised_loop(p, tol)).collect();
@@ -1338,3 +1403,4 @@ pub fn order_of_layers(paper: &Paper) -> Vec<(usize, usize)> {
         })
         .collect()
 }
+

@@ -1,0 +1,103 @@
+//! The bird base as the page recorded it (tests/fixtures/bird-base-e2e.bin:
+//! four precreases, the square-base collapse, the kite lines and the top
+//! line drawn with snapping, the petal fold, a turn over), replayed: its
+//! creases end on the 2⁻²⁰ grid, so each vertex shared by several layers
+//! lies a little apart in each, and the layer solver must see through it.
+
+use glam::{DVec2, DVec3};
+use tsuru_core::layer_order::{count_orders, flat_state_of, order_of_layers, solve, LayerDef, LayerProblem};
+use tsuru_core::model::{FaceId, Paper};
+use tsuru_core::operation::{decode_log, CompoundKind, Operation};
+use tsuru_core::recording::{Folding, Gesture};
+
+fn log() -> Vec<Operation> {
+    let bytes = std::fs::read(concat!(env!("CARGO_MANIFEST_DIR"), "/tests/fixtures/bird-base-e2e.bin")).unwrap();
+    decode_log(&bytes).unwrap()
+}
+
+/// The number of valid layer orders of the flat paper (up to 100).
+fn orders(paper: &Paper) -> u64 {
+    count_orders(&flat_state_of(paper).expect("flat"), 100).unwrap()
+}
+
+/// Every two overlapping faces at different heights, and the exact solver
+/// accepting the order as drawn.
+fn layers_valid(paper: &Paper) -> Result<(), String> {
+    let state = flat_state_of(paper).ok_or("not flat")?;
+    let drawn = order_of_layers(paper);
+    let pairs = LayerProblem::new(&state, &LayerDef::default()).pairs.len();
+    if drawn.len() != pairs {
+        return Err(format!("{} of {pairs} overlapping pairs at one height", pairs - drawn.len()));
+    }
+    solve(&state, &drawn).map(|_| ()).map_err(|e| format!("{e:?}"))
+}
+
+/// The topmost face (seen from +z) whose folded outline holds the world point `p`.
+fn top_face_at(paper: &Paper, p: DVec2) -> FaceId {
+    (0..paper.faces.len() as FaceId)
+        .filter(|&f| {
+            let loop_: Vec<DVec2> = paper.faces[f as usize].vertices.iter().map(|&v| paper.pos[v as usize].truncate()).collect();
+            let n = loop_.len();
+            let sides: Vec<f64> = (0..n).map(|k| (loop_[(k + 1) % n] - loop_[k]).perp_dot(p - loop_[k])).collect();
+            sides.iter().all(|&s| s > 1e-9) || sides.iter().all(|&s| s < -1e-9)
+        })
+        .max_by_key(|&f| paper.faces[f as usize].layer * if paper.face_normal(f).z < 0.0 { -1 } else { 1 })
+        .expect("a face there")
+}
+
+fn replayed() -> (Folding, Vec<u64>) {
+    let mut folding = Folding::default();
+    let mut counts = Vec::new();
+    for op in log() {
+        folding.commit(&Gesture::Recorded(op)).unwrap();
+        folding.settle_finish();
+        counts.push(orders(&folding.sheet.paper));
+    }
+    (folding, counts)
+}
+
+#[test]
+fn the_page_s_bird_base_has_a_layer_order_after_every_operation() {
+    let (folding, counts) = replayed();
+    assert_eq!(counts.len(), 10);
+    assert!(counts.iter().all(|&c| c >= 1), "orders after each operation: {counts:?}");
+    layers_valid(&folding.sheet.paper).unwrap();
+}
+
+#[test]
+fn turned_over_the_page_s_bird_base_petal_folds_its_back_flap() {
+    let (mut folding, _) = replayed();
+    let paper = &folding.sheet.paper;
+    // Turned over about the middle of its extent (x from 0 to 1/√2): the
+    // bottom corner is at (1/√2, 0) and the back flap's top line on y = x.
+    let extent = paper.pos.iter().fold(0.0f64, |m, p| m.max(p.x));
+    let pressed = top_face_at(paper, DVec2::new(extent - 0.15, 0.2));
+    let on_line = |p: DVec3| (p.x - p.y).abs() < 1e-4;
+    let hinge = *paper.faces[pressed as usize]
+        .edges
+        .iter()
+        .find(|&&e| {
+            let edge = &paper.edges[e as usize];
+            on_line(paper.pos[edge.a as usize]) && on_line(paper.pos[edge.b as usize])
+        })
+        .expect("the pressed face is on the line y = x");
+    let op = folding.plan_compound_fold(CompoundKind::Petal, pressed, hinge).unwrap();
+    folding.commit(&Gesture::Recorded(op)).unwrap();
+    folding.settle_finish();
+    let paper = &folding.sheet.paper;
+    assert!(orders(paper) >= 1);
+    layers_valid(paper).unwrap();
+    // The bird base: two corners of the sheet at each end of its long diagonal
+    // (the legs' tips at the bottom corner, the petals' at the top).
+    let corners = [[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0]];
+    let at = |target: DVec3| {
+        corners
+            .iter()
+            .filter(|&&c| {
+                let v = paper.cp.iter().position(|p| p.distance(DVec2::from(c)) < 1e-6).unwrap();
+                paper.pos[v].distance(target) < 1e-4
+            })
+            .count()
+    };
+    assert_eq!((at(DVec3::new(extent, 0.0, 0.0)), at(DVec3::new(0.0, extent, 0.0))), (2, 2));
+}
