@@ -1385,6 +1385,11 @@ pub fn flat_state_of(paper: &Paper) -> Option<FlatState> {
 pub fn order_of_layers(paper: &Paper) -> Vec<(usize, usize)> {
     let Some(state) = flat_state_of(paper) else { return Vec::new() };
     let problem = LayerProblem::new(&state, &LayerDef::default());
+    drawn_order(paper, &state, &problem)
+}
+
+/// [`order_of_layers`] on a problem already built for the paper's flat state.
+fn drawn_order(paper: &Paper, state: &FlatState, problem: &LayerProblem) -> Vec<(usize, usize)> {
     let height = |f: u32| {
         let layer = paper.faces[f as usize].layer;
         if state.flipped[f as usize] {
@@ -1404,3 +1409,29 @@ pub fn order_of_layers(paper: &Paper) -> Vec<(usize, usize)> {
         .collect()
 }
 
+impl LayerOrder {
+    /// Each face's `layer` (Tsuru's: along the face's own front normal) for
+    /// this order: its [`LayerOrder::heights`], negated for a face turned over.
+    pub fn layers(&self, state: &FlatState) -> Vec<i32> {
+        self.heights(state.polygons.len())
+            .into_iter()
+            .zip(&state.flipped)
+            .map(|(h, &flipped)| if flipped { -h } else { h })
+            .collect()
+    }
+}
+
+/// The exact layers of a flat paper: a valid order of its flat state, the
+/// one its `layer` fields give now where they are valid, otherwise the one
+/// that agrees with as much of them as the solver's first choice does —
+/// among several valid orders the one the motion suggests (the layers the
+/// approach and stacking heuristics set) is kept. None when the paper is not
+/// flat; `NoOrder`, naming two faces, when no order exists (a fold the paper
+/// cannot make); `TooHard` when the search gave up.
+pub fn solved_layers(paper: &Paper) -> Option<Result<Vec<i32>, LayerError>> {
+    let state = flat_state_of(paper)?;
+    let mut problem = LayerProblem::new(&state, &LayerDef::default());
+    let known = drawn_order(paper, &state, &problem);
+    let order = problem.solve(&known).or_else(|_| problem.solve(&[]));
+    Some(order.map(|order| order.layers(&state)))
+}

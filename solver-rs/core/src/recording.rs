@@ -343,10 +343,7 @@ pub fn apply(sheet: &mut Sheet, op: &Operation) -> Result<Applied, OperationErro
         }
         &Operation::CompoundFold { face, axis, .. } => {
             let (fixed, layered) = locate_compound_fold(&sheet.paper, face, axis)?;
-            sheet.fold_creases(fixed, &layered.targets)?;
-            for (face, layer) in sheet.paper.faces.iter_mut().zip(layered.layers) {
-                face.layer = layer;
-            }
+            sheet.fold_creases_layered(fixed, &layered.targets, Some(&layered.layers))?;
             Ok(Applied::default())
         }
     }
@@ -544,9 +541,14 @@ impl Folding {
         Ok(Commit { faces_split, recorded: Some(recorded) })
     }
 
+    /// The paper back to `before`, the recorded operation applied; refused
+    /// (the paper left as `before`) when it cannot be applied.
     fn commit_recorded(&mut self, before: &[u8], recorded: &Operation) -> Result<u32, OperationError> {
         self.restore(before)?;
         let applied = self.apply(recorded);
+        if applied.is_err() {
+            self.restore(before)?;
+        }
         self.changed();
         Ok(applied?.faces_split)
     }
@@ -623,9 +625,21 @@ impl Folding {
     }
 
     /// Ends the rotation gesture and commits it as a recorded fold.
+    /// Refused, the paper as it was before the gesture, when the fold leaves
+    /// it flat with no valid order of its layers (`SheetError::Blocked`).
     pub fn end_rotation(&mut self) -> Result<Operation, OperationError> {
         let angle = self.sheet.rotation_axis().map_or(0.0, |(_, _, angle)| angle);
-        self.sheet.end_rotation()?;
+        if self.rotation.is_none() {
+            self.sheet.end_rotation()?;
+            return Err(OperationError::new("no-gesture", "no rotation to end"));
+        }
+        if let Err(error) = self.sheet.end_rotation() {
+            if let Some(open) = self.rotation.take() {
+                self.restore(&open.before)?;
+                self.changed();
+            }
+            return Err(error.into());
+        }
         let open = self
             .rotation
             .take()

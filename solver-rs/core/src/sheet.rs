@@ -21,6 +21,9 @@ pub enum SheetError {
     RotationState,
     /// A NaN or infinite argument.
     NotFinite,
+    /// The fold leaves the paper flat, but no order of its layers exists:
+    /// these two faces would have to pass through each other.
+    Blocked { faces: (FaceId, FaceId) },
 }
 
 impl SheetError {
@@ -31,6 +34,7 @@ impl SheetError {
             SheetError::NotAnAxis => "not-an-axis",
             SheetError::RotationState => "rotation-state",
             SheetError::NotFinite => "not-finite",
+            SheetError::Blocked { .. } => "blocked",
         }
     }
 }
@@ -53,6 +57,13 @@ impl std::fmt::Display for SheetError {
             SheetError::NotAnAxis => "the edge is not a crease of that face",
             SheetError::RotationState => "a rotation must be begun before it is set, and ended before anything else",
             SheetError::NotFinite => "an argument is not a finite number",
+            SheetError::Blocked { faces } => {
+                return write!(
+                    f,
+                    "the paper cannot fold that way: layers {} and {} would have to pass through each other",
+                    faces.0, faces.1
+                )
+            }
         })
     }
 }
@@ -72,6 +83,9 @@ struct Rotation {
     flap: Vec<(usize, DVec3)>,
     /// Every vertex position when the rotation began.
     before: Vec<DVec3>,
+    /// Every crease's fold angle and sense when the rotation began (the
+    /// springs update them on the way), for a refused end.
+    angles_before: Vec<(f64, i8)>,
     angle: f64,
 }
 
@@ -305,6 +319,7 @@ impl Sheet {
             base: base.iter().map(at).collect(),
             flap: flap.iter().map(at).collect(),
             before: self.paper.pos.clone(),
+            angles_before: self.paper.edges.iter().map(|e| (e.fold_angle, e.sense)).collect(),
             angle: 0.0,
         });
     }
@@ -346,16 +361,49 @@ impl Sheet {
     }
 
     /// Ends the rotation: the face is free again, and the faces that moved
-    /// are stacked onto the layers they came to lie on.
+    /// are stacked onto the layers they came to lie on. When the paper ends
+    /// flat, its layers are the exact solver's (`solve_layers`), and a fold
+    /// whose layers have no valid order is refused: the rotation ends with
+    /// the paper as it was when it began, and `Blocked` names two faces.
     pub fn end_rotation(&mut self) -> Result<(), SheetError> {
         let rotation = self.rotation.take().ok_or(SheetError::RotationState)?;
+        let layers_before: Vec<i32> = self.paper.faces.iter().map(|f| f.layer).collect();
         self.paper.update_fold_angles();
         let half_turn = DQuat::from_axis_angle(rotation.axis, 0.5 * rotation.angle);
         let landing_direction = |p: DVec3| half_turn * (p - rotation.origin);
         layers::stack_moved_faces(&mut self.paper, &rotation.before, rotation.face, landing_direction);
         self.inverse_mass.iter_mut().for_each(|w| *w = 1.0);
         self.network.order_canonically();
+        if let Err(error) = self.solve_layers() {
+            self.paper.pos.clone_from(&rotation.before);
+            for (edge, &(angle, sense)) in self.paper.edges.iter_mut().zip(&rotation.angles_before) {
+                edge.fold_angle = angle;
+                edge.sense = sense;
+            }
+            for (face, layer) in self.paper.faces.iter_mut().zip(layers_before) {
+                face.layer = layer;
+            }
+            return Err(error);
+        }
         Ok(())
+    }
+
+    /// When the paper lies flat, sets every face's layer from the exact
+    /// layer solver (`layer_order::solved_layers`), keeping the order the
+    /// layers give now where it is valid. `Blocked` (nothing changed) when
+    /// no order exists; a search that gives up leaves the layers as they are.
+    pub fn solve_layers(&mut self) -> Result<(), SheetError> {
+        use crate::layer_order::{solved_layers, LayerError};
+        match solved_layers(&self.paper) {
+            None | Some(Err(LayerError::TooHard)) => Ok(()),
+            Some(Err(LayerError::NoOrder { faces })) => Err(SheetError::Blocked { faces: (faces.0 as FaceId, faces.1 as FaceId) }),
+            Some(Ok(layers)) => {
+                for (face, layer) in self.paper.faces.iter_mut().zip(layers) {
+                    face.layer = layer;
+                }
+                Ok(())
+            }
+        }
     }
 
     /// Folds face `f` about crease `e` by `angle` in a deterministic way, as
@@ -400,6 +448,21 @@ impl Sheet {
         fixed: FaceId,
         targets: &[(EdgeId, f64)],
     ) -> Result<(), SheetError> {
+        self.fold_creases_layered(fixed, targets, None)
+    }
+
+    /// [`Sheet::fold_creases`], the layers after it given (`layers`, one per
+    /// face: a planned fold's, see `compound_folds::targets`) instead of read
+    /// from the approach. Either way, when the paper ends flat its layers
+    /// are then the exact solver's, keeping those where they are valid, and
+    /// a fold whose layers have no valid order is refused (`Blocked`,
+    /// nothing changed).
+    pub fn fold_creases_layered(
+        &mut self,
+        fixed: FaceId,
+        targets: &[(EdgeId, f64)],
+        layers: Option<&[i32]>,
+    ) -> Result<(), SheetError> {
         /// How far along the motion the layers are read from: just short of
         /// the end, where only the side each face comes from still shows.
         const APPROACH: f64 = 1.0 - 1e-5;
@@ -437,12 +500,23 @@ impl Sheet {
             }
         }
         self.paper.update_fold_angles();
-        layers::stack_by_approach(
-            &mut self.paper,
-            |f, p| near[f as usize].transform_point3(before.world_of_cp(f, p) + thickness[f as usize]),
-            &previous,
-            &previous_normals,
-        );
+        match layers {
+            Some(layers) => {
+                for (face, &layer) in self.paper.faces.iter_mut().zip(layers) {
+                    face.layer = layer;
+                }
+            }
+            None => layers::stack_by_approach(
+                &mut self.paper,
+                |f, p| near[f as usize].transform_point3(before.world_of_cp(f, p) + thickness[f as usize]),
+                &previous,
+                &previous_normals,
+            ),
+        }
+        if let Err(error) = self.solve_layers() {
+            self.paper = before;
+            return Err(error);
+        }
         Ok(())
     }
 
