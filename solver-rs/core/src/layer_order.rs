@@ -1435,3 +1435,4 @@ pub fn solved_layers(paper: &Paper) -> Option<Result<Vec<i32>, LayerError>> {
     let order = problem.solve(&known).or_else(|_| problem.solve(&[]));
     Some(order.map(|order| order.layers(&state)))
 }
+

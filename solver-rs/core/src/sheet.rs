@@ -39,6 +39,10 @@ impl SheetError {
     }
 }
 
+/// How far short of a rotation's end (a fraction of its angle) its creases'
+/// angles are read before they are read at the end (`Sheet::end_rotation`).
+const APPROACH_SHORT: f64 = 1e-4;
+
 /// How a frame of an animated collapse relaxes, on a copy of the sheet:
 /// a short budget, enough for the paper to bend as paper would on the way.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -368,6 +372,17 @@ impl Sheet {
     pub fn end_rotation(&mut self) -> Result<(), SheetError> {
         let rotation = self.rotation.take().ok_or(SheetError::RotationState)?;
         let layers_before: Vec<i32> = self.paper.faces.iter().map(|f| f.layer).collect();
+        // A crease turned by exactly a half turn lies flat both ways, and its
+        // dihedral reads ±π as rounding falls: its angles are read first
+        // just short of the end, where the side it turns to still shows,
+        // and then at the end, each the nearest to the one before.
+        let end = self.paper.pos.clone();
+        let short = DQuat::from_axis_angle(rotation.axis, rotation.angle * (1.0 - APPROACH_SHORT));
+        for &(v, p) in rotation.base.iter().chain(&rotation.flap) {
+            self.paper.pos[v] = rotation.origin + short * (p - rotation.origin);
+        }
+        self.paper.update_fold_angles();
+        self.paper.pos = end;
         self.paper.update_fold_angles();
         let half_turn = DQuat::from_axis_angle(rotation.axis, 0.5 * rotation.angle);
         let landing_direction = |p: DVec3| half_turn * (p - rotation.origin);

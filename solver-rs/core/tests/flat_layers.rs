@@ -1,0 +1,186 @@
+//! Every flat fold gets exact layers (issue 11): after a collapse, a hinge
+//! fold, a reverse fold, the faces' layers are a valid order of the flat
+//! state, and a fold no order allows is refused with the faces named and
+//! the paper left as it was.
+
+mod common;
+
+use common::{face_at, top_line, turn_flap};
+use glam::DVec3;
+use tsuru_core::hinges::Layers;
+use tsuru_core::layer_order::{flat_state_of, order_of_layers, solve, LayerDef, LayerProblem};
+use tsuru_core::model::Paper;
+use tsuru_core::recording::{record_hinge_fold, Folding, Gesture};
+use tsuru_core::snapshot;
+
+const PI: f64 = std::f64::consts::PI;
+
+/// Every two overlapping faces at different heights, and the exact solver
+/// accepting the order as drawn (no crease's sense, no face through a fold,
+/// contradicted).
+fn layers_valid(paper: &Paper) -> Result<(), String> {
+    let state = flat_state_of(paper).ok_or("not flat")?;
+    let drawn = order_of_layers(paper);
+    let pairs = LayerProblem::new(&state, &LayerDef::default()).pairs.len();
+    if drawn.len() != pairs {
+        return Err(format!("{} of {pairs} overlapping pairs at one height", pairs - drawn.len()));
+    }
+    solve(&state, &drawn).map(|_| ()).map_err(|e| format!("{e:?}"))
+}
+
+/// The four creases of a base, precreased (`diagonals` valley or mountain,
+/// the midlines the other way), then the collapse pressed at `press` that
+/// `pick` chooses, committed as the page does.
+fn base(diagonals_valley: bool, press: [f64; 2], pick: impl Fn(DVec3) -> bool) -> Folding {
+    let mut folding = Folding::default();
+    let (d, m) = if diagonals_valley { (1, -1) } else { (-1, 1) };
+    for (a, b, sense) in [([0.0, 0.0], [1.0, 1.0], d), ([1.0, 0.0], [0.0, 1.0], d), ([0.5, 0.0], [0.5, 1.0], m), ([0.0, 0.5], [1.0, 0.5], m)] {
+        folding.commit(&Gesture::fold_line(top_line(a, b), sense)).unwrap();
+    }
+    folding.settle_finish();
+    let f = face_at(&folding.sheet, press);
+    let at = DVec3::new(press[0], press[1], 0.0);
+    let (op, _) = folding
+        .plan_collapses(f, at)
+        .into_iter()
+        .find(|(_, landing)| pick(*landing))
+        .expect("the collapse");
+    folding.commit(&Gesture::Recorded(op)).unwrap();
+    folding.settle_finish();
+    folding
+}
+
+#[test]
+fn the_preliminary_base_has_exact_layers() {
+    let folding = base(true, [0.95, 0.9], |landing| landing.length() < 0.15);
+    let paper = &folding.sheet.paper;
+    assert_eq!(paper.faces.len(), 8);
+    layers_valid(paper).unwrap();
+}
+
+#[test]
+fn the_waterbomb_base_has_exact_layers() {
+    let folding = base(false, [0.9, 0.95], |_| true);
+    let paper = &folding.sheet.paper;
+    assert_eq!(paper.faces.len(), 8);
+    assert!(flat_state_of(paper).is_some(), "flat");
+    layers_valid(paper).unwrap();
+}
+
+/// The sheet creased along x = 1/2 and its right half folded over onto the left.
+fn book_fold() -> Folding {
+    let mut folding = Folding::default();
+    folding.commit(&Gesture::Crease(top_line([0.5, 0.0], [0.5, 1.0]))).unwrap();
+    folding.settle_finish();
+    let press = DVec3::new(0.9, 0.5, 0.0);
+    let flap = face_at(&folding.sheet, [0.9, 0.5]);
+    let (hinges, _) = folding.hinges(flap, press, false);
+    let edge = hinges.iter().find(|h| h.line.direction.x.abs() < 1e-9).expect("the midline").edge;
+    turn_flap(&mut folding, flap, edge, Layers::Lifted, press, PI);
+    folding
+}
+
+#[test]
+fn a_book_fold_then_a_corner_folded_through_both_layers_has_exact_layers() {
+    let mut folding = book_fold();
+    layers_valid(&folding.sheet.paper).unwrap();
+    // The top right corner of the folded strip, (½, 1), folded down through both layers.
+    folding.commit(&Gesture::Crease(top_line([0.25, 1.05], [0.55, 0.75]))).unwrap();
+    folding.settle_finish();
+    let press = DVec3::new(0.45, 0.95, 0.0);
+    let paper = &folding.sheet.paper;
+    let corner = (0..paper.faces.len() as u32)
+        .filter(|&g| paper.face_contains_cp(g, paper.cp_of_world(g, press), 1e-9))
+        .max_by_key(|&g| paper.faces[g as usize].layer * if paper.face_normal(g).z < 0.0 { -1 } else { 1 })
+        .expect("the top layer's corner");
+    let (hinges, _) = folding.hinges(corner, press, false);
+    let edge = hinges.iter().find(|h| (h.line.direction.x + h.line.direction.y).abs() < 1e-6).expect("the corner's line").edge;
+    turn_flap(&mut folding, corner, edge, Layers::All, press, PI);
+    let paper = &folding.sheet.paper;
+    assert_eq!(paper.faces.len(), 4);
+    let turned = paper.faces.iter().enumerate().filter(|(g, _)| paper.face_cp_centroid(*g as u32).y > 0.8).count();
+    assert_eq!(turned, 2, "both layers of the corner");
+    layers_valid(paper).unwrap();
+}
+
+#[test]
+fn an_inside_reverse_fold_has_exact_layers() {
+    // The square folded along its diagonal, creased through both layers across the point at (1, 1).
+    let mut folding = Folding::default();
+    folding.commit(&Gesture::Crease(top_line([0.0, 0.0], [1.0, 1.0]))).unwrap();
+    folding.settle_finish();
+    let press = DVec3::new(0.9, 0.1, 0.0);
+    let f = face_at(&folding.sheet, [0.9, 0.1]);
+    let edge = folding.hinges(f, press, false).0[0].edge;
+    turn_flap(&mut folding, f, edge, Layers::Lifted, press, PI);
+    folding.commit(&Gesture::Crease(top_line([0.8, 0.8], [0.6, 1.0]))).unwrap();
+    folding.settle_finish();
+    let press = DVec3::new(0.95, 0.97, 0.0);
+    let paper = &folding.sheet.paper;
+    let f = (0..paper.faces.len() as u32).find(|&g| paper.face_contains_cp(g, paper.cp_of_world(g, press), 1e-9)).unwrap();
+    let (hinges, _) = folding.hinges(f, press, false);
+    let hinge = hinges.iter().find(|h| h.line.direction.dot(DVec3::new(-1.0, 1.0, 0.0).normalize()).abs() > 1.0 - 1e-9).unwrap();
+    let op = folding.plan_reverse_fold(f, hinge.edge, false).unwrap();
+    folding.commit(&Gesture::Recorded(op)).unwrap();
+    folding.settle_finish();
+    layers_valid(&folding.sheet.paper).unwrap();
+}
+
+/// The book fold creased through both layers by a line across the top left
+/// corner of the folded strip, from (0, 0.4) to (0.45, 1): the bottom layer's
+/// corner beyond it (the sheet's own corner (0, 1)), pressed at (0.05, 0.9),
+/// and its crease on the line. Mirrored across the line, that corner reaches
+/// past the book's spine x = ½.
+fn book_fold_with_corner_line() -> (Folding, u32, u32, DVec3) {
+    let mut folding = book_fold();
+    folding.commit(&Gesture::Crease(top_line([-0.03, 0.36], [0.48, 1.04]))).unwrap();
+    folding.settle_finish();
+    let corner = face_at(&folding.sheet, [0.05, 0.9]);
+    let press = DVec3::new(0.05, 0.9, 0.0);
+    let (hinges, _) = folding.hinges(corner, press, false);
+    let edge = hinges
+        .iter()
+        .find(|h| (h.line.direction.x * 0.8 - h.line.direction.y * 0.6).abs() < 1e-6)
+        .expect("the corner's line")
+        .edge;
+    (folding, corner, edge, press)
+}
+
+#[test]
+fn a_flap_turned_up_through_the_layer_above_it_is_refused_and_the_paper_stays() {
+    let (mut folding, corner, edge, press) = book_fold_with_corner_line();
+    let before = snapshot::encode(&folding.sheet.paper);
+    // The bottom layer's corner alone, turned towards the viewer: it would have to pass
+    // through the top layer's corner above it, and, reaching past the spine, it cannot
+    // be tucked in between the layers either: no order of the layers exists.
+    folding.begin_hinge_rotation(corner, edge, Layers::Flap, true).unwrap();
+    let sign = tsuru_core::hinges::towards_viewer_sign(&folding.sheet.paper, edge, press);
+    folding.set_rotation(sign * PI).unwrap();
+    let error = folding.end_rotation().unwrap_err();
+    assert_eq!(error.reason(), "blocked", "{error}");
+    assert!(error.message.contains("would have to pass through each other"), "{error}");
+    let faces: Vec<usize> = error.message.split(|c: char| !c.is_ascii_digit()).filter_map(|w| w.parse().ok()).collect();
+    assert_eq!(faces.len(), 2, "{error}");
+    assert!(faces.iter().all(|&f| f < folding.sheet.paper.faces.len()), "{error}");
+    assert!(!folding.gesture_open());
+    assert_eq!(snapshot::encode(&folding.sheet.paper), before, "the paper as it was");
+    folding.settle_finish();
+    layers_valid(&folding.sheet.paper).unwrap();
+
+    // Recorded and committed (as a replay makes it), the same fold is refused the same way.
+    let op = record_hinge_fold(&folding.sheet.paper, corner, edge, sign * PI, Layers::Flap).unwrap();
+    let error = folding.commit(&Gesture::Recorded(op.clone())).unwrap_err();
+    assert_eq!(error.reason(), "blocked", "{error}");
+    assert_eq!(snapshot::encode(&folding.sheet.paper), before, "the paper as it was");
+    let mut sheet = tsuru_core::Sheet::new(folding.sheet.paper.clone());
+    assert_eq!(tsuru_core::recording::apply(&mut sheet, &op).unwrap_err().reason(), "blocked");
+
+    // Behind the paper, or with the layer above taken along, it folds.
+    let (mut behind, corner, edge, press) = book_fold_with_corner_line();
+    turn_flap(&mut behind, corner, edge, Layers::Flap, press, -PI);
+    layers_valid(&behind.sheet.paper).unwrap();
+    let (mut lifted, corner, edge, press) = book_fold_with_corner_line();
+    turn_flap(&mut lifted, corner, edge, Layers::Lifted, press, PI);
+    layers_valid(&lifted.sheet.paper).unwrap();
+}
+
