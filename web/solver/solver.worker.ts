@@ -209,9 +209,16 @@ function handle(request: SolverRequest): Payload<SolverRequestKind> {
       return {} satisfies Payload<'setRotation'>;
     case 'endRotation': {
       const p = requirePaper();
-      const recorded = p.endRotation();
-      startRelaxing();
-      postModel();
+      let recorded: Uint8Array;
+      try {
+        recorded = p.endRotation();
+      } finally {
+        // Refused ('blocked': no order of the layers allows the fold), the
+        // engine has put the paper back as it was before the gesture: the
+        // page is shown that too.
+        startRelaxing();
+        postModel();
+      }
       return { snapshot: p.snapshot(), recorded } satisfies Payload<'endRotation'>;
     }
     case 'cancelRotation': {
