@@ -706,8 +706,84 @@ pub struct LayerProblem {
     max_guesses: u64,
 }
 
+/// What one [`LayerProblem::new_cached`] learnt of its faces' geometry, for
+/// the next: whether two faces overlap, and whether three share a region,
+/// each keyed by the faces' polygons (as the solver sees them, snapped), so
+/// that after a fold only the pairs and triples with a face that moved are
+/// worked out again. A memo of pure functions of the polygons (and the
+/// tolerance): its answers are the ones the work would give. It keeps only
+/// what the latest state used.
+#[derive(Clone, Default)]
+pub struct LayerCache {
+    tol: f64,
+    overlaps: MixMap<(u64, u64), bool>,
+    /// Per pair of faces, every third face checked against their common
+    /// regions and whether it meets them, sorted by the third's key.
+    meets: MixMap<(u64, u64), Vec<(u64, bool)>>,
+    /// Look-ups answered from the memo and worked out, in the latest build.
+    pub hits: u64,
+    pub misses: u64,
+}
+
+impl std::fmt::Debug for LayerCache {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.debug_struct("LayerCache")
+            .field("overlaps", &self.overlaps.len())
+            .field("meets", &self.meets.len())
+            .field("hits", &self.hits)
+            .field("misses", &self.misses)
+            .finish()
+    }
+}
+
+/// Common regions of two faces, with their boxes.
+type Regions = (Vec<Vec<DVec2>>, Vec<(DVec2, DVec2)>);
+
+/// A cheap hasher for keys that are already hashes.
+#[derive(Clone, Copy, Default)]
+struct Mix(u64);
+
+impl std::hash::Hasher for Mix {
+    fn finish(&self) -> u64 {
+        self.0
+    }
+    fn write(&mut self, bytes: &[u8]) {
+        for &b in bytes {
+            self.write_u64(u64::from(b));
+        }
+    }
+    fn write_u64(&mut self, x: u64) {
+        self.0 = (self.0.rotate_left(26) ^ x).wrapping_mul(0x517c_c1b7_2722_0a95);
+    }
+}
+
+type MixMap<K, V> = std::collections::HashMap<K, V, std::hash::BuildHasherDefault<Mix>>;
+
+/// A face's key in the memo: a hash of its loop's coordinates, bit for bit.
+fn loop_key(points: &[DVec2]) -> u64 {
+    use std::hash::{Hash, Hasher};
+    let mut hasher = std::collections::hash_map::DefaultHasher::new();
+    points.len().hash(&mut hasher);
+    for p in points {
+        p.x.to_bits().hash(&mut hasher);
+        p.y.to_bits().hash(&mut hasher);
+    }
+    hasher.finish()
+}
+
 impl LayerProblem {
     pub fn new(state: &FlatState, def: &LayerDef) -> Self {
+        Self::build(state, def, None)
+    }
+
+    /// [`LayerProblem::new`], reusing what `cache` learnt of the faces that
+    /// have not moved since it was last used, and leaving in it what this
+    /// state's faces teach.
+    pub fn new_cached(state: &FlatState, def: &LayerDef, cache: &mut LayerCache) -> Self {
+        Self::build(state, def, Some(cache))
+    }
+
+    fn build(state: &FlatState, def: &LayerDef, mut cache: Option<&mut LayerCache>) -> Self {
         let face_count = state.polygons.len();
         let (lo, hi) = state
             .polygons
@@ -728,6 +804,22 @@ impl LayerProblem {
         let loops: Vec<Vec<DVec2>> = state.polygons.iter().map(|p| normalised_loop(p, tol)).collect();
         let pieces: Vec<Vec<Piece>> = loops.iter().map(|l| convex_pieces(l, tol)).collect();
         let boxes: Vec<(DVec2, DVec2)> = loops.iter().map(|l| bounds(l)).collect();
+        // The memo's keys, and what this state learns (only with a cache).
+        let keys: Vec<u64> = loops.iter().map(|l| loop_key(l)).collect();
+        if let Some(cache) = cache.as_deref_mut() {
+            if cache.tol != tol {
+                *cache = LayerCache { tol, ..LayerCache::default() };
+            }
+        }
+        let mut learnt = LayerCache { tol, ..LayerCache::default() };
+        if let Some(cache) = cache.as_deref() {
+            learnt.overlaps.reserve(cache.overlaps.len());
+            learnt.meets.reserve(cache.meets.len());
+        }
+        // The two faces in the order their geometry is worked in: by key, so
+        // that the answer is the same whichever way round they come (and
+        // with a cache or without).
+        let canonical = |f: usize, g: usize| if (keys[f], f) <= (keys[g], g) { (f, g) } else { (g, f) };
 
         // Stage 2: overlapping pairs, by a sweep over the boxes' low x.
         let mut clipper = Clipper::default();
@@ -744,7 +836,26 @@ impl LayerProblem {
                 if glo.y >= fhi.y - tol || flo.y >= ghi.y - tol {
                     continue;
                 }
-                if !common_regions(&pieces[f], &pieces[g], tol, &mut clipper).is_empty() {
+                let (a, b) = canonical(f, g);
+                let overlap = match cache.as_deref_mut() {
+                    None => !common_regions(&pieces[a], &pieces[b], tol, &mut clipper).is_empty(),
+                    Some(cache) => {
+                        let key = (keys[a], keys[b]);
+                        let overlap = match cache.overlaps.get(&key) {
+                            Some(&known) => {
+                                learnt.hits += 1;
+                                known
+                            }
+                            None => {
+                                learnt.misses += 1;
+                                !common_regions(&pieces[a], &pieces[b], tol, &mut clipper).is_empty()
+                            }
+                        };
+                        learnt.overlaps.insert(key, overlap);
+                        overlap
+                    }
+                };
+                if overlap {
                     pairs.push((f.min(g) as u32, f.max(g) as u32));
                 }
             }
@@ -907,15 +1018,44 @@ impl LayerProblem {
             if third.is_empty() {
                 continue;
             }
-            let regions = common_regions(&pieces[f], &pieces[g], tol, &mut clipper);
-            let region_boxes: Vec<(DVec2, DVec2)> = regions.iter().map(|r| bounds(r)).collect();
+            let (a, b) = canonical(f, g);
+            // Worked out when a triple needs them (not when the memo knows every one).
+            let mut regions: Option<Regions> = None;
+            let known: Option<&Vec<(u64, bool)>> = cache.as_deref().and_then(|c| c.meets.get(&(keys[a], keys[b])));
+            let mut checked: Vec<(u64, bool)> = Vec::new();
             for (x, fx, gx) in third {
                 let x = x as usize;
-                if regions_meet(&regions, &region_boxes, boxes[x], &pieces[x], tol, &mut clipper)
-                    && push(Kind::NotCyclic, &[literal(f, g, fg as u32), literal(g, x, gx), literal(x, f, fx)])
-                {
+                let remembered = known.and_then(|list| list.binary_search_by_key(&keys[x], |&(k, _)| k).ok().map(|i| list[i].1));
+                let meets = match remembered {
+                    Some(meets) => meets,
+                    None => {
+                        let (regions, region_boxes) = regions.get_or_insert_with(|| {
+                            let regions = common_regions(&pieces[a], &pieces[b], tol, &mut clipper);
+                            let region_boxes = regions.iter().map(|r| bounds(r)).collect();
+                            (regions, region_boxes)
+                        });
+                        regions_meet(regions, region_boxes, boxes[x], &pieces[x], tol, &mut clipper)
+                    }
+                };
+                if cache.is_some() {
+                    checked.push((keys[x], meets));
+                    if remembered.is_some() {
+                        learnt.hits += 1;
+                    } else {
+                        learnt.misses += 1;
+                    }
+                }
+                if meets && push(Kind::NotCyclic, &[literal(f, g, fg as u32), literal(g, x, gx), literal(x, f, fx)]) {
                     stats.transitivity += 1;
                 }
+            }
+            if cache.is_some() {
+                // Faces with one polygon share a key (and every answer): their
+                // lists are merged.
+                let list = learnt.meets.entry((keys[a], keys[b])).or_default();
+                list.extend(checked);
+                list.sort_unstable_by_key(|&(k, _)| k);
+                list.dedup_by_key(|&mut (k, _)| k);
             }
         }
 
@@ -950,6 +1090,9 @@ impl LayerProblem {
             }
         }
 
+        if let Some(cache) = cache {
+            *cache = learnt;
+        }
         LayerProblem { pairs, neighbours, constraints, watch_start, watch, forced, stats, max_guesses: def.max_guesses }
     }
 
@@ -1429,8 +1572,15 @@ impl LayerOrder {
 /// flat; `NoOrder`, naming two faces, when no order exists (a fold the paper
 /// cannot make); `TooHard` when the search gave up.
 pub fn solved_layers(paper: &Paper) -> Option<Result<Vec<i32>, LayerError>> {
+    solved_layers_cached(paper, &mut LayerCache::default())
+}
+
+/// [`solved_layers`], reusing (and updating) what `cache` knows of the
+/// faces' geometry: after a fold only the pairs and triples of faces with
+/// one that moved are worked out again.
+pub fn solved_layers_cached(paper: &Paper, cache: &mut LayerCache) -> Option<Result<Vec<i32>, LayerError>> {
     let state = flat_state_of(paper)?;
-    let mut problem = LayerProblem::new(&state, &LayerDef::default());
+    let mut problem = LayerProblem::new_cached(&state, &LayerDef::default(), cache);
     let known = drawn_order(paper, &state, &problem);
     let order = problem.solve(&known).or_else(|_| problem.solve(&[]));
     Some(order.map(|order| order.layers(&state)))

@@ -460,8 +460,10 @@ impl Folding {
     /// Goes back to snapshot bytes (taken by this paper: they decode).
     fn restore(&mut self, before: &[u8]) -> Result<(), OperationError> {
         let def = self.sheet.def;
+        let cache = self.sheet.take_layer_cache();
         self.sheet = Sheet::new(decode_snapshot(before)?);
         self.sheet.def = def;
+        self.sheet.set_layer_cache(cache);
         self.rotation = None;
         Ok(())
     }

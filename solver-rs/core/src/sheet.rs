@@ -101,6 +101,9 @@ pub struct Sheet {
     inverse_mass: Vec<f64>,
     rotation: Option<Rotation>,
     scratch: NewtonScratch,
+    /// What the layer solver learnt of the faces' geometry at the last flat
+    /// fold (`solve_layers`): reused for the faces that have not moved since.
+    layer_cache: crate::layer_order::LayerCache,
 }
 
 impl Default for Sheet {
@@ -118,9 +121,25 @@ impl Sheet {
             inverse_mass: Vec::new(),
             rotation: None,
             scratch: NewtonScratch::default(),
+            layer_cache: Default::default(),
         };
         sheet.rebuild_springs();
         sheet
+    }
+
+    /// The layer solver's memo (see `layer_order::LayerCache`): taken out of
+    /// a sheet and put into the one that replaces it (a restored snapshot),
+    /// it carries over what still holds.
+    pub fn take_layer_cache(&mut self) -> crate::layer_order::LayerCache {
+        std::mem::take(&mut self.layer_cache)
+    }
+
+    pub fn set_layer_cache(&mut self, cache: crate::layer_order::LayerCache) {
+        self.layer_cache = cache;
+    }
+
+    pub fn layer_cache(&self) -> &crate::layer_order::LayerCache {
+        &self.layer_cache
     }
 
     pub fn network(&self) -> &SpringNetwork {
@@ -408,8 +427,8 @@ impl Sheet {
     /// layers give now where it is valid. `Blocked` (nothing changed) when
     /// no order exists; a search that gives up leaves the layers as they are.
     pub fn solve_layers(&mut self) -> Result<(), SheetError> {
-        use crate::layer_order::{solved_layers, LayerError};
-        match solved_layers(&self.paper) {
+        use crate::layer_order::{solved_layers_cached, LayerError};
+        match solved_layers_cached(&self.paper, &mut self.layer_cache) {
             None | Some(Err(LayerError::TooHard)) => Ok(()),
             Some(Err(LayerError::NoOrder { faces })) => Err(SheetError::Blocked { faces: (faces.0 as FaceId, faces.1 as FaceId) }),
             Some(Ok(layers)) => {

@@ -104,6 +104,47 @@ fn a_book_fold_then_a_corner_folded_through_both_layers_has_exact_layers() {
 }
 
 #[test]
+fn two_corners_folded_one_after_the_other_reuse_the_layer_solver_s_memo() {
+    let mut folding = book_fold();
+    folding.commit(&Gesture::Crease(top_line([0.25, 1.05], [0.55, 0.75]))).unwrap();
+    folding.commit(&Gesture::Crease(top_line([0.25, -0.05], [0.55, 0.25]))).unwrap();
+    folding.settle_finish();
+    for (press, direction) in [(DVec3::new(0.45, 0.95, 0.0), 1.0), (DVec3::new(0.45, 0.05, 0.0), -1.0)] {
+        let paper = &folding.sheet.paper;
+        let corner = (0..paper.faces.len() as u32)
+            .filter(|&g| paper.face_contains_cp(g, paper.cp_of_world(g, press), 1e-9))
+            .max_by_key(|&g| paper.faces[g as usize].layer * if paper.face_normal(g).z < 0.0 { -1 } else { 1 })
+            .expect("the top layer's corner");
+        let (hinges, _) = folding.hinges(corner, press, false);
+        let edge = hinges
+            .iter()
+            .find(|h| (h.line.direction.x + direction * h.line.direction.y).abs() < 1e-6)
+            .expect("the corner's line")
+            .edge;
+        if direction > 0.0 {
+            turn_flap(&mut folding, corner, edge, Layers::All, press, PI);
+            // Committed, the fold was made twice (live, then replayed from its
+            // record): the second time every answer came from the memo.
+            let memo = folding.sheet.layer_cache();
+            assert!(memo.hits > 0 && memo.misses == 0, "{memo:?}");
+        } else {
+            // On the sheet alone: the middle of the strip stays where the
+            // first fold left it, and only the moved corner is worked out.
+            let moving = folding.moving_faces(corner, edge, Layers::All, true).unwrap();
+            let sign = tsuru_core::hinges::towards_viewer_sign(&folding.sheet.paper, edge, press);
+            let sheet = &mut folding.sheet;
+            sheet.begin_flap_rotation(corner, edge, &moving).unwrap();
+            sheet.set_rotation(sign * PI).unwrap();
+            sheet.end_rotation().unwrap();
+            let memo = sheet.layer_cache();
+            assert!(memo.hits > 0 && memo.misses > 0, "{memo:?}");
+        }
+        layers_valid(&folding.sheet.paper).unwrap();
+    }
+    assert_eq!(folding.sheet.paper.faces.len(), 6);
+}
+
+#[test]
 fn an_inside_reverse_fold_has_exact_layers() {
     // The square folded along its diagonal, creased through both layers across the point at (1, 1).
     let mut folding = Folding::default();

@@ -222,6 +222,13 @@ fn flat_folder_s_corpus_has_the_published_number_of_orders() {
         let states: u128 = counts.iter().map(|&c| u128::from(c)).product();
         assert_eq!(states, row.states, "{}: orders", path.display());
         assert_eq!(problem.stats.variables, row.variables, "{}: variables", path.display());
+        // Through a cache, cold and again: the same problem, the second all from the memo.
+        let mut cache = tsuru_core::layer_order::LayerCache::default();
+        for warm in [false, true] {
+            let cached = LayerProblem::new_cached(&state, &LayerDef::default(), &mut cache);
+            assert_eq!((&cached.pairs, cached.stats.transitivity), (&problem.pairs, problem.stats.transitivity), "{}", path.display());
+            assert_eq!(cache.misses == 0, warm, "{}: {cache:?}", path.display());
+        }
         eprintln!("{} {} faces: {states} orders in {:?}", number, state.polygons.len(), start.elapsed());
         checked += 1;
     }
