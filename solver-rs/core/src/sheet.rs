@@ -90,6 +90,13 @@ struct Rotation {
     /// Every crease's fold angle and sense when the rotation began (the
     /// springs update them on the way), for a refused end.
     angles_before: Vec<(f64, i8)>,
+    /// A flap turned rigidly (`begin_flap_rotation`): its end is exact, and
+    /// a flat end no order of the layers allows is refused. A face turned
+    /// with the springs taking up the rest (`begin_rotation`) ends only as
+    /// near its place as they relax (some 10⁻⁴), too far for the exact
+    /// solver's tolerance to judge: its layers are the solver's when it
+    /// finds an order, else the heuristics'.
+    rigid: bool,
     angle: f64,
 }
 
@@ -291,7 +298,7 @@ impl Sheet {
             Vec::new()
         };
         let flap: Vec<usize> = predicted.into_iter().filter(|v| !face.vertices.contains(&(*v as u32))).collect();
-        self.open_rotation(f, a, axis, &base, &flap);
+        self.open_rotation(f, a, axis, &base, &flap, false);
         Ok(())
     }
 
@@ -321,13 +328,13 @@ impl Sheet {
             .collect();
         base.sort_unstable();
         base.dedup();
-        self.open_rotation(f, a, axis, &base, &[]);
+        self.open_rotation(f, a, axis, &base, &[], true);
         Ok(())
     }
 
     /// The rotation about the line through `origin` along `axis`: `base`
     /// vertices kinematic, `flap` vertices moved along as a prediction.
-    fn open_rotation(&mut self, f: FaceId, origin: DVec3, axis: DVec3, base: &[usize], flap: &[usize]) {
+    fn open_rotation(&mut self, f: FaceId, origin: DVec3, axis: DVec3, base: &[usize], flap: &[usize], rigid: bool) {
         let mut pinned = vec![false; self.paper.vertex_count()];
         for &v in base {
             pinned[v] = true;
@@ -343,6 +350,7 @@ impl Sheet {
             flap: flap.iter().map(at).collect(),
             before: self.paper.pos.clone(),
             angles_before: self.paper.edges.iter().map(|e| (e.fold_angle, e.sense)).collect(),
+            rigid,
             angle: 0.0,
         });
     }
@@ -385,9 +393,10 @@ impl Sheet {
 
     /// Ends the rotation: the face is free again, and the faces that moved
     /// are stacked onto the layers they came to lie on. When the paper ends
-    /// flat, its layers are the exact solver's (`solve_layers`), and a fold
-    /// whose layers have no valid order is refused: the rotation ends with
-    /// the paper as it was when it began, and `Blocked` names two faces.
+    /// flat, its layers are the exact solver's (`solve_layers`), and a flap's
+    /// rigid turn whose layers have no valid order is refused: the rotation
+    /// ends with the paper as it was when it began, and `Blocked` names two
+    /// faces (a face turned with the springs keeps the heuristics' layers).
     pub fn end_rotation(&mut self) -> Result<(), SheetError> {
         let rotation = self.rotation.take().ok_or(SheetError::RotationState)?;
         let layers_before: Vec<i32> = self.paper.faces.iter().map(|f| f.layer).collect();
@@ -409,6 +418,9 @@ impl Sheet {
         self.inverse_mass.iter_mut().for_each(|w| *w = 1.0);
         self.network.order_canonically();
         if let Err(error) = self.solve_layers() {
+            if !rotation.rigid {
+                return Ok(());
+            }
             self.paper.pos.clone_from(&rotation.before);
             for (edge, &(angle, sense)) in self.paper.edges.iter_mut().zip(&rotation.angles_before) {
                 edge.fold_angle = angle;
