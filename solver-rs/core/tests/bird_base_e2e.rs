@@ -4,9 +4,12 @@
 //! creases end on the 2⁻²⁰ grid, so each vertex shared by several layers
 //! lies a little apart in each, and the layer solver must see through it.
 
+mod common;
+
+use common::{layers_valid, top_face_at};
 use glam::{DVec2, DVec3};
-use tsuru_core::layer_order::{count_orders, flat_state_of, order_of_layers, solve, LayerDef, LayerProblem};
-use tsuru_core::model::{FaceId, Paper};
+use tsuru_core::layer_order::{count_orders, flat_state_of};
+use tsuru_core::model::Paper;
 use tsuru_core::operation::{decode_log, CompoundKind, Operation};
 use tsuru_core::recording::{Folding, Gesture};
 
@@ -20,30 +23,7 @@ fn orders(paper: &Paper) -> u64 {
     count_orders(&flat_state_of(paper).expect("flat"), 100).unwrap()
 }
 
-/// Every two overlapping faces at different heights, and the exact solver
-/// accepting the order as drawn.
-fn layers_valid(paper: &Paper) -> Result<(), String> {
-    let state = flat_state_of(paper).ok_or("not flat")?;
-    let drawn = order_of_layers(paper);
-    let pairs = LayerProblem::new(&state, &LayerDef::default()).pairs.len();
-    if drawn.len() != pairs {
-        return Err(format!("{} of {pairs} overlapping pairs at one height", pairs - drawn.len()));
-    }
-    solve(&state, &drawn).map(|_| ()).map_err(|e| format!("{e:?}"))
-}
 
-/// The topmost face (seen from +z) whose folded outline holds the world point `p`.
-fn top_face_at(paper: &Paper, p: DVec2) -> FaceId {
-    (0..paper.faces.len() as FaceId)
-        .filter(|&f| {
-            let loop_: Vec<DVec2> = paper.faces[f as usize].vertices.iter().map(|&v| paper.pos[v as usize].truncate()).collect();
-            let n = loop_.len();
-            let sides: Vec<f64> = (0..n).map(|k| (loop_[(k + 1) % n] - loop_[k]).perp_dot(p - loop_[k])).collect();
-            sides.iter().all(|&s| s > 1e-9) || sides.iter().all(|&s| s < -1e-9)
-        })
-        .max_by_key(|&f| paper.faces[f as usize].layer * if paper.face_normal(f).z < 0.0 { -1 } else { 1 })
-        .expect("a face there")
-}
 
 fn replayed() -> (Folding, Vec<u64>) {
     let mut folding = Folding::default();

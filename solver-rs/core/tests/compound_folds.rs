@@ -4,12 +4,10 @@
 
 mod common;
 
-use common::top_line;
+use common::{layers_valid, stack_at, top_face_at, top_line};
 use glam::{DVec2, DVec3};
-use tsuru_core::collapses::collapses;
 use tsuru_core::compound_folds::plan;
 use tsuru_core::model::{FaceId, Paper};
-use tsuru_core::layer_order::{flat_state_of, order_of_layers, solve, LayerDef, LayerProblem};
 use tsuru_core::operation::{CompoundKind, Operation};
 use tsuru_core::recording::{Folding, Gesture};
 
@@ -19,17 +17,7 @@ const K: f64 = 0.207_106_781_186_547_5; // tan(π/8) / 2
 /// The preliminary base (corners at the origin, the centre at (½, ½)), then
 /// the two kite lines and the top triangle's line creased through every layer.
 fn base_with_petal_creases() -> Folding {
-    let mut folding = Folding::default();
-    for (a, b, sense) in [([0.0, 0.0], [1.0, 1.0], 1), ([1.0, 0.0], [0.0, 1.0], 1), ([0.5, 0.0], [0.5, 1.0], -1), ([0.0, 0.5], [1.0, 0.5], -1)] {
-        folding.commit(&Gesture::fold_line(top_line(a, b), sense)).unwrap();
-    }
-    folding.settle_finish();
-    let f = common::face_at(&folding.sheet, [0.95, 0.9]);
-    let base = collapses(&folding.sheet.paper, f, DVec3::new(0.95, 0.9, 0.0))
-        .into_iter()
-        .find(|c| c.landing.length() < 0.15)
-        .expect("the square base");
-    folding.sheet.fold_creases(base.fixed, &base.targets).unwrap();
+    let mut folding = common::preliminary_base();
     for (a, b) in [([-0.01, -0.01 * 0.5 / K], [K * 1.05, 0.525]), ([-0.01 * 0.5 / K, -0.01], [0.525, K * 1.05]), ([K - 0.05, 0.55], [0.55, K - 0.05])] {
         folding.commit(&Gesture::Crease(top_line(a, b))).unwrap();
     }
@@ -37,31 +25,7 @@ fn base_with_petal_creases() -> Folding {
     folding
 }
 
-/// The topmost face (seen from +z) whose folded outline holds the world point `p`.
-fn top_face_at(paper: &Paper, p: DVec2) -> FaceId {
-    (0..paper.faces.len() as FaceId)
-        .filter(|&f| {
-            let loop_: Vec<DVec2> = paper.faces[f as usize].vertices.iter().map(|&v| paper.pos[v as usize].truncate()).collect();
-            let n = loop_.len();
-            let sides: Vec<f64> = (0..n).map(|k| (loop_[(k + 1) % n] - loop_[k]).perp_dot(p - loop_[k])).collect();
-            sides.iter().all(|&s| s > 1e-9) || sides.iter().all(|&s| s < -1e-9)
-        })
-        .max_by_key(|&f| paper.faces[f as usize].layer * if paper.face_normal(f).z < 0.0 { -1 } else { 1 })
-        .expect("a face there")
-}
 
-/// Whether the layers as drawn are a valid order of the flat paper: every two
-/// overlapping faces at different heights, and no crease's sense, no face
-/// through a fold, contradicted (the exact solver accepts them as given).
-fn layers_valid(paper: &Paper) -> Result<(), String> {
-    let state = flat_state_of(paper).ok_or("not flat")?;
-    let drawn = order_of_layers(paper);
-    let pairs = LayerProblem::new(&state, &LayerDef::default()).pairs.len();
-    if drawn.len() != pairs {
-        return Err(format!("{} of {pairs} overlapping pairs at one height", pairs - drawn.len()));
-    }
-    solve(&state, &drawn).map(|_| ()).map_err(|e| format!("{e:?}"))
-}
 
 fn vertex_at(paper: &Paper, cp: [f64; 2]) -> usize {
     paper.cp.iter().position(|p| p.distance(DVec2::from(cp)) < 1e-6).expect("a vertex there")
@@ -202,35 +166,12 @@ fn turned_over_the_back_flap_petal_folds_too_the_bird_base() {
 /// The preliminary base (as `base_with_petal_creases` makes it, before the kite lines), and a line
 /// across its closed top point, x + y = `at`, creased through every layer.
 fn base_with_sink_line(at: f64) -> Folding {
-    let mut folding = Folding::default();
-    for (a, b, sense) in [([0.0, 0.0], [1.0, 1.0], 1), ([1.0, 0.0], [0.0, 1.0], 1), ([0.5, 0.0], [0.5, 1.0], -1), ([0.0, 0.5], [1.0, 0.5], -1)] {
-        folding.commit(&Gesture::fold_line(top_line(a, b), sense)).unwrap();
-    }
-    folding.settle_finish();
-    let f = common::face_at(&folding.sheet, [0.95, 0.9]);
-    let base = collapses(&folding.sheet.paper, f, DVec3::new(0.95, 0.9, 0.0))
-        .into_iter()
-        .find(|c| c.landing.length() < 0.15)
-        .expect("the square base");
-    folding.sheet.fold_creases(base.fixed, &base.targets).unwrap();
+    let mut folding = common::preliminary_base();
     folding.commit(&Gesture::Crease(top_line([at - 0.55, 0.55], [0.55, at - 0.55]))).unwrap();
     folding.settle_finish();
     folding
 }
 
-/// The faces whose folded outline holds the world point `p`, from the top down.
-fn stack_at(paper: &Paper, p: DVec2) -> Vec<FaceId> {
-    let mut faces: Vec<FaceId> = (0..paper.faces.len() as FaceId)
-        .filter(|&f| {
-            let loop_: Vec<DVec2> = paper.faces[f as usize].vertices.iter().map(|&v| paper.pos[v as usize].truncate()).collect();
-            let n = loop_.len();
-            let sides: Vec<f64> = (0..n).map(|k| (loop_[(k + 1) % n] - loop_[k]).perp_dot(p - loop_[k])).collect();
-            sides.iter().all(|&s| s > 1e-9) || sides.iter().all(|&s| s < -1e-9)
-        })
-        .collect();
-    faces.sort_by_key(|&f| std::cmp::Reverse(paper.faces[f as usize].layer * if paper.face_normal(f).z < 0.0 { -1 } else { 1 }));
-    faces
-}
 
 #[test]
 fn an_open_sink_turns_the_top_point_of_the_square_base_inside_out_between_its_layers() {

@@ -5,54 +5,20 @@
 
 mod common;
 
-use common::{face_at, top_line, turn_flap};
+use common::{face_at, layers_valid, precreased_base, top_line, turn_flap};
 use glam::DVec3;
 use tsuru_core::hinges::Layers;
-use tsuru_core::layer_order::{flat_state_of, order_of_layers, solve, LayerDef, LayerProblem};
-use tsuru_core::model::Paper;
+use tsuru_core::layer_order::flat_state_of;
 use tsuru_core::recording::{record_hinge_fold, Folding, Gesture};
 use tsuru_core::snapshot;
 
 const PI: f64 = std::f64::consts::PI;
 
-/// Every two overlapping faces at different heights, and the exact solver
-/// accepting the order as drawn (no crease's sense, no face through a fold,
-/// contradicted).
-fn layers_valid(paper: &Paper) -> Result<(), String> {
-    let state = flat_state_of(paper).ok_or("not flat")?;
-    let drawn = order_of_layers(paper);
-    let pairs = LayerProblem::new(&state, &LayerDef::default()).pairs.len();
-    if drawn.len() != pairs {
-        return Err(format!("{} of {pairs} overlapping pairs at one height", pairs - drawn.len()));
-    }
-    solve(&state, &drawn).map(|_| ()).map_err(|e| format!("{e:?}"))
-}
 
-/// The four creases of a base, precreased (`diagonals` valley or mountain,
-/// the midlines the other way), then the collapse pressed at `press` that
-/// `pick` chooses, committed as the page does.
-fn base(diagonals_valley: bool, press: [f64; 2], pick: impl Fn(DVec3) -> bool) -> Folding {
-    let mut folding = Folding::default();
-    let (d, m) = if diagonals_valley { (1, -1) } else { (-1, 1) };
-    for (a, b, sense) in [([0.0, 0.0], [1.0, 1.0], d), ([1.0, 0.0], [0.0, 1.0], d), ([0.5, 0.0], [0.5, 1.0], m), ([0.0, 0.5], [1.0, 0.5], m)] {
-        folding.commit(&Gesture::fold_line(top_line(a, b), sense)).unwrap();
-    }
-    folding.settle_finish();
-    let f = face_at(&folding.sheet, press);
-    let at = DVec3::new(press[0], press[1], 0.0);
-    let (op, _) = folding
-        .plan_collapses(f, at)
-        .into_iter()
-        .find(|(_, landing)| pick(*landing))
-        .expect("the collapse");
-    folding.commit(&Gesture::Recorded(op)).unwrap();
-    folding.settle_finish();
-    folding
-}
 
 #[test]
 fn the_preliminary_base_has_exact_layers() {
-    let folding = base(true, [0.95, 0.9], |landing| landing.length() < 0.15);
+    let folding = precreased_base(true, [0.95, 0.9], |landing| landing.length() < 0.15);
     let paper = &folding.sheet.paper;
     assert_eq!(paper.faces.len(), 8);
     layers_valid(paper).unwrap();
@@ -60,29 +26,17 @@ fn the_preliminary_base_has_exact_layers() {
 
 #[test]
 fn the_waterbomb_base_has_exact_layers() {
-    let folding = base(false, [0.9, 0.95], |_| true);
+    let folding = precreased_base(false, [0.9, 0.95], |_| true);
     let paper = &folding.sheet.paper;
     assert_eq!(paper.faces.len(), 8);
     assert!(flat_state_of(paper).is_some(), "flat");
     layers_valid(paper).unwrap();
 }
 
-/// The sheet creased along x = 1/2 and its right half folded over onto the left.
-fn book_fold() -> Folding {
-    let mut folding = Folding::default();
-    folding.commit(&Gesture::Crease(top_line([0.5, 0.0], [0.5, 1.0]))).unwrap();
-    folding.settle_finish();
-    let press = DVec3::new(0.9, 0.5, 0.0);
-    let flap = face_at(&folding.sheet, [0.9, 0.5]);
-    let (hinges, _) = folding.hinges(flap, press, false);
-    let edge = hinges.iter().find(|h| h.line.direction.x.abs() < 1e-9).expect("the midline").edge;
-    turn_flap(&mut folding, flap, edge, Layers::Lifted, press, PI);
-    folding
-}
 
 #[test]
 fn a_book_fold_then_a_corner_folded_through_both_layers_has_exact_layers() {
-    let mut folding = book_fold();
+    let mut folding = common::book_fold();
     layers_valid(&folding.sheet.paper).unwrap();
     // The top right corner of the folded strip, (½, 1), folded down through both layers.
     folding.commit(&Gesture::Crease(top_line([0.25, 1.05], [0.55, 0.75]))).unwrap();
@@ -105,7 +59,7 @@ fn a_book_fold_then_a_corner_folded_through_both_layers_has_exact_layers() {
 
 #[test]
 fn two_corners_folded_one_after_the_other_reuse_the_layer_solver_s_memo() {
-    let mut folding = book_fold();
+    let mut folding = common::book_fold();
     folding.commit(&Gesture::Crease(top_line([0.25, 1.05], [0.55, 0.75]))).unwrap();
     folding.commit(&Gesture::Crease(top_line([0.25, -0.05], [0.55, 0.25]))).unwrap();
     folding.settle_finish();
@@ -173,7 +127,7 @@ fn an_inside_reverse_fold_has_exact_layers() {
 /// and its crease on the line. Mirrored across the line, that corner reaches
 /// past the book's spine x = ½.
 fn book_fold_with_corner_line() -> (Folding, u32, u32, DVec3) {
-    let mut folding = book_fold();
+    let mut folding = common::book_fold();
     folding.commit(&Gesture::Crease(top_line([-0.03, 0.36], [0.48, 1.04]))).unwrap();
     folding.settle_finish();
     let corner = face_at(&folding.sheet, [0.05, 0.9]);

@@ -8,13 +8,10 @@ mod corpus;
 
 use std::time::Instant;
 
-use common::{face_at, top_line, turn_flap};
-use glam::{DVec2, DVec3};
-use tsuru_core::hinges::Layers;
+use glam::DVec2;
 use tsuru_core::layer_order::{
     count_orders, flat_state_of, order_of_layers, solve, FlatState, Hinge, LayerDef, LayerError, LayerOrder, LayerProblem,
 };
-use tsuru_core::recording::{Folding, Gesture};
 
 fn rect(x0: f64, y0: f64, x1: f64, y1: f64) -> Vec<DVec2> {
     vec![DVec2::new(x0, y0), DVec2::new(x1, y0), DVec2::new(x1, y1), DVec2::new(x0, y1)]
@@ -165,23 +162,10 @@ fn a_non_convex_face_overlaps_only_where_it_is() {
     assert_eq!(problem.pairs, vec![(0, 2)]);
 }
 
-/// Tsuru's sheet creased along x = 1/2, its right half folded over as a hand
-/// folds it (a hinge fold towards the viewer).
-fn tsuru_book_fold() -> Folding {
-    let mut folding = Folding::default();
-    folding.commit(&Gesture::Crease(top_line([0.5, 0.0], [0.5, 1.0]))).unwrap();
-    folding.settle_finish();
-    let press = DVec3::new(0.9, 0.5, 0.0);
-    let flap = face_at(&folding.sheet, [0.9, 0.5]);
-    let (hinges, _) = folding.hinges(flap, press, false);
-    let edge = hinges.iter().find(|h| h.line.direction.x.abs() < 1e-9).expect("the midline is a hinge").edge;
-    turn_flap(&mut folding, flap, edge, Layers::Lifted, press, std::f64::consts::PI);
-    folding
-}
 
 #[test]
 fn tsuru_s_book_fold_solves_to_the_order_its_layers_give() {
-    let folding = tsuru_book_fold();
+    let folding = common::book_fold();
     let paper = &folding.sheet.paper;
     let state = flat_state_of(paper).expect("flat");
     assert_eq!(state.polygons.len(), 2);

@@ -3,7 +3,9 @@
 #![allow(dead_code)]
 
 use glam::{DVec2, DVec3};
-use tsuru_core::model::{Paper, LENGTH_TOLERANCE};
+use tsuru_core::layer_order::{flat_state_of, order_of_layers, solve, LayerDef, LayerProblem};
+use tsuru_core::model::{FaceId, Paper, LENGTH_TOLERANCE};
+use tsuru_core::recording::{Folding, Gesture};
 use tsuru_core::{Sheet, Wedge};
 
 /// The wedge of a line drawn between two points of the xy-plane, seen by an
@@ -184,4 +186,78 @@ pub fn turn_flap(
     let recorded = folding.end_rotation().unwrap();
     folding.settle_finish();
     recorded
+}
+
+/// Whether the layers as drawn are a valid order of the flat paper: every two
+/// overlapping faces at different heights, and the exact solver accepting
+/// the order as drawn (no crease's sense, no face through a fold, contradicted).
+pub fn layers_valid(paper: &Paper) -> Result<(), String> {
+    let state = flat_state_of(paper).ok_or("not flat")?;
+    let drawn = order_of_layers(paper);
+    let pairs = LayerProblem::new(&state, &LayerDef::default()).pairs.len();
+    if drawn.len() != pairs {
+        return Err(format!("{} of {pairs} overlapping pairs at one height", pairs - drawn.len()));
+    }
+    solve(&state, &drawn).map(|_| ()).map_err(|e| format!("{e:?}"))
+}
+
+/// The faces whose folded outline holds the world point `p` (seen from +z), from the top down.
+pub fn stack_at(paper: &Paper, p: DVec2) -> Vec<FaceId> {
+    let mut faces: Vec<FaceId> = (0..paper.faces.len() as FaceId)
+        .filter(|&f| {
+            let outline: Vec<DVec2> = paper.faces[f as usize].vertices.iter().map(|&v| paper.pos[v as usize].truncate()).collect();
+            let n = outline.len();
+            let sides: Vec<f64> = (0..n).map(|k| (outline[(k + 1) % n] - outline[k]).perp_dot(p - outline[k])).collect();
+            sides.iter().all(|&s| s > 1e-9) || sides.iter().all(|&s| s < -1e-9)
+        })
+        .collect();
+    faces.sort_by_key(|&f| std::cmp::Reverse(paper.faces[f as usize].layer * if paper.face_normal(f).z < 0.0 { -1 } else { 1 }));
+    faces
+}
+
+/// The topmost face whose folded outline holds the world point `p`.
+pub fn top_face_at(paper: &Paper, p: DVec2) -> FaceId {
+    stack_at(paper, p)[0]
+}
+
+/// The four creases of a base precreased from above (the diagonals valley
+/// when `diagonals_valley`, the midlines the other way), then the collapse
+/// pressed at `press` whose landing `pick` chooses, committed as the page does.
+pub fn precreased_base(diagonals_valley: bool, press: [f64; 2], pick: impl Fn(DVec3) -> bool) -> Folding {
+    let mut folding = Folding::default();
+    let (d, m) = if diagonals_valley { (1, -1) } else { (-1, 1) };
+    for (a, b, sense) in [([0.0, 0.0], [1.0, 1.0], d), ([1.0, 0.0], [0.0, 1.0], d), ([0.5, 0.0], [0.5, 1.0], m), ([0.0, 0.5], [1.0, 0.5], m)] {
+        folding.commit(&Gesture::fold_line(top_line(a, b), sense)).unwrap();
+    }
+    folding.settle_finish();
+    let f = face_at(&folding.sheet, press);
+    let (op, _) = folding
+        .plan_collapses(f, DVec3::new(press[0], press[1], 0.0))
+        .into_iter()
+        .find(|(_, landing)| pick(*landing))
+        .expect("the collapse");
+    folding.commit(&Gesture::Recorded(op)).unwrap();
+    folding.settle_finish();
+    folding
+}
+
+/// The preliminary (square) base: valley diagonals and mountain midlines
+/// from above, the corner (1, 1) taken down onto (0, 0); corners at the
+/// origin, the sheet's centre at (½, ½).
+pub fn preliminary_base() -> Folding {
+    precreased_base(true, [0.95, 0.9], |landing| landing.length() < 0.15)
+}
+
+/// The sheet creased along x = ½ and its right half folded over onto the
+/// left as a hand folds it (a hinge fold towards the viewer).
+pub fn book_fold() -> Folding {
+    let mut folding = Folding::default();
+    folding.commit(&Gesture::Crease(top_line([0.5, 0.0], [0.5, 1.0]))).unwrap();
+    folding.settle_finish();
+    let press = DVec3::new(0.9, 0.5, 0.0);
+    let flap = face_at(&folding.sheet, [0.9, 0.5]);
+    let (hinges, _) = folding.hinges(flap, press, false);
+    let edge = hinges.iter().find(|h| h.line.direction.x.abs() < 1e-9).expect("the midline is a hinge").edge;
+    turn_flap(&mut folding, flap, edge, tsuru_core::hinges::Layers::Lifted, press, std::f64::consts::PI);
+    folding
 }
