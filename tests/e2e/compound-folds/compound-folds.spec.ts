@@ -61,6 +61,18 @@ async function drawTableLine(page: Page, from: Point2, to: Point2): Promise<void
   await settle(page);
 }
 
+/** With the Fold tool making a compound fold: a press at the table point `press`, a straight drag to `onto`, previewed, let go. */
+async function compoundDrag(page: Page, press: Point2, onto: Point2): Promise<void> {
+  const from = await screenOfTable(page, press);
+  const to = await screenOfTable(page, onto);
+  await page.mouse.move(from[0], from[1]);
+  await page.mouse.down();
+  await page.mouse.move(to[0], to[1], { steps: 16 });
+  await expect.poll(() => page.evaluate(() => window.tsuru.tool().state)).toBe('fold.compounding');
+  await page.mouse.up();
+  await settle(page);
+}
+
 /**
  * Where a table point goes when the petal-folded base turns over: half a turn
  * about the vertical line through the middle of the model (from x = 0 to the
@@ -90,14 +102,7 @@ test('petal folds by one drag each: the front flap lifts and its sides fold in, 
   const line = 0.5 + K;
   const shift = line - press[0] - press[1];
   const landing: Point2 = [press[0] + shift, press[1] + shift];
-  const from = await screenOfTable(page, press);
-  const to = await screenOfTable(page, landing);
-  await page.mouse.move(from[0], from[1]);
-  await page.mouse.down();
-  await page.mouse.move(to[0], to[1], { steps: 16 });
-  await expect.poll(() => page.evaluate(() => window.tsuru.tool().state)).toBe('fold.compounding');
-  await page.mouse.up();
-  await settle(page);
+  await compoundDrag(page, press, landing);
   const op = (await page.evaluate(() => window.tsuru.ops())).at(-1)!;
   expect(op).toMatchObject({ kind: 'compoundFold', fold: 'petal' });
   await expect(page.locator('#steps')).toContainText('Petal fold');
@@ -115,14 +120,7 @@ test('petal folds by one drag each: the front flap lifts and its sides fold in, 
   // Turned over, the same drag on the other side: the bird base.
   await page.locator('#turn-over').click();
   await settle(page);
-  const from2 = await screenOfTable(page, mirrored(press));
-  const to2 = await screenOfTable(page, mirrored(landing));
-  await page.mouse.move(from2[0], from2[1]);
-  await page.mouse.down();
-  await page.mouse.move(to2[0], to2[1], { steps: 16 });
-  await expect.poll(() => page.evaluate(() => window.tsuru.tool().state)).toBe('fold.compounding');
-  await page.mouse.up();
-  await settle(page);
+  await compoundDrag(page, mirrored(press), mirrored(landing));
   expect((await page.evaluate(() => window.tsuru.ops())).map((o) => o.kind).slice(-3)).toEqual(['compoundFold', 'turnOver', 'compoundFold']);
   const birdCorners = await Promise.all(([[0, 0], [1, 0], [1, 1], [0, 1]] as const).map((c) => whereIs(page, c)));
   const top = mirrored([line, line]);
@@ -149,14 +147,7 @@ test('an open sink of the square base\'s closed point by one drag: the point tur
   await drawTableLine(page, [at - 0.5, 0.5], [0.5, at - 0.5]);
   await page.locator('#fold-kind').selectOption('openSink');
   // The point pressed near its tip and pushed straight down across the line to where its tip goes.
-  const from = await screenOfTable(page, [0.45, 0.41]);
-  const to = await screenOfTable(page, [at - 0.41, at - 0.45]);
-  await page.mouse.move(from[0], from[1]);
-  await page.mouse.down();
-  await page.mouse.move(to[0], to[1], { steps: 16 });
-  await expect.poll(() => page.evaluate(() => window.tsuru.tool().state)).toBe('fold.compounding');
-  await page.mouse.up();
-  await settle(page);
+  await compoundDrag(page, [0.45, 0.41], [at - 0.41, at - 0.45]);
   expect((await page.evaluate(() => window.tsuru.ops())).at(-1)).toMatchObject({ kind: 'compoundFold', fold: 'openSink' });
   await expect(page.locator('#steps')).toContainText('Open sink');
   // The centre of the sheet is now inside, at its mirror across the line; the corners stay; flat.
