@@ -215,21 +215,37 @@ pub fn order_by_depth(paper: &mut Paper, view: DVec3) {
 }
 
 /// FOLD `faceOrders`: `[f, g, s]` for every pair of stacked faces, s = +1 when
-/// f lies above g on the side g's normal points to, −1 below.
+/// f lies above g on the side g's normal points to, −1 below. Candidates come from a sweep over the faces' boxes (sorted by their
+/// lowest x), so the work grows with the pairs that come near each other,
+/// not with the square of the faces; the pairs are listed in handle order.
 pub fn face_orders(paper: &Paper) -> Vec<[i32; 3]> {
-    let face_count = paper.faces.len() as FaceId;
+    let boxes = face_boxes(paper, PLANE_DISTANCE);
+    let mut by_x: Vec<FaceId> = (0..paper.faces.len() as FaceId).collect();
+    by_x.sort_by(|&f, &g| boxes[f as usize].0.x.total_cmp(&boxes[g as usize].0.x));
+    let mut pairs = Vec::new();
+    for (k, &f) in by_x.iter().enumerate() {
+        let (lo, hi) = boxes[f as usize];
+        for &g in &by_x[k + 1..] {
+            let (glo, ghi) = boxes[g as usize];
+            if glo.x > hi.x {
+                break;
+            }
+            if glo.y <= hi.y && lo.y <= ghi.y && glo.z <= hi.z && lo.z <= ghi.z {
+                pairs.push((f.min(g), f.max(g)));
+            }
+        }
+    }
+    pairs.sort_unstable();
     let mut orders = Vec::new();
-    for f in 0..face_count {
-        for g in f + 1..face_count {
-            if !stacked(paper, f, g) {
-                continue;
-            }
-            let ng = paper.face_normal(g);
-            let f_offset = paper.faces[f as usize].layer * facing(paper.face_normal(f), ng);
-            let g_offset = paper.faces[g as usize].layer;
-            if f_offset != g_offset {
-                orders.push([f as i32, g as i32, if f_offset > g_offset { 1 } else { -1 }]);
-            }
+    for (f, g) in pairs {
+        if !stacked(paper, f, g) {
+            continue;
+        }
+        let ng = paper.face_normal(g);
+        let f_offset = paper.faces[f as usize].layer * facing(paper.face_normal(f), ng);
+        let g_offset = paper.faces[g as usize].layer;
+        if f_offset != g_offset {
+            orders.push([f as i32, g as i32, if f_offset > g_offset { 1 } else { -1 }]);
         }
     }
     orders
