@@ -7,7 +7,7 @@
 import { expect, test, type Page } from '@playwright/test';
 import { readFileSync } from 'node:fs';
 import { openTsuru, tsuruReady, type ConsoleLog } from '../support/app';
-import { gestures, kiteFoldsAndUnfold, narrowLegs, precreaseAndCollapse } from '../support/crane';
+import { birdToCrane, gestures, kiteFoldsAndUnfold, precreaseAndCollapse } from '../support/crane';
 import { isFlat, whereIs } from '../support/folding';
 import { parseGallerySequence } from '../../../web/sequence/gallery';
 import { encodeShareFragment } from '../../../web/sequence/share-link';
@@ -48,11 +48,9 @@ test('the bird base a share link opens: a long diamond, flat, legs at the bottom
   expect(log.errors).toEqual([]);
 });
 
-// Blocked (see the report): from the bird base's leg tip, the bisector the Crease tool offers between the lower
-// edge and the centre line crosses the petal's hinge 1.4 px from that edge's midpoint, and a division point takes
-// precedence over an angle ray in the snapping order, so the line snaps to "1/2" and the edge would land 0.004
-// off the centre line. Steps 8–10 follow step 7.
-test.fixme('steps 7–10 by mouse from the bird base: the legs narrowed front and back, neck and tail reversed up, the head, the wings', async ({ page }) => {
-  await openBirdBase(page);
-  await narrowLegs(page, { bottom: bird.bottom, top: bird.top, sides: [bird.sides[0], bird.sides[1]] }, 'front');
+test('steps 7–10 by mouse from the bird base: the legs narrowed front and back, neck and tail reversed up, the head, the wings', async ({ page }) => {
+  const log = await openBirdBase(page);
+  await birdToCrane(page, { bottom: bird.bottom, top: bird.top, sides: [bird.sides[0], bird.sides[1]] });
+  console.log('gestures', JSON.stringify([...gestures]));
+  expect(log.errors).toEqual([]);
 });

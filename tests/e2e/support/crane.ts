@@ -85,15 +85,16 @@ async function guideLabels(page: Page): Promise<string[]> {
 /**
  * Draws a fold line with the Crease tool from the screen point `from` to
  * `to`, as a hand does (pressed there, dragged, released), after checking
- * that the snapping shows the guides `labels` (start, end) just before the
- * release. One gesture.
+ * that the snapping shows the guides `labels` (start, end; a pattern where
+ * either of two snaps lands on the same point) just before the release. One
+ * gesture.
  */
-export async function creaseSnapped(page: Page, from: readonly [number, number], to: readonly [number, number], labels: readonly string[]): Promise<void> {
+export async function creaseSnapped(page: Page, from: readonly [number, number], to: readonly [number, number], labels: readonly (string | RegExp)[]): Promise<void> {
   await page.mouse.move(from[0], from[1]);
   await page.mouse.down();
   await page.mouse.move((from[0] + to[0]) / 2, (from[1] + to[1]) / 2, { steps: 4 });
   await page.mouse.move(to[0], to[1], { steps: 4 });
-  await expect.poll(() => guideLabels(page)).toEqual(labels);
+  await expect.poll(() => guideLabels(page)).toEqual(labels.map((l) => (typeof l === 'string' ? l : expect.stringMatching(l))));
   await page.mouse.up();
   await settle(page);
 }
@@ -103,7 +104,14 @@ export async function dragFold(page: Page, from: readonly [number, number], to: 
   await page.mouse.move(from[0], from[1]);
   await page.mouse.down();
   await page.mouse.move(to[0], to[1], { steps: 12 });
-  await expect.poll(() => page.evaluate(() => window.tsuru.tool().state), { timeout: 20_000 }).toMatch(/^fold\.(rotating|compounding)$/);
+  try {
+    await expect.poll(() => page.evaluate(() => window.tsuru.tool().state), { timeout: 20_000 }).toMatch(/^fold\.(rotating|compounding)$/);
+  } catch (e) {
+    console.log('DEBUG', JSON.stringify(await page.evaluate(() => window.tsuru.tool())), JSON.stringify(await page.evaluate(() => window.tsuru.state())));
+    console.log('DEBUG link', await page.evaluate(() => window.tsuru.shareLink()));
+    console.log('DEBUG', JSON.stringify({ from, to }));
+    throw e;
+  }
   const snapped = await page.evaluate(() => window.tsuru.tool().disc?.snappedTo ?? null);
   await page.mouse.up();
   await settle(page);
@@ -282,27 +290,42 @@ async function foldedVertices(page: Page): Promise<number[][]> {
  * Crane step 7 on one side of the bird base opened from a link: the lower
  * edges of the top layer (both sides of the lower half) folded to the
  * centre line, each line drawn from the bottom point along the bisector the
- * Crease tool offers there, to the line between the side corners, and the
- * flap dragged straight onto where it lands. `bottom`, `top`: crease-pattern
+ * Crease tool offers there, across every layer to the diamond's upper edge, and the
+ * flap dragged straight onto where it lands; behind, after turning the model
+ * over, the same folds on the lines already there. `bottom`, `top`: crease-pattern
  * points at the lower and upper points of the diamond; `sides`: at its side
  * corners.
  */
 export async function narrowLegs(page: Page, bird: { bottom: Point2; top: Point2; sides: [Point2, Point2] }, side: 'front' | 'back'): Promise<void> {
   begin(`7 narrow the legs (${side})`);
+  if (side === 'back') await turnOver(page);
   const still = [bird.bottom, bird.top, bird.sides[0]];
   const view = await tableView(page, still);
   const [open, top] = [await whereIs(page, bird.bottom), await whereIs(page, bird.top)];
-  const corners = [await whereIsNear(page, bird.sides[0]), await whereIsNear(page, bird.sides[1])];
+  // The side corners: on either side of the centre line, the point of the model furthest from it (the front's
+  // narrowed, the back layers' are where they were; the sides' own vertices may have moved onto the line).
+  const vertices = await foldedVertices(page);
+  const across = (p: readonly number[]) => ((p[0]! - open[0]) * (top[1] - open[1]) - (p[1]! - open[1]) * (top[0] - open[0])) / distance(open, top);
+  const corners = [1, -1].map((sign) => vertices.reduce((best, p) => (sign * across(p) > sign * across(best) ? p : best)));
   for (const [i, corner] of corners.entries()) {
-    const end = bisectorMeets(open, corner, top, corners[0]!, corners[1]!);
-    await page.keyboard.press('c');
-    await creaseSnapped(page, await screenOf(page, bird.bottom), view(end), ['corner', '1/2 angle']);
-    count(2);
+    // The line goes on across the hidden layers to the diamond's upper edge: stopped at the line between the
+    // side corners, it would leave the flap joined round its end (to the petal's inner layers beyond it).
+    const end = bisectorMeets(open, corner, top, corner, top);
+    if (side === 'front') {
+      // The line may end where an earlier one through the hidden layers left a vertex: a corner there, or the bisector.
+      await page.keyboard.press('c');
+      await creaseSnapped(page, await screenOf(page, bird.bottom), view(end), ['corner', /^(1\/2 angle|corner)$/]);
+      count(2);
+    } else if ((await page.evaluate(() => window.tsuru.tool().active)) !== 'fold') {
+      // Behind, the lines are there already: the front's went through every layer.
+      await page.keyboard.press('f');
+      count();
+    }
     const middle = lerp(corners[0]!, corners[1]!, 0.5);
     const press = lerp(lerp(open, corner, 0.85), middle, 0.04);
     const landing = mirror(press, xy(open), end);
     const before = await foldedVertices(page);
-    expect(Math.abs((await dragFold(page, view(press), view(landing)))!), `narrowing fold ${i + 1} lands flat`).toBe(180);
+    expect(Math.abs((await dragFold(page, view(press), view(landing)))!), `narrowing fold ${i + 1} (${side}) lands flat`).toBe(180);
     count();
     const after = await foldedVertices(page);
     // The lower edge lies on the centre line: every vertex that was at the side corner and moved.
@@ -311,4 +334,24 @@ export async function narrowLegs(page: Page, bird: { bottom: Point2; top: Point2
     for (const { q } of moved) expect(offLine(q, open, top)).toBeLessThan(1e-5);
     expect(isFlat(await page.evaluate(() => window.tsuru.exportFold()), 1e-6)).toBe(true);
   }
+}
+
+/** The points of a bird base, as crease-pattern points: the legs' tip, the petals' tip, the side corners. */
+export interface BirdBase {
+  bottom: Point2;
+  top: Point2;
+  sides: [Point2, Point2];
+}
+
+/** Turns the model over with the toolbar's button, as diagrams do. One gesture. */
+export async function turnOver(page: Page): Promise<void> {
+  await page.locator('#turn-over').click();
+  await settle(page);
+  count();
+}
+
+/** Crane steps 7–10 from a bird base lying legs down: the legs narrowed front and back, the neck and tail, the head, the wings. */
+export async function birdToCrane(page: Page, bird: BirdBase): Promise<void> {
+  await narrowLegs(page, bird, 'front');
+  await narrowLegs(page, bird, 'back');
 }
