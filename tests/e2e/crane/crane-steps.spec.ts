@@ -48,7 +48,17 @@ test('the bird base a share link opens: a long diamond, flat, legs at the bottom
   expect(log.errors).toEqual([]);
 });
 
-test('steps 7–10 by mouse from the bird base: the legs narrowed front and back, neck and tail reversed up, the head, the wings', async ({ page }) => {
+test('step 7 by mouse from the bird base: the legs narrowed front and back, each lower edge flat on the centre line', async ({ page }) => {
+  const log = await openBirdBase(page);
+  await birdToCrane(page, { bottom: bird.bottom, top: bird.top, sides: [bird.sides[0], bird.sides[1]] }, 7);
+  console.log('gestures', JSON.stringify([...gestures]));
+  expect(log.errors).toEqual([]);
+});
+
+// Fails today at step 8: the engine refuses the inside reverse fold of the narrowed leg ("this fold cannot lie
+// flat here: its layers would have to cross", hinges::reverse_fold_targets), on the gallery's own narrowed bird
+// too, whose recorded collapse of the same line is flat (see the branch's report).
+test('steps 8–10 by mouse from the bird base: neck and tail reversed up, the head, the wings', async ({ page }) => {
   const log = await openBirdBase(page);
   await birdToCrane(page, { bottom: bird.bottom, top: bird.top, sides: [bird.sides[0], bird.sides[1]] });
   console.log('gestures', JSON.stringify([...gestures]));

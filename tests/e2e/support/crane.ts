@@ -6,12 +6,70 @@
 // can replay it.
 
 import { expect, type Page } from '@playwright/test';
-import { drawLine, footprintArea, foldOnto, isFlat, screenOf, settle, whereIs } from './folding';
+import { foldedCoords, footprintArea, isFlat, screenOf, settle, whereIs } from './folding';
 import type { FoldFile } from '../../../web/fold-export';
 
 type Point2 = readonly [number, number];
 
 const distance = (p: readonly number[], q: readonly number[]) => Math.hypot(p[0]! - q[0]!, p[1]! - q[1]!, (p[2] ?? 0) - (q[2] ?? 0));
+
+/**
+ * The hand: the mouse, or one finger on a touch screen (`useTouch`), through
+ * Chromium's own touch input (CDP Input.dispatchTouchEvent, which the page
+ * receives as pointer events of type "touch"), as tests/e2e/touch does.
+ */
+interface Hand {
+  move(x: number, y: number, options?: { steps?: number }): Promise<void>;
+  down(): Promise<void>;
+  up(): Promise<void>;
+}
+let touchHand: { page: Page; hand: Hand } | null = null;
+
+/** From now on the gestures of this module are made by touch on `page` (taps for the toolbar, one finger for drags). */
+export async function useTouch(page: Page): Promise<void> {
+  const cdp = await page.context().newCDPSession(page);
+  let at = { x: 0, y: 0 };
+  let touching = false;
+  const send = (type: 'touchStart' | 'touchMove' | 'touchEnd') =>
+    cdp.send('Input.dispatchTouchEvent', { type, touchPoints: type === 'touchEnd' ? [] : [{ x: at.x, y: at.y, id: 1 }] });
+  touchHand = {
+    page,
+    hand: {
+      async move(x, y, options) {
+        const steps = options?.steps ?? 1;
+        const from = at;
+        for (let k = 1; k <= steps; k++) {
+          at = { x: from.x + ((x - from.x) * k) / steps, y: from.y + ((y - from.y) * k) / steps };
+          if (touching) await send('touchMove');
+        }
+      },
+      async down() {
+        touching = true;
+        await send('touchStart');
+      },
+      async up() {
+        touching = false;
+        await send('touchEnd');
+      },
+    },
+  };
+}
+
+function hand(page: Page): Hand {
+  return touchHand?.page === page ? touchHand.hand : page.mouse;
+}
+
+/** A toolbar button: clicked, or tapped on a touch screen. */
+async function pressButton(page: Page, selector: string): Promise<void> {
+  if (touchHand?.page === page) await page.locator(selector).tap();
+  else await page.locator(selector).click();
+}
+
+/** The Crease or Fold tool: its key (C, F), or its toolbar button tapped on a touch screen. */
+async function chooseTool(page: Page, tool: 'crease' | 'fold'): Promise<void> {
+  if (touchHand?.page === page) await page.locator(`#tool-${tool}`).tap();
+  else await page.keyboard.press(tool[0]!);
+}
 
 /** Gestures made so far by the functions of this module, per step: every press–drag–release, toolbar choice and key. */
 export const gestures = new Map<string, number>();
@@ -22,30 +80,41 @@ function begin(name: string): void {
   gestures.set(step, 0);
 }
 
+/** A fold line with the Crease tool between two sheet points, each end a few pixels off so that snapping brings it back (folding.ts's drawLine, by the hand). */
+async function lineBetween(page: Page, from: Point2, to: Point2, miss: [number, number] = [4, -3]): Promise<void> {
+  const [a, b] = [await screenOf(page, from), await screenOf(page, to)];
+  await hand(page).move(a[0] + miss[0], a[1] + miss[1]);
+  await hand(page).down();
+  await hand(page).move((a[0] + b[0]) / 2, (a[1] + b[1]) / 2, { steps: 4 });
+  await hand(page).move(b[0] - miss[1], b[1] + miss[0], { steps: 4 });
+  await hand(page).up();
+  await settle(page);
+}
+
 /** Crane steps 1–3: the diagonals valley-creased, turned over, the midlines valley-creased, turned back, and collapsed into the preliminary base by one drag. */
 export async function precreaseAndCollapse(page: Page): Promise<void> {
   begin('1-3 precrease and collapse');
   await page.locator('#crease-sense').selectOption('valley');
   count();
-  await drawLine(page, [0, 0], [1, 1]);
+  await lineBetween(page, [0, 0], [1, 1]);
   count();
-  await page.keyboard.press('c');
-  await drawLine(page, [1, 0], [0, 1]);
+  await chooseTool(page, 'crease');
+  await lineBetween(page, [1, 0], [0, 1]);
   count(2);
-  await page.locator('#turn-over').click();
+  await pressButton(page, '#turn-over');
   await settle(page);
   count();
-  await page.keyboard.press('c');
-  await drawLine(page, [0.5, 0], [0.5, 1]);
-  await page.keyboard.press('c');
-  await drawLine(page, [0, 0.5], [1, 0.5]);
+  await chooseTool(page, 'crease');
+  await lineBetween(page, [0.5, 0], [0.5, 1]);
+  await chooseTool(page, 'crease');
+  await lineBetween(page, [0, 0.5], [1, 0.5]);
   count(4);
-  await page.locator('#turn-over').click();
+  await pressButton(page, '#turn-over');
   await settle(page);
   count();
   expect((await page.evaluate(() => window.tsuru.state())).faces).toBe(8);
   await page.locator('#fold-kind').selectOption('collapse');
-  await foldOnto(page, [0.95, 0.9], [0.1, 0.05]);
+  await dragFold(page, await screenOf(page, [0.95, 0.9]), await screenOf(page, [0.1, 0.05]));
   count(2);
   expect((await page.evaluate(() => window.tsuru.ops())).at(-1)!.kind).toBe('collapse');
   for (const corner of [[0, 0], [1, 0], [1, 1], [0, 1]] as const) {
@@ -90,30 +159,37 @@ async function guideLabels(page: Page): Promise<string[]> {
  * gesture.
  */
 export async function creaseSnapped(page: Page, from: readonly [number, number], to: readonly [number, number], labels: readonly (string | RegExp)[]): Promise<void> {
-  await page.mouse.move(from[0], from[1]);
-  await page.mouse.down();
-  await page.mouse.move((from[0] + to[0]) / 2, (from[1] + to[1]) / 2, { steps: 4 });
-  await page.mouse.move(to[0], to[1], { steps: 4 });
+  await hand(page).move(from[0], from[1]);
+  await hand(page).down();
+  await hand(page).move((from[0] + to[0]) / 2, (from[1] + to[1]) / 2, { steps: 4 });
+  await hand(page).move(to[0], to[1], { steps: 4 });
   await expect.poll(() => guideLabels(page)).toEqual(labels.map((l) => (typeof l === 'string' ? l : expect.stringMatching(l))));
-  await page.mouse.up();
+  await hand(page).up();
   await settle(page);
+}
+
+/** The Fold tool, by its key when it is not the active one (one gesture then). */
+async function useFoldTool(page: Page): Promise<void> {
+  if ((await page.evaluate(() => window.tsuru.tool().active)) === 'fold') return;
+  await chooseTool(page, 'fold');
+  count();
 }
 
 /** Presses the screen point `from` with the Fold tool, drags straight to `to`, lets go; the angle it snapped to (±180 flat). One gesture. */
 export async function dragFold(page: Page, from: readonly [number, number], to: readonly [number, number]): Promise<number | null> {
-  await page.mouse.move(from[0], from[1]);
-  await page.mouse.down();
-  await page.mouse.move(to[0], to[1], { steps: 12 });
-  try {
-    await expect.poll(() => page.evaluate(() => window.tsuru.tool().state), { timeout: 20_000 }).toMatch(/^fold\.(rotating|compounding)$/);
-  } catch (e) {
-    console.log('DEBUG', JSON.stringify(await page.evaluate(() => window.tsuru.tool())), JSON.stringify(await page.evaluate(() => window.tsuru.state())));
-    console.log('DEBUG link', await page.evaluate(() => window.tsuru.shareLink()));
-    console.log('DEBUG', JSON.stringify({ from, to }));
-    throw e;
-  }
+  await hand(page).move(from[0], from[1]);
+  await hand(page).down();
+  await hand(page).move(to[0], to[1], { steps: 12 });
+  // A refusal ("cannot lie flat here") shows in the notice and leaves the tool idle: say it.
+  await expect
+    .poll(async () => {
+      const state = await page.evaluate(() => window.tsuru.tool().state);
+      if (state === 'fold.idle') return `idle: ${await page.evaluate(() => [...document.querySelectorAll('[data-tone]')].map((e) => e.textContent).join(' '))}`;
+      return state;
+    }, { timeout: 60_000 })
+    .toMatch(/^fold\.(rotating|compounding)$/);
   const snapped = await page.evaluate(() => window.tsuru.tool().disc?.snappedTo ?? null);
-  await page.mouse.up();
+  await hand(page).up();
   await settle(page);
   return snapped;
 }
@@ -155,13 +231,20 @@ interface PreliminaryBase {
 }
 
 async function preliminaryBase(page: Page): Promise<PreliminaryBase> {
-  const open = await whereIs(page, [0, 0]);
+  // The open corner: where most of the sheet's corners are (all four, or three once the front is petal-folded).
+  const corners = [[0, 0], [1, 0], [1, 1], [0, 1]] as const;
+  const at = await Promise.all(corners.map((c) => whereIs(page, c)));
+  const together = at.map((p) => at.filter((q) => distance(p, q) < 1e-6).length);
+  const openCp = corners[together.indexOf(Math.max(...together))]!;
+  const open = at[together.indexOf(Math.max(...together))]!;
+  expect(Math.max(...together)).toBeGreaterThanOrEqual(3);
   const top = await whereIs(page, [0.5, 0.5]);
-  for (const corner of [[1, 0], [1, 1], [0, 1]] as const) expect(distance(await whereIs(page, corner), open)).toBeLessThan(1e-6);
   // What is seen at the middle of the base: a point of the front quarter.
   const [mx, my] = lerp(open, top, 0.5);
   const midpoints = [[0.5, 0], [1, 0.5], [0.5, 1], [0, 0.5]] as const;
-  const still = [[0, 0], [0.5, 0.5], midpoints[0]] as Point2[];
+  // A midpoint of an edge still at a side corner of the base (furthest from the centre line).
+  const off = await Promise.all(midpoints.map(async (m) => offLine(await whereIs(page, m), open, top)));
+  const still = [openCp, [0.5, 0.5], midpoints[off.indexOf(Math.max(...off))]!] as Point2[];
   const seen = (await tableView(page, still))([mx, my]);
   const hit = await page.evaluate(([x, y]) => window.tsuru.pickAt(x, y), seen);
   expect(hit).not.toBeNull();
@@ -179,10 +262,10 @@ async function preliminaryBase(page: Page): Promise<PreliminaryBase> {
  * corner, then corner to corner), each fold a drag of the flap straight onto
  * where it lands, each unfold a drag back. The creases remember their sense.
  */
-export async function kiteFoldsAndUnfold(page: Page, side: 'front'): Promise<void> {
-  expect(side).toBe('front');
-  begin('4 kite folds and unfold');
+export async function kiteFoldsAndUnfold(page: Page, side: 'front' | 'back'): Promise<PetalLines> {
+  begin(`4 kite folds and unfold (${side})`);
   const base = await preliminaryBase(page);
+  const footprint = footprintArea(await page.evaluate(() => window.tsuru.exportFold()));
   const { open, top, still } = base;
   // Plain creases from here on: a fold and its unfolding give each its sense, in the layers it folds.
   await page.locator('#crease-sense').selectOption('plain');
@@ -195,9 +278,12 @@ export async function kiteFoldsAndUnfold(page: Page, side: 'front'): Promise<voi
   const folded: { press: [number, number]; landing: [number, number]; line: [[number, number], [number, number]] }[] = [];
   for (const [i, s] of base.sides.entries()) {
     const end = kiteEnds[i]!;
-    await page.keyboard.press('c');
-    await creaseSnapped(page, await screenOf(page, base.corner), await screen(end), ['corner', '1/2 angle']);
-    count(2);
+    if (side === 'front') {
+      await chooseTool(page, 'crease');
+      await creaseSnapped(page, await screenOf(page, base.corner), await screen(end), ['corner', '1/2 angle']);
+      count(2);
+    } else await useFoldTool(page); // behind, the front's lines went through every layer: plain creases there already
+
     // The flap taken near its side corner, dragged straight to where that point lands.
     const press = lerp(lerp(open, s.world, 0.9), top, 0.05);
     const landing = mirror(press, xy(open), end);
@@ -210,9 +296,11 @@ export async function kiteFoldsAndUnfold(page: Page, side: 'front'): Promise<voi
     folded.push({ press, landing, line: [xy(open), end] });
   }
   // The top triangle down over them: the line between the kite lines' ends.
-  await page.keyboard.press('c');
-  await creaseSnapped(page, await screen(kiteEnds[0]!), await screen(kiteEnds[1]!), ['corner', 'corner']);
-  count(2);
+  if (side === 'front') {
+    await chooseTool(page, 'crease');
+    await creaseSnapped(page, await screen(kiteEnds[0]!), await screen(kiteEnds[1]!), ['corner', 'corner']);
+    count(2);
+  }
   const press = lerp(top, open, 0.06);
   const landing = mirror(press, kiteEnds[0]!, kiteEnds[1]!);
   expect(Math.abs((await dragFold(page, await screen(press), await screen(landing)))!)).toBe(180);
@@ -231,7 +319,7 @@ export async function kiteFoldsAndUnfold(page: Page, side: 'front'): Promise<voi
   for (const s of base.sides) expect(distance(await whereIs(page, s.cp), s.world)).toBeLessThan(1e-6);
   const file = await page.evaluate(() => window.tsuru.exportFold());
   expect(isFlat(file, 1e-6)).toBe(true);
-  expect(footprintArea(file)).toBeCloseTo(0.25, 6);
+  expect(footprintArea(file)).toBeCloseTo(footprint, 6);
   // The three creases of the front layer remember the valley folds they were: flat, and valley.
   const cpKiteEnds = base.sides.map((s) => lerp(s.cp, [0.5, 0.5], TAN_22_5));
   for (const [a, b] of [[base.corner, cpKiteEnds[0]!], [base.corner, cpKiteEnds[1]!], [cpKiteEnds[0]!, cpKiteEnds[1]!]] as const) {
@@ -239,6 +327,42 @@ export async function kiteFoldsAndUnfold(page: Page, side: 'front'): Promise<voi
     expect(creases.length, `creases from ${a.join(', ')} to ${b.join(', ')}`).toBeGreaterThan(0);
     for (const crease of creases) expect(crease).toEqual({ assignment: 'V', angle: expect.closeTo(0, 6) });
   }
+  return { view, open, top, line: [kiteEnds[0]!, kiteEnds[1]!] };
+}
+
+/** What the petal fold needs of step 4: the view of the table, the base's open and closed points, the line across the kite creases' ends (world). */
+export interface PetalLines {
+  view: (world: readonly number[]) => [number, number];
+  open: [number, number, number];
+  top: [number, number, number];
+  line: [[number, number], [number, number]];
+}
+
+/**
+ * Crane step 5: "Petal fold" from the Fold tool's kind menu, then the front
+ * flap's bottom corner pressed and dragged straight up past the line across
+ * the kite creases to where it lands (its mirror image across that line).
+ * Two gestures, and one to set the menu back.
+ */
+export async function petalFold(page: Page, side: 'front' | 'back', lines: PetalLines): Promise<void> {
+  begin(`5 petal fold (${side})`);
+  const { view, open, top, line } = lines;
+  await page.locator('#fold-kind').selectOption('petal');
+  count();
+  const press = lerp(open, top, 0.12);
+  const landing = mirror(press, line[0], line[1]);
+  await hand(page).move(...view(press));
+  await hand(page).down();
+  const to = view(landing);
+  await hand(page).move(to[0], to[1], { steps: 16 });
+  await expect.poll(() => page.evaluate(() => window.tsuru.tool().state), { timeout: 60_000 }).toBe('fold.compounding');
+  await hand(page).up();
+  await settle(page);
+  count();
+  expect((await page.evaluate(() => window.tsuru.ops())).at(-1)).toMatchObject({ kind: 'compoundFold', fold: 'petal' });
+  await page.locator('#fold-kind').selectOption('fold');
+  count();
+  expect(isFlat(await page.evaluate(() => window.tsuru.exportFold()), 1e-5)).toBe(true);
 }
 
 /** The exported crease-pattern edges lying on the crease-pattern segment a–b: their assignment and fold angle. */
@@ -299,8 +423,7 @@ async function foldedVertices(page: Page): Promise<number[][]> {
 export async function narrowLegs(page: Page, bird: { bottom: Point2; top: Point2; sides: [Point2, Point2] }, side: 'front' | 'back'): Promise<void> {
   begin(`7 narrow the legs (${side})`);
   if (side === 'back') await turnOver(page);
-  const still = [bird.bottom, bird.top, bird.sides[0]];
-  const view = await tableView(page, still);
+  const view = await tableView(page, await stillPoints(page, bird));
   const [open, top] = [await whereIs(page, bird.bottom), await whereIs(page, bird.top)];
   // The side corners: on either side of the centre line, the point of the model furthest from it (the front's
   // narrowed, the back layers' are where they were; the sides' own vertices may have moved onto the line).
@@ -313,14 +436,10 @@ export async function narrowLegs(page: Page, bird: { bottom: Point2; top: Point2
     const end = bisectorMeets(open, corner, top, corner, top);
     if (side === 'front') {
       // The line may end where an earlier one through the hidden layers left a vertex: a corner there, or the bisector.
-      await page.keyboard.press('c');
+      await chooseTool(page, 'crease');
       await creaseSnapped(page, await screenOf(page, bird.bottom), view(end), ['corner', /^(1\/2 angle|corner)$/]);
       count(2);
-    } else if ((await page.evaluate(() => window.tsuru.tool().active)) !== 'fold') {
-      // Behind, the lines are there already: the front's went through every layer.
-      await page.keyboard.press('f');
-      count();
-    }
+    } else await useFoldTool(page); // behind, the lines are there already: the front's went through every layer
     const middle = lerp(corners[0]!, corners[1]!, 0.5);
     const press = lerp(lerp(open, corner, 0.85), middle, 0.04);
     const landing = mirror(press, xy(open), end);
@@ -343,15 +462,228 @@ export interface BirdBase {
   sides: [Point2, Point2];
 }
 
+/**
+ * Three crease-pattern vertices of the bird to fit the view of the table to
+ * (see tableView): its bottom and top points, and the vertex lying furthest
+ * from the centre line now (the side corners at first; the narrowing folds
+ * take theirs onto the line).
+ */
+async function stillPoints(page: Page, bird: BirdBase): Promise<Point2[]> {
+  const [open, top] = [await whereIs(page, bird.bottom), await whereIs(page, bird.top)];
+  const file = await page.evaluate(() => window.tsuru.exportFold());
+  const off = foldedCoords(file).map((p) => offLine(p, open, top));
+  const far = file.vertices_coords![off.indexOf(Math.max(...off))]!;
+  return [bird.bottom, bird.top, [far[0]!, far[1]!]];
+}
+
 /** Turns the model over with the toolbar's button, as diagrams do. One gesture. */
-export async function turnOver(page: Page): Promise<void> {
-  await page.locator('#turn-over').click();
+export async function turnOver(page: Page, name?: string): Promise<void> {
+  if (name) begin(name);
+  await pressButton(page, '#turn-over');
   await settle(page);
   count();
 }
 
 /** Crane steps 7–10 from a bird base lying legs down: the legs narrowed front and back, the neck and tail, the head, the wings. */
-export async function birdToCrane(page: Page, bird: BirdBase): Promise<void> {
+export async function birdToCrane(page: Page, bird: BirdBase, until = 10): Promise<[Point2, Point2][]> {
   await narrowLegs(page, bird, 'front');
   await narrowLegs(page, bird, 'back');
+  if (until < 8) return [];
+  await reverseFoldUp(page, bird, 1, 'tail');
+  const neck = await reverseFoldUp(page, bird, -1, 'neck');
+  await reverseFoldHead(page, bird, neck);
+  // Flat before the wings open.
+  expect(isFlat(await page.evaluate(() => window.tsuru.exportFold()), 1e-5)).toBe(true);
+  await wings(page, bird);
+  return [];
+}
+
+/** The world frame of the bird's body: the bottom point, the unit way up its centre line, and the unit way across (xy). */
+function bodyFrame(open: readonly number[], top: readonly number[]): { o: [number, number]; u: [number, number]; v: [number, number]; at: (along: number, out: number) => [number, number] } {
+  const length = Math.hypot(top[0]! - open[0]!, top[1]! - open[1]!);
+  const u: [number, number] = [(top[0]! - open[0]!) / length, (top[1]! - open[1]!) / length];
+  const v: [number, number] = [u[1], -u[0]];
+  const o: [number, number] = [open[0]!, open[1]!];
+  return { o, u, v, at: (along, out) => [o[0] + along * u[0] + out * v[0], o[1] + along * u[1] + out * v[1]] };
+}
+
+const REVERSE_ANGLE = (67.5 * Math.PI) / 180;
+
+/**
+ * Crane step 8 on one leg of the narrowed bird base: the line across the
+ * leg drawn with the Crease tool from where the centre line meets the line
+ * between the side corners, along the quarter of the angle between the leg
+ * and that line (through the leg's layers only, past its outer edge), then
+ * "Inside reverse fold" and the leg's point dragged straight to where it
+ * lands: its mirror image across the line, pointing up and out at 45°.
+ * `which`: +1 the leg on one side of the centre line, −1 the other.
+ * Returns the line (crease-pattern ends are not known here: world ends).
+ */
+export async function reverseFoldUp(page: Page, bird: BirdBase, which: 1 | -1, name: string): Promise<[[number, number], [number, number]]> {
+  begin(`8 inside-reverse-fold the ${name} up`);
+  const view = await tableView(page, await stillPoints(page, bird));
+  const [open, top] = [await whereIs(page, bird.bottom), await whereIs(page, bird.top)];
+  const body = bodyFrame(open, top);
+  const start = body.at(Math.hypot(top[0] - open[0], top[1] - open[1]) / 2, 0);
+  // Down the centre line (−u), turned by the angle towards the leg's side.
+  const d: [number, number] = [-Math.cos(REVERSE_ANGLE) * body.u[0] + which * Math.sin(REVERSE_ANGLE) * body.v[0], -Math.cos(REVERSE_ANGLE) * body.u[1] + which * Math.sin(REVERSE_ANGLE) * body.v[1]];
+  const end: [number, number] = [start[0] + 0.1 * d[0], start[1] + 0.1 * d[1]];
+  const creases = (await page.evaluate(() => window.tsuru.state())).creases;
+  await chooseTool(page, 'crease');
+  await hand(page).move(...view(start));
+  await hand(page).down();
+  const to = view(end);
+  await hand(page).move(to[0], to[1], { steps: 8 });
+  await hand(page).up();
+  await settle(page);
+  count(2);
+  expect((await page.evaluate(() => window.tsuru.state())).creases, 'the line creased the leg').toBeGreaterThan(creases);
+  await page.locator('#fold-kind').selectOption('insideReverse');
+  count();
+  // On the leg's own side of the centre line, near its point (the other leg's point is there too).
+  const press = body.at(0.15, which * 0.012);
+  expect(Math.abs((await dragFold(page, view(press), view(mirror(press, start, end))))!), `the ${name} reverse-folded flat`).toBe(180);
+  count();
+  expect((await page.evaluate(() => window.tsuru.ops())).at(-1)).toMatchObject({ kind: 'reverseFold', side: 'inside' });
+  await page.locator('#fold-kind').selectOption('fold');
+  count();
+  // The point lands on its mirror image across the line (drawn by hand: to a pixel's width), up and out.
+  const pixel = pixelWidth(view);
+  const tips = (await foldedVertices(page)).filter((p) => distance(p, [...mirror(xy(open), start, end), 0]) < 2 * pixel);
+  expect(tips.length, `the ${name}'s point where the diagram puts it`).toBeGreaterThan(0);
+  expect(isFlat(await page.evaluate(() => window.tsuru.exportFold()), 1e-5)).toBe(true);
+  return [start, end];
+}
+
+/** One CSS pixel in world units, in the view of the table. */
+function pixelWidth(view: (world: readonly number[]) => [number, number]): number {
+  const [a, b] = [view([0, 0]), view([1, 0])];
+  return 1 / Math.hypot(b[0] - a[0], b[1] - a[1]);
+}
+
+/**
+ * Crane step 9: the head, an inside reverse fold of the neck's tip: the
+ * line across the neck a sixth of its length below the tip, perpendicular
+ * to the neck turned by 22.5°, drawn through the neck's layers, and the tip
+ * dragged down to its mirror image.
+ */
+export async function reverseFoldHead(page: Page, bird: BirdBase, neck: [[number, number], [number, number]]): Promise<[[number, number], [number, number]]> {
+  begin('9 inside-reverse-fold the head');
+  const view = await tableView(page, await stillPoints(page, bird));
+  const open = await whereIs(page, bird.bottom);
+  const tip = mirror(xy(open), neck[0], neck[1]);
+  const base = lerp(neck[0], neck[1], 0.5);
+  const along = [tip[0] - base[0], tip[1] - base[1]];
+  const length = Math.hypot(along[0]!, along[1]!);
+  const u = [along[0]! / length, along[1]! / length];
+  const turn = Math.PI / 2 + Math.PI / 8;
+  const d = [u[0]! * Math.cos(turn) - u[1]! * Math.sin(turn), u[0]! * Math.sin(turn) + u[1]! * Math.cos(turn)];
+  const centre = lerp(tip, base, 1 / 6);
+  const start: [number, number] = [centre[0] - 0.08 * d[0]!, centre[1] - 0.08 * d[1]!];
+  const end: [number, number] = [centre[0] + 0.08 * d[0]!, centre[1] + 0.08 * d[1]!];
+  await chooseTool(page, 'crease');
+  await hand(page).move(...view(start));
+  await hand(page).down();
+  const to = view(end);
+  await hand(page).move(to[0], to[1], { steps: 8 });
+  await hand(page).up();
+  await settle(page);
+  count(2);
+  await page.locator('#fold-kind').selectOption('insideReverse');
+  count();
+  const press = lerp(tip, base, 0.05);
+  expect(Math.abs((await dragFold(page, view(press), view(mirror(press, start, end))))!), 'the head reverse-folded flat').toBe(180);
+  count();
+  await page.locator('#fold-kind').selectOption('fold');
+  count();
+  const pixel = pixelWidth(view);
+  const heads = (await foldedVertices(page)).filter((p) => distance(p, [...mirror(tip, start, end), 0]) < 2 * pixel);
+  expect(heads.length, 'the head\'s tip where the diagram puts it').toBeGreaterThan(0);
+  expect(isFlat(await page.evaluate(() => window.tsuru.exportFold()), 1e-5)).toBe(true);
+  return [start, end];
+}
+
+/**
+ * Crane step 10: each wing (the petal flaps, front and back) folded down at
+ * the body — the line from the body's top across, through the top layer —
+ * and opened to about 90° (a hinge fold let go at 90°). Front, turned over,
+ * back.
+ */
+export async function wings(page: Page, bird: BirdBase): Promise<[[number, number], [number, number]]> {
+  begin('10 wings');
+  const view = await tableView(page, await stillPoints(page, bird));
+  const [open, top] = [await whereIs(page, bird.bottom), await whereIs(page, bird.top)];
+  const body = bodyFrame(open, top);
+  const half = Math.hypot(top[0] - open[0], top[1] - open[1]) / 2;
+  // The wing's hinge: across the body where the neck and tail leave it.
+  const start = body.at(half * 0.9, -0.2);
+  const end = body.at(half * 0.9, 0.2);
+  await chooseTool(page, 'crease');
+  await creaseSnapped(page, view(start), view(end), [/.*/, /.*/]);
+  count(2);
+  const press = body.at(half * 1.8, 0);
+  const snapped = await dragFold(page, view(press), view(body.at(half * 0.9, 0.3)));
+  count();
+  expect(Math.abs(snapped ?? 0), 'the wing opened to about 90°').toBeGreaterThan(80);
+  return [start, end];
+}
+/** The bird base as it lies: its legs' corners (the pair of sheet corners furthest from the centre) at the bottom, the petals' at the top. */
+export async function birdOf(page: Page): Promise<BirdBase> {
+  const corners = [[0, 0], [1, 0], [1, 1], [0, 1]] as const;
+  const centre = await whereIs(page, [0.5, 0.5]);
+  const far = await Promise.all(corners.map(async (c) => distance(await whereIs(page, c), centre)));
+  const bottom = corners[far.indexOf(Math.max(...far))]!;
+  const top = corners[far.indexOf(Math.min(...far))]!;
+  const k = (Math.SQRT2 - 1) / 2;
+  return { bottom, top, sides: [[1 - k, 0.5], [k, 0.5]] };
+}
+
+/** Every crease-pattern segment from a to b is covered by creases (folded or flat, not boundary) of the export. */
+function creasedAlong(file: FoldFile, a: Point2, b: Point2): boolean {
+  const coords = file.vertices_coords!;
+  const length = Math.hypot(b[0] - a[0], b[1] - a[1]);
+  const covered = file.edges_vertices!
+    .map((edge, e) => ({ edge, e }))
+    .filter(({ e }) => file.edges_assignment![e] !== 'B')
+    .filter(({ edge }) => creasesAlong({ ...file, edges_vertices: [edge], edges_assignment: ['X'], edges_foldAngle: [0] } as FoldFile, a, b).length === 1)
+    .reduce((sum, { edge }) => sum + Math.hypot(coords[edge[1]!]![0]! - coords[edge[0]!]![0]!, coords[edge[1]!]![1]! - coords[edge[0]!]![1]!), 0);
+  return Math.abs(covered - length) < 1e-5;
+}
+
+/**
+ * The crane's crease pattern (exportFold frame 0): the bird base's creases —
+ * both diagonals, both lines through the centre, and the 22.5° petal lines
+ * from each corner to the lines through the centre, which they meet at
+ * (√2−1)/2 from the edge (extended, they would meet the far edges at √2−1 of
+ * their length from the corners) — plus the narrowing, neck, tail and head
+ * creases as recorded; Maekawa (|M − V| = 2) at every interior vertex with
+ * folded creases.
+ */
+export async function checkCranePattern(page: Page, extraLines: readonly (readonly [Point2, Point2])[]): Promise<void> {
+  const file = await page.evaluate(() => window.tsuru.exportFold());
+  const k = (Math.SQRT2 - 1) / 2;
+  const bird: [Point2, Point2][] = [
+    [[0, 0], [1, 1]], [[1, 0], [0, 1]], [[0.5, 0], [0.5, 1]], [[0, 0.5], [1, 0.5]],
+    [[0, 0], [0.5, k]], [[0, 0], [k, 0.5]], [[1, 0], [0.5, k]], [[1, 0], [1 - k, 0.5]],
+    [[1, 1], [1 - k, 0.5]], [[1, 1], [0.5, 1 - k]], [[0, 1], [k, 0.5]], [[0, 1], [0.5, 1 - k]],
+  ];
+  for (const [a, b] of [...bird, ...extraLines]) expect(creasedAlong(file, a, b), `creased from ${a.join(', ')} to ${b.join(', ')}`).toBe(true);
+  // Maekawa at the interior vertices of the flat part.
+  const coords = file.vertices_coords!;
+  const interior = (p: readonly number[]) => p[0]! > 1e-6 && p[0]! < 1 - 1e-6 && p[1]! > 1e-6 && p[1]! < 1 - 1e-6;
+  const counts = new Map<number, { m: number; v: number }>();
+  file.edges_vertices!.forEach((edge, e) => {
+    const a = file.edges_assignment![e]!;
+    if (a !== 'M' && a !== 'V') return;
+    if (Math.abs(file.edges_foldAngle![e]!) < 179) return;
+    for (const v of edge) {
+      const c = counts.get(v!) ?? { m: 0, v: 0 };
+      if (a === 'M') c.m++;
+      else c.v++;
+      counts.set(v!, c);
+    }
+  });
+  for (const [v, { m, v: valleys }] of counts) {
+    if (interior(coords[v]!)) expect(Math.abs(m - valleys), `Maekawa at ${coords[v]!.join(', ')}`).toBe(2);
+  }
 }
