@@ -22,7 +22,11 @@ use crate::model::{EdgeId, FaceId, Paper};
 /// Most lines of precreases tried together (2^this choices).
 pub const MAX_LINES: usize = 12;
 /// Vertices within this (world units) of each other from all their faces: the walks agree.
-const AGREEMENT: f64 = 1e-7;
+/// The walks compose reflections across creases as they lie, and a hand-folded model's creases carry
+/// the springs' noise (relative length errors of 1e-5): reflected across eight of them, round the point
+/// of the crane's narrowed leg, its tip lands 1.0e-5 apart. The tolerance of a line of creases
+/// (`crate::hinges::LINE_TOLERANCE`); a wrong choice of creases lands orders of magnitude further off.
+const AGREEMENT: f64 = crate::hinges::LINE_TOLERANCE;
 
 /// A flat state the precreases can collapse into.
 #[derive(Clone, Debug, PartialEq)]

@@ -372,8 +372,10 @@ pub fn moving_faces(paper: &Paper, f: FaceId, line: &CreaseLine, layers: Layers,
 /// false), the tip turns in between the layers of the flap; outside, it
 /// wraps round them. Either way every layer of the tip is mirrored across
 /// the line, so each crease of the line that bounds the tip folds flat, to
-/// the side the tip goes, and every folded crease inside the tip (the spine
-/// of the point) turns over: a mirror image swaps valley and mountain.
+/// the side the tip goes, and every folded crease joining the tip's two
+/// halves (the spine of the point) turns over: a mirror image swaps valley
+/// and mountain. A folded crease within one half (the narrowing folds of a
+/// crane's leg) keeps its fold: that half turns as one.
 pub fn reverse_fold_targets(paper: &Paper, f: FaceId, line: &CreaseLine, outside: bool) -> Result<(FaceId, Vec<(EdgeId, f64)>), HingeError> {
     let pi = std::f64::consts::PI;
     let tip = flap_about(paper, f, line).ok_or(HingeError::NotAHinge)?;
@@ -409,10 +411,15 @@ pub fn reverse_fold_targets(paper: &Paper, f: FaceId, line: &CreaseLine, outside
         let front = paper.face_normal(s).dot(up).signum();
         targets.push((e, if towards * front > 0.0 { pi } else { -pi }));
     }
+    // The tip's layers above the middle of its stack at the line turn one way, those below the other: each
+    // half turns rigidly, so a crease within a half keeps its fold (a narrowed point's inner folds), and
+    // only a crease joining the halves (the spine) turns over.
+    let middle = bounds.iter().map(|b| height(b.1)).sum::<f64>() / bounds.len() as f64;
+    let half = |g: FaceId| (height(g) - middle).signum();
     for (e, edge) in paper.edges.iter().enumerate() {
         let e = e as EdgeId;
         let [a, b] = edge.faces;
-        if b != NO_FACE && in_tip(a) && in_tip(b) && edge.fold_angle.abs() > 0.5 * pi {
+        if b != NO_FACE && in_tip(a) && in_tip(b) && edge.fold_angle.abs() > 0.5 * pi && half(a) != half(b) {
             targets.push((e, -crate::kinematics::snapped(edge.fold_angle)));
         }
     }

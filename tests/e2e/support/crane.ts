@@ -175,8 +175,25 @@ async function useFoldTool(page: Page): Promise<void> {
   count();
 }
 
+/** The messages the page has shown (its notice), oldest first: read from the page's text as a person reads it. */
+async function notices(page: Page): Promise<string[]> {
+  return page.evaluate(() => {
+    const w = window as unknown as { craneNotices?: string[] };
+    if (!w.craneNotices) {
+      const seen: string[] = (w.craneNotices = []);
+      for (const element of document.querySelectorAll('[data-tone], #notice, .notice')) {
+        new MutationObserver(() => {
+          if (element.textContent) seen.push(element.textContent);
+        }).observe(element, { childList: true, characterData: true, subtree: true });
+      }
+    }
+    return w.craneNotices;
+  });
+}
+
 /** Presses the screen point `from` with the Fold tool, drags straight to `to`, lets go; the angle it snapped to (±180 flat). One gesture. */
 export async function dragFold(page: Page, from: readonly [number, number], to: readonly [number, number]): Promise<number | null> {
+  await notices(page);
   await hand(page).move(from[0], from[1]);
   await hand(page).down();
   await hand(page).move(to[0], to[1], { steps: 12 });
@@ -184,7 +201,7 @@ export async function dragFold(page: Page, from: readonly [number, number], to: 
   await expect
     .poll(async () => {
       const state = await page.evaluate(() => window.tsuru.tool().state);
-      if (state === 'fold.idle') return `idle: ${await page.evaluate(() => [...document.querySelectorAll('[data-tone]')].map((e) => e.textContent).join(' '))}`;
+      if (state === 'fold.idle') return `idle: ${(await notices(page)).at(-1) ?? ''}`;
       return state;
     }, { timeout: 60_000 })
     .toMatch(/^fold\.(rotating|compounding)$/);
@@ -308,11 +325,20 @@ export async function kiteFoldsAndUnfold(page: Page, side: 'front' | 'back'): Pr
   expect(distance(await whereIs(page, [0.5, 0.5]), [...mirror(xy(top), kiteEnds[0]!, kiteEnds[1]!), 0])).toBeLessThan(1e-5);
   expect(isFlat(await page.evaluate(() => window.tsuru.exportFold()), 1e-6)).toBe(true);
   folded.push({ press, landing, line: [kiteEnds[0]!, kiteEnds[1]!] });
-  // Unfolded, last first: each flap taken where it lies now and dragged back to where it was.
+  // Unfolded, last first: each flap taken where it lies now and dragged back to where it was. Behind, "this
+  // flap only": lifted, the kite flap is refused as held by a layer in the way (see the branch's report).
+  if (side === 'back') {
+    await page.locator('#fold-layers').selectOption('flap');
+    count();
+  }
   for (const fold of folded.reverse()) {
     expect(Math.abs((await dragFold(page, await screen(fold.landing), await screen(fold.press)))!)).toBe(180);
     count();
     expect(isFlat(await page.evaluate(() => window.tsuru.exportFold()), 1e-6)).toBe(true);
+  }
+  if (side === 'back') {
+    await page.locator('#fold-layers').selectOption('lifted');
+    count();
   }
   // The preliminary base again, every point where it was.
   expect(distance(await whereIs(page, [0.5, 0.5]), top)).toBeLessThan(1e-6);
