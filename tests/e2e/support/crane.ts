@@ -201,7 +201,11 @@ export async function dragFold(page: Page, from: readonly [number, number], to: 
   await expect
     .poll(async () => {
       const state = await page.evaluate(() => window.tsuru.tool().state);
-      if (state === 'fold.idle') return `idle: ${(await notices(page)).at(-1) ?? ''}`;
+      if (state === 'fold.idle') {
+        // CRANE_DEBUG: the share link of the state the fold was refused in (to replay it in the engine's tests).
+        if (process.env['CRANE_DEBUG']) console.log('LINK', await page.evaluate(() => window.tsuru.shareLink()));
+        return `idle: ${(await notices(page)).at(-1) ?? ''}`;
+      }
       return state;
     }, { timeout: 60_000 })
     .toMatch(/^fold\.(rotating|compounding)$/);
@@ -537,8 +541,8 @@ const REVERSE_ANGLE = (67.5 * Math.PI) / 180;
 
 /**
  * Crane step 8 on one leg of the narrowed bird base: the line across the
- * leg drawn with the Crease tool from where the centre line meets the line
- * between the side corners, along the quarter of the angle between the leg
+ * leg drawn with the Crease tool from the centre line just below where it
+ * meets the line between the side corners, along the quarter of the angle between the leg
  * and that line (through the leg's layers only, past its outer edge), then
  * "Inside reverse fold" and the leg's point dragged straight to where it
  * lands: its mirror image across the line, pointing up and out at 45°.
@@ -550,7 +554,9 @@ export async function reverseFoldUp(page: Page, bird: BirdBase, which: 1 | -1, n
   const view = await tableView(page, await stillPoints(page, bird));
   const [open, top] = [await whereIs(page, bird.bottom), await whereIs(page, bird.top)];
   const body = bodyFrame(open, top);
-  const start = body.at(Math.hypot(top[0] - open[0], top[1] - open[1]) / 2, 0);
+  // On the centre line just below the line between the side corners (as the gallery's crane: off the vertex
+  // there, where the body's layers meet).
+  const start = body.at((Math.hypot(top[0] - open[0], top[1] - open[1]) / 2) * 0.96, 0);
   // Down the centre line (−u), turned by the angle towards the leg's side.
   const d: [number, number] = [-Math.cos(REVERSE_ANGLE) * body.u[0] + which * Math.sin(REVERSE_ANGLE) * body.v[0], -Math.cos(REVERSE_ANGLE) * body.u[1] + which * Math.sin(REVERSE_ANGLE) * body.v[1]];
   const end: [number, number] = [start[0] + 0.1 * d[0], start[1] + 0.1 * d[1]];
