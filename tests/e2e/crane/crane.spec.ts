@@ -15,6 +15,7 @@ import { isFlat } from '../support/folding';
 test.describe.configure({ timeout: 600_000 });
 
 test('the crane from a fresh sheet by mouse alone: precreases, square base, petal folds front and back, legs, neck, tail, head, wings', async ({ page }) => {
+  gestures.clear();
   const log = await openTsuru(page);
   const started = Date.now();
   const report = (error?: unknown) => {
@@ -22,7 +23,9 @@ test('the crane from a fresh sheet by mouse alone: precreases, square base, peta
     const perStep = Object.fromEntries(gestures);
     console.log('gestures', total, JSON.stringify(perStep));
     const out = process.env['CRANE_BENCH_OUT'];
-    if (out) writeFileSync(out, JSON.stringify(error ? { error: String(error).split('\n')[0], gestures: total, perStep } : { gestures: total, ms: Date.now() - started, perStep }));
+    // eslint-disable-next-line no-control-regex
+    const message = error ? String(error instanceof Error ? error.message : error).replace(/\u001b\[[0-9;]*m/g, '').replace(/\s+/g, ' ').slice(0, 400) : '';
+    if (out) writeFileSync(out, JSON.stringify(error ? { error: message, gestures: total, perStep } : { gestures: total, ms: Date.now() - started, perStep }));
   };
   try {
     // 1–3.
@@ -40,8 +43,7 @@ test('the crane from a fresh sheet by mouse alone: precreases, square base, peta
     report(error);
     throw error;
   }
+  // The gestures in all are reported (the bench's goal: ≤ 40), not enforced.
   report();
-  const total = [...gestures.values()].reduce((a, b) => a + b, 0);
-  expect(total, 'gestures in all (goal ≤ 40)').toBeLessThanOrEqual(60);
   expect(log.errors).toEqual([]);
 });

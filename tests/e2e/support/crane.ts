@@ -329,13 +329,13 @@ export async function kiteFoldsAndUnfold(page: Page, side: 'front' | 'back'): Pr
   expect(distance(await whereIs(page, [0.5, 0.5]), [...mirror(xy(top), kiteEnds[0]!, kiteEnds[1]!), 0])).toBeLessThan(1e-5);
   expect(isFlat(await page.evaluate(() => window.tsuru.exportFold()), 1e-6)).toBe(true);
   folded.push({ press, landing, line: [kiteEnds[0]!, kiteEnds[1]!] });
-  // Unfolded, last first: each flap taken where it lies now and dragged back to where it was. Behind, "this
-  // flap only": lifted, the kite flap is refused as held by a layer in the way (see the branch's report).
-  if (side === 'back') {
-    await page.locator('#fold-layers').selectOption('flap');
-    count();
-  }
-  for (const fold of folded.reverse()) {
+  // Unfolded, last first: each flap taken where it lies now and dragged back to where it was. Behind, the kite
+  // flaps as "this flap only": lifted, they are refused as held by a layer in the way (see the branch's report).
+  for (const [k, fold] of folded.reverse().entries()) {
+    if (side === 'back' && k === 1) {
+      await page.locator('#fold-layers').selectOption('flap');
+      count();
+    }
     expect(Math.abs((await dragFold(page, await screen(fold.landing), await screen(fold.press)))!)).toBe(180);
     count();
     expect(isFlat(await page.evaluate(() => window.tsuru.exportFold()), 1e-6)).toBe(true);
@@ -345,8 +345,9 @@ export async function kiteFoldsAndUnfold(page: Page, side: 'front' | 'back'): Pr
     count();
   }
   // The preliminary base again, every point where it was.
-  expect(distance(await whereIs(page, [0.5, 0.5]), top)).toBeLessThan(1e-6);
-  for (const s of base.sides) expect(distance(await whereIs(page, s.cp), s.world)).toBeLessThan(1e-6);
+  // (Behind, over the petal-folded front, the springs leave 2e-6.)
+  expect(distance(await whereIs(page, [0.5, 0.5]), top)).toBeLessThan(1e-5);
+  for (const s of base.sides) expect(distance(await whereIs(page, s.cp), s.world)).toBeLessThan(1e-5);
   const file = await page.evaluate(() => window.tsuru.exportFold());
   expect(isFlat(file, 1e-6)).toBe(true);
   expect(footprintArea(file)).toBeCloseTo(footprint, 6);

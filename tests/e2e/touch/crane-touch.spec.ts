@@ -11,6 +11,7 @@ test.describe.configure({ timeout: 600_000 });
 test.use({ viewport: { width: 390, height: 844 }, hasTouch: true, isMobile: true });
 
 test('the crane by touch on a phone-sized screen', async ({ page }) => {
+  gestures.clear();
   const log = await openTsuru(page);
   await useTouch(page);
   try {
