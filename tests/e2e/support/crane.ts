@@ -386,7 +386,13 @@ export async function petalFold(page: Page, side: 'front' | 'back', lines: Petal
   await hand(page).down();
   const to = view(landing);
   await hand(page).move(to[0], to[1], { steps: 16 });
-  await expect.poll(() => page.evaluate(() => window.tsuru.tool().state), { timeout: 60_000 }).toBe('fold.compounding');
+  await notices(page);
+  await expect
+    .poll(async () => {
+      const state = await page.evaluate(() => window.tsuru.tool().state);
+      return state === 'fold.idle' ? `idle: ${(await notices(page)).at(-1) ?? ''}` : state;
+    }, { timeout: 60_000 })
+    .toBe('fold.compounding');
   await hand(page).up();
   await settle(page);
   count();
