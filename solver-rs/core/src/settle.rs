@@ -165,6 +165,7 @@ pub struct Replay {
 impl Replay {
     pub fn new(ops: Vec<Operation>, max_faces: usize) -> Self {
         let mut sheet = Sheet::default();
+        sheet.refuse_blocked = false;
         settle_fully(&mut sheet, &SETTLE);
         Replay { sheet, ops, next: 0, max_faces }
     }
@@ -173,8 +174,11 @@ impl Replay {
         &self.sheet
     }
 
+    /// The sheet replayed, to fold on live: folds no layer order allows are refused again.
     pub fn into_sheet(self) -> Sheet {
-        self.sheet
+        let mut sheet = self.sheet;
+        sheet.refuse_blocked = true;
+        sheet
     }
 
     pub fn len(&self) -> usize {

@@ -111,6 +111,11 @@ pub struct Sheet {
     /// What the layer solver learnt of the faces' geometry at the last flat
     /// fold (`solve_layers`): reused for the faces that have not moved since.
     layer_cache: crate::layer_order::LayerCache,
+    /// A fold no order of the layers allows is refused (`Blocked`) — what a
+    /// live gesture gets. A replay of a recorded log clears it: a step
+    /// recorded before the layer solver judged folds keeps the layers its
+    /// motion gave, so that a link or a gallery file made then still opens.
+    pub refuse_blocked: bool,
 }
 
 impl Default for Sheet {
@@ -129,6 +134,7 @@ impl Sheet {
             rotation: None,
             scratch: NewtonScratch::default(),
             layer_cache: Default::default(),
+            refuse_blocked: true,
         };
         sheet.rebuild_springs();
         sheet
@@ -442,7 +448,8 @@ impl Sheet {
         use crate::layer_order::{solved_layers_cached, LayerError};
         match solved_layers_cached(&self.paper, &mut self.layer_cache) {
             None | Some(Err(LayerError::TooHard)) => Ok(()),
-            Some(Err(LayerError::NoOrder { faces })) => Err(SheetError::Blocked { faces: (faces.0 as FaceId, faces.1 as FaceId) }),
+            Some(Err(LayerError::NoOrder { faces })) if self.refuse_blocked => Err(SheetError::Blocked { faces: (faces.0 as FaceId, faces.1 as FaceId) }),
+            Some(Err(LayerError::NoOrder { .. })) => Ok(()),
             Some(Ok(layers)) => {
                 for (face, layer) in self.paper.faces.iter_mut().zip(layers) {
                     face.layer = layer;

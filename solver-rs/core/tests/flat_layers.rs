@@ -127,8 +127,14 @@ fn an_inside_reverse_fold_has_exact_layers() {
 /// and its crease on the line. Mirrored across the line, that corner reaches
 /// past the book's spine x = ½.
 fn book_fold_with_corner_line() -> (Folding, u32, u32, DVec3) {
-    let mut folding = common::book_fold();
-    folding.commit(&Gesture::Crease(top_line([-0.03, 0.36], [0.48, 1.04]))).unwrap();
+    let (folding, corner, edge, press, _) = book_fold_with_corner_line_logged();
+    (folding, corner, edge, press)
+}
+
+/// [`book_fold_with_corner_line`], and the operations it recorded.
+fn book_fold_with_corner_line_logged() -> (Folding, u32, u32, DVec3, Vec<tsuru_core::operation::Operation>) {
+    let (mut folding, mut log) = common::book_fold_logged();
+    log.push(folding.commit(&Gesture::Crease(top_line([-0.03, 0.36], [0.48, 1.04]))).unwrap().recorded.unwrap());
     folding.settle_finish();
     let corner = face_at(&folding.sheet, [0.05, 0.9]);
     let press = DVec3::new(0.05, 0.9, 0.0);
@@ -138,12 +144,12 @@ fn book_fold_with_corner_line() -> (Folding, u32, u32, DVec3) {
         .find(|h| (h.line.direction.x * 0.8 - h.line.direction.y * 0.6).abs() < 1e-6)
         .expect("the corner's line")
         .edge;
-    (folding, corner, edge, press)
+    (folding, corner, edge, press, log)
 }
 
 #[test]
 fn a_flap_turned_up_through_the_layer_above_it_is_refused_and_the_paper_stays() {
-    let (mut folding, corner, edge, press) = book_fold_with_corner_line();
+    let (mut folding, corner, edge, press, made) = book_fold_with_corner_line_logged();
     let before = snapshot::encode(&folding.sheet.paper);
     // The bottom layer's corner alone, turned towards the viewer: it would have to pass
     // through the top layer's corner above it, and, reaching past the spine, it cannot
@@ -169,6 +175,16 @@ fn a_flap_turned_up_through_the_layer_above_it_is_refused_and_the_paper_stays() 
     assert_eq!(snapshot::encode(&folding.sheet.paper), before, "the paper as it was");
     let mut sheet = tsuru_core::Sheet::new(folding.sheet.paper.clone());
     assert_eq!(tsuru_core::recording::apply(&mut sheet, &op).unwrap_err().reason(), "blocked");
+
+    // A log that holds it (recorded before folds were judged by their layers: an old link) still
+    // opens: the replay keeps the step with the layers its motion gave. Folded on from there, live,
+    // the same fold is refused again.
+    let mut log = made.clone();
+    log.push(op.clone());
+    let replayed = tsuru_core::settle::replay(log, tsuru_core::settle::MAX_FACES).expect("the old log opens");
+    assert!(replayed.paper.pos.iter().zip(&folding.sheet.paper.pos).any(|(p, q)| p.distance(*q) > 0.1), "the step was made");
+    let mut live = tsuru_core::recording::Folding::new(tsuru_core::settle::replay(made, tsuru_core::settle::MAX_FACES).unwrap());
+    assert_eq!(live.commit(&Gesture::Recorded(op.clone())).unwrap_err().reason(), "blocked");
 
     // Behind the paper, or with the layer above taken along, it folds.
     let (mut behind, corner, edge, press) = book_fold_with_corner_line();

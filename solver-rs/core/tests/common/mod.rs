@@ -251,13 +251,18 @@ pub fn preliminary_base() -> Folding {
 /// The sheet creased along x = ½ and its right half folded over onto the
 /// left as a hand folds it (a hinge fold towards the viewer).
 pub fn book_fold() -> Folding {
+    book_fold_logged().0
+}
+
+/// [`book_fold`], and the operations it recorded.
+pub fn book_fold_logged() -> (Folding, Vec<tsuru_core::operation::Operation>) {
     let mut folding = Folding::default();
-    folding.commit(&Gesture::Crease(top_line([0.5, 0.0], [0.5, 1.0]))).unwrap();
+    let crease = folding.commit(&Gesture::Crease(top_line([0.5, 0.0], [0.5, 1.0]))).unwrap().recorded.unwrap();
     folding.settle_finish();
     let press = DVec3::new(0.9, 0.5, 0.0);
     let flap = face_at(&folding.sheet, [0.9, 0.5]);
     let (hinges, _) = folding.hinges(flap, press, false);
     let edge = hinges.iter().find(|h| h.line.direction.x.abs() < 1e-9).expect("the midline is a hinge").edge;
-    turn_flap(&mut folding, flap, edge, tsuru_core::hinges::Layers::Lifted, press, std::f64::consts::PI);
-    folding
+    let fold = turn_flap(&mut folding, flap, edge, tsuru_core::hinges::Layers::Lifted, press, std::f64::consts::PI);
+    (folding, vec![crease, fold])
 }
