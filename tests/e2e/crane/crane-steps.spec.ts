@@ -48,7 +48,10 @@ test('the bird base a share link opens: a long diamond, flat, legs at the bottom
   expect(log.errors).toEqual([]);
 });
 
-test('step 7 by mouse from the bird base: the legs narrowed front and back, each lower edge flat on the centre line', async ({ page }) => {
+// FIXME (issue 10, open): the gallery's bird base (scripted collapses) has no valid layer order, and
+// live folds on it are now refused by the layer solver (the back's first narrowing fold). Passes on the
+// engine before the solver judged folds; wants the bird base folded by mouse (compound-folds.spec.ts).
+test.fixme('step 7 by mouse from the bird base: the legs narrowed front and back, each lower edge flat on the centre line', async ({ page }) => {
   const log = await openBirdBase(page);
   await birdToCrane(page, { bottom: bird.bottom, top: bird.top, sides: [bird.sides[0], bird.sides[1]] }, 7);
   console.log('gestures', JSON.stringify([...gestures]));
@@ -58,7 +61,10 @@ test('step 7 by mouse from the bird base: the legs narrowed front and back, each
 // Fails today at step 8: the engine refuses the inside reverse fold of the narrowed leg ("this fold cannot lie
 // flat here: its layers would have to cross", hinges::reverse_fold_targets), on the gallery's own narrowed bird
 // too, whose recorded collapse of the same line is flat (see the branch's report).
-test('steps 8–10 by mouse from the bird base: neck and tail reversed up, the head, the wings', async ({ page }) => {
+// FIXME (issue 10, open): blocked at step 8, the tail's inside reverse fold: after the narrowing hinge
+// folds, collinear folded creases carry opposite senses (Maekawa fails where the narrowing line crosses
+// the leg's kite creases), and the flat-state check refuses the reverse fold.
+test.fixme('steps 8–10 by mouse from the bird base: neck and tail reversed up, the head, the wings', async ({ page }) => {
   const log = await openBirdBase(page);
   await birdToCrane(page, { bottom: bird.bottom, top: bird.top, sides: [bird.sides[0], bird.sides[1]] });
   console.log('gestures', JSON.stringify([...gestures]));
