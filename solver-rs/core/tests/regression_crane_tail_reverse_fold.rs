@@ -56,7 +56,7 @@ fn the_narrowed_legs_tail_reverse_folds_inside_flat_as_the_gallery_collapses_it(
     let e = crease_at_cp(paper, (DVec2::new(1.0, 0.479_463_577_270_507_8) + DVec2::new(0.909_455_299_377_441_4, 0.455_202_102_661_132_8)) / 2.0).unwrap();
     let line = line_of(paper, e).unwrap();
     let f = paper.face_at_cp(DVec2::new(0.97, 0.02)).unwrap();
-    let (_, targets) = reverse_fold_targets(paper, f, &line, false).expect("planned flat");
+    let (_, targets) = reverse_fold_targets(paper, f, &line, false).unwrap_or_else(|e| panic!("planned flat: {e}"));
     // The gallery's collapse of the same step: each crease it drives, to its angle, and no other.
     let gallery = &steps[19]["operation"];
     let driven: Vec<([i64; 4], i64)> = segments(&gallery["segments"]).into_iter().zip(angles(gallery)).collect();
