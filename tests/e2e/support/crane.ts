@@ -676,7 +676,7 @@ function creasedAlong(file: FoldFile, a: Point2, b: Point2): boolean {
   const covered = file.edges_vertices!
     .map((edge, e) => ({ edge, e }))
     .filter(({ e }) => file.edges_assignment![e] !== 'B')
-    .filter(({ edge }) => creasesAlong({ ...file, edges_vertices: [edge], edges_assignment: ['X'], edges_foldAngle: [0] } as FoldFile, a, b).length === 1)
+    .filter(({ edge }) => creasesAlong({ ...file, edges_vertices: [edge], edges_assignment: ['X'], edges_foldAngle: [0] } as unknown as FoldFile, a, b).length === 1)
     .reduce((sum, { edge }) => sum + Math.hypot(coords[edge[1]!]![0]! - coords[edge[0]!]![0]!, coords[edge[1]!]![1]! - coords[edge[0]!]![1]!), 0);
   return Math.abs(covered - length) < 1e-5;
 }
