@@ -101,15 +101,7 @@ fn two_corners_folded_one_after_the_other_reuse_the_layer_solver_s_memo() {
 #[test]
 fn an_inside_reverse_fold_has_exact_layers() {
     // The square folded along its diagonal, creased through both layers across the point at (1, 1).
-    let mut folding = Folding::default();
-    folding.commit(&Gesture::Crease(top_line([0.0, 0.0], [1.0, 1.0]))).unwrap();
-    folding.settle_finish();
-    let press = DVec3::new(0.9, 0.1, 0.0);
-    let f = face_at(&folding.sheet, [0.9, 0.1]);
-    let edge = folding.hinges(f, press, false).0[0].edge;
-    turn_flap(&mut folding, f, edge, Layers::Lifted, press, PI);
-    folding.commit(&Gesture::Crease(top_line([0.8, 0.8], [0.6, 1.0]))).unwrap();
-    folding.settle_finish();
+    let mut folding = common::point_with_line();
     let press = DVec3::new(0.95, 0.97, 0.0);
     let paper = &folding.sheet.paper;
     let f = (0..paper.faces.len() as u32).find(|&g| paper.face_contains_cp(g, paper.cp_of_world(g, press), 1e-9)).unwrap();

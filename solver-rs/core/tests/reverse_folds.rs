@@ -4,29 +4,10 @@
 
 mod common;
 
-use common::{face_at, top_line, turn_flap};
+use common::{face_at, top_line};
 use glam::{DVec2, DVec3};
-use tsuru_core::hinges::Layers;
 use tsuru_core::operation::{decode_log, encode_log, Operation};
 use tsuru_core::recording::{Folding, Gesture};
-
-const PI: f64 = std::f64::consts::PI;
-
-/// The square folded along its diagonal (the lower right half onto the upper left), then creased
-/// through both layers across the point at (1, 1), perpendicular to the spine: the line x + y = 1.6.
-fn point_with_line() -> Folding {
-    let mut folding = Folding::default();
-    folding.commit(&Gesture::Crease(top_line([0.0, 0.0], [1.0, 1.0]))).unwrap();
-    folding.settle_finish();
-    let press = DVec3::new(0.9, 0.1, 0.0);
-    let f = face_at(&folding.sheet, [0.9, 0.1]);
-    let edge = folding.hinges(f, press, false).0[0].edge;
-    turn_flap(&mut folding, f, edge, Layers::Lifted, press, PI);
-    folding.commit(&Gesture::Crease(top_line([0.8, 0.8], [0.6, 1.0]))).unwrap();
-    folding.settle_finish();
-    assert_eq!(folding.sheet.paper.faces.len(), 4);
-    folding
-}
 
 fn corner(folding: &Folding, cp: [f64; 2]) -> DVec3 {
     let paper = &folding.sheet.paper;
@@ -56,7 +37,7 @@ fn reverse(folding: &mut Folding, outside: bool) -> Vec<f64> {
 
 #[test]
 fn an_inside_reverse_fold_turns_the_tip_in_between_the_layers_and_its_spine_over() {
-    let mut folding = point_with_line();
+    let mut folding = common::point_with_line();
     let spine_before: Vec<f64> = spine_angles(&folding);
     let senses = reverse(&mut folding, false);
     // The tip's corner (1, 1) is mirrored across x + y = 1.6, onto (0.6, 0.6), and the model is flat.
@@ -79,8 +60,8 @@ fn an_inside_reverse_fold_turns_the_tip_in_between_the_layers_and_its_spine_over
 
 #[test]
 fn an_outside_reverse_fold_lands_on_the_same_place_with_the_line_folded_the_other_way() {
-    let mut inside = point_with_line();
-    let mut outside = point_with_line();
+    let mut inside = common::point_with_line();
+    let mut outside = common::point_with_line();
     let senses_inside = reverse(&mut inside, false);
     let senses_outside = reverse(&mut outside, true);
     assert!(corner(&outside, [1.0, 1.0]).distance(DVec3::new(0.6, 0.6, 0.0)) < 1e-6);
@@ -101,12 +82,12 @@ fn stack(folding: &Folding) -> (i32, [i32; 2], i32) {
 
 #[test]
 fn the_tip_goes_in_between_the_layers_inside_and_round_them_outside() {
-    let mut inside = point_with_line();
+    let mut inside = common::point_with_line();
     reverse(&mut inside, false);
     let (top, tip, below) = stack(&inside);
     assert!(top > below);
     assert!(tip.iter().all(|&h| h < top && h > below), "inside: {top} {tip:?} {below}");
-    let mut outside = point_with_line();
+    let mut outside = common::point_with_line();
     reverse(&mut outside, true);
     let (top, tip, below) = stack(&outside);
     assert!(tip.iter().any(|&h| h > top) && tip.iter().any(|&h| h < below), "outside: {top} {tip:?} {below}");

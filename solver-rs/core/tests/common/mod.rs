@@ -266,3 +266,19 @@ pub fn book_fold_logged() -> (Folding, Vec<tsuru_core::operation::Operation>) {
     let fold = turn_flap(&mut folding, flap, edge, tsuru_core::hinges::Layers::Lifted, press, std::f64::consts::PI);
     (folding, vec![crease, fold])
 }
+
+/// The square folded along its diagonal (the lower right half onto the upper left), then creased
+/// through both layers across the point at (1, 1), perpendicular to the spine: the line x + y = 1.6.
+pub fn point_with_line() -> Folding {
+    let mut folding = Folding::default();
+    folding.commit(&Gesture::Crease(top_line([0.0, 0.0], [1.0, 1.0]))).unwrap();
+    folding.settle_finish();
+    let press = DVec3::new(0.9, 0.1, 0.0);
+    let f = face_at(&folding.sheet, [0.9, 0.1]);
+    let edge = folding.hinges(f, press, false).0[0].edge;
+    turn_flap(&mut folding, f, edge, tsuru_core::hinges::Layers::Lifted, press, std::f64::consts::PI);
+    folding.commit(&Gesture::Crease(top_line([0.8, 0.8], [0.6, 1.0]))).unwrap();
+    folding.settle_finish();
+    assert_eq!(folding.sheet.paper.faces.len(), 4);
+    folding
+}
