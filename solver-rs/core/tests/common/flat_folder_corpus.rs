@@ -10,13 +10,17 @@ use glam::DVec2;
 use tsuru_core::layer_order::{fold_crease_pattern, FlatState};
 
 /// The corpus folder: `$TSURU_CORPUS`, else `shared/corpus/flat-folder`
-/// beside the repository (where the project keeps it).
+/// beside the repository or any folder above it, else the workplace's
+/// `/work/shared` (where the project keeps it; a clone elsewhere finds it there).
 pub fn corpus_dir() -> Option<PathBuf> {
     if let Ok(dir) = std::env::var("TSURU_CORPUS") {
         return Some(PathBuf::from(dir));
     }
     let here = Path::new(env!("CARGO_MANIFEST_DIR"));
-    here.ancestors().map(|a| a.join("../shared/corpus/flat-folder")).find(|p| p.join("instagram_data.csv").is_file())
+    here.ancestors()
+        .map(|a| a.join("../shared/corpus/flat-folder"))
+        .chain(std::iter::once(PathBuf::from("/work/shared/corpus/flat-folder")))
+        .find(|p| p.join("instagram_data.csv").is_file())
 }
 
 /// One published row: the pattern's number and Flat-Folder's results.
