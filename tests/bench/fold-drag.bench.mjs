@@ -56,6 +56,8 @@ try {
   const [px, py] = await page.evaluate((p) => window.tsuru.screenOf(p), press);
   await page.mouse.move(px, py);
   await page.mouse.down();
+  // A few pixels towards where the cell lands (across x = 0.5): the drag's direction chooses the line.
+  await page.mouse.move(px - 16, py, { steps: 4 });
   await page.waitForFunction(() => window.tsuru.tool().state === 'fold.rotating' && !window.tsuru.tool().viewAnimating, undefined, {
     timeout: 60_000,
   });
