@@ -429,6 +429,20 @@ pub struct Folding {
     last_creases: Vec<EdgeId>,
     rotation: Option<OpenRotation>,
     settling: Settling,
+    /// The compound fold a preview located last, kept while the paper lies
+    /// as it did then: a drag asks for a frame on every pointer move, and
+    /// planning it (a search over the faces, the layer solver) need not be
+    /// done again for each.
+    preview: Option<PreviewPlan>,
+}
+
+/// A located compound fold, and the paper it was located on.
+#[derive(Clone, Debug)]
+struct PreviewPlan {
+    op: Operation,
+    pos: Vec<DVec3>,
+    fixed: FaceId,
+    targets: Vec<(EdgeId, f64)>,
 }
 
 impl Default for Folding {
@@ -441,7 +455,7 @@ impl Folding {
     /// A sheet that starts settling.
     pub fn new(sheet: Sheet) -> Self {
         let settling = Settling::start(SETTLE, sheet.max_spring_error());
-        Folding { sheet, last_creases: Vec::new(), rotation: None, settling }
+        Folding { sheet, last_creases: Vec::new(), rotation: None, settling, preview: None }
     }
 
     pub fn from_snapshot(bytes: &[u8]) -> Result<Self, OperationError> {
@@ -671,16 +685,21 @@ impl Folding {
     /// reverse fold, without making it: a frame of its animation (or of its
     /// preview while the hand drags it).
     pub fn collapse_frame(&mut self, op: &Operation, t: f64) -> Result<Vec<DVec3>, OperationError> {
+        self.settle_finish();
         let (f, targets) = match *op {
             Operation::Collapse { face, ref segments, ref angles } => locate_collapse(&self.sheet.paper, face, segments, angles)?,
             Operation::ReverseFold { face, axis, outside } => locate_reverse_fold(&self.sheet.paper, face, axis, outside)?,
-            Operation::CompoundFold { kind, face, axis } => {
-                let (fixed, layered) = locate_compound_fold(&self.sheet.paper, kind, face, axis)?;
-                (fixed, layered.targets)
-            }
+            Operation::CompoundFold { kind, face, axis } => match &self.preview {
+                Some(p) if p.op == *op && p.pos == self.sheet.paper.pos => (p.fixed, p.targets.clone()),
+                _ => {
+                    let (fixed, layered) = locate_compound_fold(&self.sheet.paper, kind, face, axis)?;
+                    let pos = self.sheet.paper.pos.clone();
+                    self.preview = Some(PreviewPlan { op: op.clone(), pos, fixed, targets: layered.targets.clone() });
+                    (fixed, layered.targets)
+                }
+            },
             _ => return Err(OperationError::new("not-a-collapse", "the operation is not a collapse")),
         };
-        self.settle_finish();
         Ok(self.sheet.collapse_frame(f, &targets, t)?)
     }
 

@@ -6,7 +6,7 @@
 
 mod common;
 
-use common::{layers_valid, top_face_at};
+use common::{layers_valid, petal_press};
 use glam::{DVec2, DVec3};
 use tsuru_core::layer_order::{count_orders, flat_state_of};
 use tsuru_core::model::Paper;
@@ -51,16 +51,7 @@ fn turned_over_the_page_s_bird_base_petal_folds_its_back_flap() {
     // Turned over about the middle of its extent (x from 0 to 1/√2): the
     // bottom corner is at (1/√2, 0) and the back flap's top line on y = x.
     let extent = paper.pos.iter().fold(0.0f64, |m, p| m.max(p.x));
-    let pressed = top_face_at(paper, DVec2::new(extent - 0.15, 0.2));
-    let on_line = |p: DVec3| (p.x - p.y).abs() < 1e-4;
-    let hinge = *paper.faces[pressed as usize]
-        .edges
-        .iter()
-        .find(|&&e| {
-            let edge = &paper.edges[e as usize];
-            on_line(paper.pos[edge.a as usize]) && on_line(paper.pos[edge.b as usize])
-        })
-        .expect("the pressed face is on the line y = x");
+    let (pressed, hinge) = petal_press(paper, DVec2::new(extent - 0.15, 0.2), |p: DVec3| (p.x - p.y).abs() < 1e-4);
     let op = folding.plan_compound_fold(CompoundKind::Petal, pressed, hinge).unwrap();
     folding.commit(&Gesture::Recorded(op)).unwrap();
     folding.settle_finish();

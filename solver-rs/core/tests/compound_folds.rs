@@ -4,7 +4,7 @@
 
 mod common;
 
-use common::{layers_valid, stack_at, top_face_at, top_line};
+use common::{layers_valid, petal_press, stack_at, top_face_at, top_line};
 use glam::{DVec2, DVec3};
 use tsuru_core::compound_folds::plan;
 use tsuru_core::model::{FaceId, Paper};
@@ -116,21 +116,6 @@ fn every_line_of_the_pressed_face_can_be_planned_or_is_refused_with_a_reason() {
     }
 }
 
-/// The face pressed and the crease it turns over for the petal fold of the
-/// front flap: the topmost face at the world point `at`, and its crease on
-/// the line x + y = `line` (seen in the world now).
-fn petal_press(paper: &Paper, at: DVec2, on_line: impl Fn(DVec3) -> bool) -> (FaceId, u32) {
-    let pressed = top_face_at(paper, at);
-    let hinge = *paper.faces[pressed as usize]
-        .edges
-        .iter()
-        .find(|&&e| {
-            let edge = &paper.edges[e as usize];
-            on_line(paper.pos[edge.a as usize]) && on_line(paper.pos[edge.b as usize])
-        })
-        .expect("the pressed face is on the line");
-    (pressed, hinge)
-}
 
 #[test]
 fn turned_over_the_back_flap_petal_folds_too_the_bird_base() {

@@ -282,3 +282,19 @@ pub fn point_with_line() -> Folding {
     assert_eq!(folding.sheet.paper.faces.len(), 4);
     folding
 }
+
+/// The face pressed and the crease it turns over for a compound fold: the
+/// topmost face at the world point `at`, and its crease whose ends lie on
+/// the line `on_line` says (seen in the world now).
+pub fn petal_press(paper: &Paper, at: DVec2, on_line: impl Fn(DVec3) -> bool) -> (FaceId, u32) {
+    let pressed = top_face_at(paper, at);
+    let hinge = *paper.faces[pressed as usize]
+        .edges
+        .iter()
+        .find(|&&e| {
+            let edge = &paper.edges[e as usize];
+            on_line(paper.pos[edge.a as usize]) && on_line(paper.pos[edge.b as usize])
+        })
+        .expect("the pressed face is on the line");
+    (pressed, hinge)
+}
