@@ -278,42 +278,55 @@ pub fn targets(paper: &Paper, plan: &CompoundFold, f: FaceId, e: EdgeId, layerin
     let changed: std::collections::HashMap<EdgeId, bool> = plan.changes.iter().copied().collect();
     let turns_over = |g: usize| plan.motions[g].matrix2.determinant() < 0.0;
     let flat = |v: u32| DVec2::new(paper.pos[v as usize].x, paper.pos[v as usize].y);
-    let polygons = paper
+    let polygons: Vec<Vec<DVec2>> = paper
         .faces
         .iter()
         .enumerate()
         .map(|(g, face)| face.vertices.iter().map(|&v| plan.motions[g].transform_point2(flat(v))).collect())
         .collect();
-    let flipped = (0..paper.faces.len()).map(|g| (paper.face_normal(g as FaceId).z < 0.0) != turns_over(g)).collect();
-    let mut hinges = Vec::new();
-    let mut hinge_of = std::collections::HashMap::new();
-    for (k, edge) in paper.edges.iter().enumerate() {
-        if !edge.is_crease() {
-            continue;
+    let flipped: Vec<bool> = (0..paper.faces.len()).map(|g| (paper.face_normal(g as FaceId).z < 0.0) != turns_over(g)).collect();
+    // The state after the fold. With `upward`, each crease that comes to fold
+    // between paper that moves and paper that stays (a petal fold's side
+    // flaps, the layer each drags along) folds the way that first lifts the
+    // moving face towards the viewer, as the hand lifting the flap takes it
+    // up off the table: the side it swings round is then the side it came
+    // from, not through the layers beneath. Without, the solver chooses.
+    let state_of = |upward: bool| {
+        let mut hinges = Vec::new();
+        let mut hinge_of = std::collections::HashMap::new();
+        for (k, edge) in paper.edges.iter().enumerate() {
+            if !edge.is_crease() {
+                continue;
+            }
+            let k = k as EdgeId;
+            let was_folded = edge.fold_angle.abs() >= FLAT_ANGLE;
+            let folded = was_folded != changed.contains_key(&k);
+            let [g, h] = edge.faces;
+            let inside_moving = plan.moves(g) && plan.moves(h);
+            let sense = match (folded, changed.contains_key(&k)) {
+                (false, _) => 0,
+                (true, false) if sink && inside_moving => 0,
+                (true, false) => edge.fold_angle.signum() as i8,
+                (true, true) if k == e && !sink => lift.signum() as i8,
+                (true, true) if upward && plan.moves(g) != plan.moves(h) => {
+                    let moving = if plan.moves(g) { g } else { h };
+                    crate::kinematics::half_turn_towards(paper, k, moving, glam::DVec3::Z).map_or(0, |a| a.signum() as i8)
+                }
+                (true, true) => 0,
+            };
+            let motion = plan.motions[edge.faces[0] as usize];
+            hinge_of.insert(k, hinges.len());
+            hinges.push(crate::layer_order::Hinge {
+                f: edge.faces[0] as usize,
+                g: edge.faces[1] as usize,
+                a: motion.transform_point2(flat(edge.a)),
+                b: motion.transform_point2(flat(edge.b)),
+                folded,
+                sense,
+            });
         }
-        let k = k as EdgeId;
-        let was_folded = edge.fold_angle.abs() >= FLAT_ANGLE;
-        let folded = was_folded != changed.contains_key(&k);
-        let inside_moving = plan.moves(edge.faces[0]) && plan.moves(edge.faces[1]);
-        let sense = match (folded, changed.contains_key(&k)) {
-            (false, _) => 0,
-            (true, false) if sink && inside_moving => 0,
-            (true, false) => edge.fold_angle.signum() as i8,
-            (true, true) if k == e && !sink => lift.signum() as i8,
-            (true, true) => 0,
-        };
-        let motion = plan.motions[edge.faces[0] as usize];
-        hinge_of.insert(k, hinges.len());
-        hinges.push(crate::layer_order::Hinge {
-            f: edge.faces[0] as usize,
-            g: edge.faces[1] as usize,
-            a: motion.transform_point2(flat(edge.a)),
-            b: motion.transform_point2(flat(edge.b)),
-            folded,
-            sense,
-        });
-    }
-    let state = crate::layer_order::FlatState { polygons, flipped, hinges };
+        (crate::layer_order::FlatState { polygons: polygons.clone(), flipped: flipped.clone(), hinges }, hinge_of)
+    };
     // The order the faces keep: those that stay, and those that move together.
     let together = |g: usize, h: usize| same(plan.motions[g], plan.motions[h]);
     let drawn = crate::layer_order::order_of_layers(paper);
@@ -329,14 +342,20 @@ pub fn targets(paper: &Paper, plan: &CompoundFold, f: FaceId, e: EdgeId, layerin
     let both: Vec<(usize, usize)> = moving.iter().chain(&still).copied().collect();
     // The order of the paper that stays is a preference; that of the paper that
     // moves is what a sink is (inside out), so it is never dropped.
-    let mut problem = crate::layer_order::LayerProblem::new(&state, &LAYERS);
-    let order = problem
-        .solve(&both)
-        .or_else(|_| problem.solve(if sink { &moving } else { &[] }))
-        .map_err(|error| match error {
-            crate::layer_order::LayerError::NoOrder { faces } => CompoundError::Blocked { faces: (faces.0 as FaceId, faces.1 as FaceId) },
-            crate::layer_order::LayerError::TooHard => CompoundError::TooComplex,
-        })?;
+    let solve = |state: &crate::layer_order::FlatState| {
+        let mut problem = crate::layer_order::LayerProblem::new(state, &LAYERS);
+        problem.solve(&both).or_else(|_| problem.solve(if sink { &moving } else { &[] }))
+    };
+    let lifted = state_of(!sink);
+    let ((state, hinge_of), order) = match solve(&lifted.0) {
+        Ok(order) => (lifted, order),
+        Err(_) if !sink => {
+            let free = state_of(false);
+            let order = solve(&free.0);
+            (free, order.map_err(blocked)?)
+        }
+        Err(error) => return Err(blocked(error)),
+    };
     let mut targets: Vec<(EdgeId, f64)> = plan
         .changes
         .iter()
@@ -358,6 +377,13 @@ pub fn targets(paper: &Paper, plan: &CompoundFold, f: FaceId, e: EdgeId, layerin
     let heights = order.heights(paper.faces.len());
     let layers = heights.iter().zip(&state.flipped).map(|(&h, &flipped)| if flipped { -h } else { h }).collect();
     Ok(Layered { targets, layers })
+}
+
+fn blocked(error: crate::layer_order::LayerError) -> CompoundError {
+    match error {
+        crate::layer_order::LayerError::NoOrder { faces } => CompoundError::Blocked { faces: (faces.0 as FaceId, faces.1 as FaceId) },
+        crate::layer_order::LayerError::TooHard => CompoundError::TooComplex,
+    }
 }
 
 /// What a planned fold drives: each changing crease with its angle

@@ -400,33 +400,64 @@ pub fn reverse_fold_targets(paper: &Paper, f: FaceId, line: &CreaseLine, outside
     // Heights in the stack, along the normal of the face that stays.
     let up = paper.face_normal(fixed);
     let height = |g: FaceId| f64::from(paper.faces[g as usize].layer) * paper.face_normal(g).dot(up).signum();
-    let mut targets = Vec::new();
-    for &(e, t, s) in &bounds {
-        // Where the tip's other layers at the line lie, seen from this one.
-        let others: Vec<f64> = bounds.iter().filter(|b| b.1 != t).map(|b| height(b.1)).collect();
-        let mean = others.iter().sum::<f64>() / others.len() as f64;
-        let inwards = (mean - height(t)).signum();
-        let towards = if outside { -inwards } else { inwards };
-        // Turning towards the side of s its front faces is a valley fold.
-        let front = paper.face_normal(s).dot(up).signum();
-        targets.push((e, if towards * front > 0.0 { pi } else { -pi }));
-    }
-    // The tip's layers above the middle of its stack at the line turn one way, those below the other: each
-    // half turns rigidly, so a crease within a half keeps its fold (a narrowed point's inner folds), and
-    // only a crease joining the halves (the spine) turns over.
-    let middle = bounds.iter().map(|b| height(b.1)).sum::<f64>() / bounds.len() as f64;
-    let half = |g: FaceId| (height(g) - middle).signum();
-    for (e, edge) in paper.edges.iter().enumerate() {
-        let e = e as EdgeId;
-        let [a, b] = edge.faces;
-        if b != NO_FACE && in_tip(a) && in_tip(b) && edge.fold_angle.abs() > 0.5 * pi && half(a) != half(b) {
-            targets.push((e, -crate::kinematics::snapped(edge.fold_angle)));
+    // Where the tip's layers divide into its two halves (the two sides of
+    // its spine): heights count every face of the model, so the tip's
+    // layers at the line need not be numbered without gaps, nor its halves
+    // hold as many layers each. Each division is tried, the middle by rank
+    // first, and the first that lies flat with a valid order of its layers is taken.
+    let mut at_line: Vec<f64> = bounds.iter().map(|b| height(b.1)).collect();
+    at_line.sort_by(f64::total_cmp);
+    at_line.dedup();
+    let n = at_line.len();
+    let mut divisions: Vec<usize> = (1..n).collect();
+    divisions.sort_by_key(|&k| (2 * k).abs_diff(n));
+    let targets_for = |middle: f64| {
+        let mut targets = Vec::new();
+        for &(e, t, s) in &bounds {
+            // Towards the middle of the tip's layers at the line, seen from this one.
+            let inwards = (middle - height(t)).signum();
+            let towards = if outside { -inwards } else { inwards };
+            // Turning towards the side of s its front faces is a valley fold.
+            let front = paper.face_normal(s).dot(up).signum();
+            targets.push((e, if towards * front > 0.0 { pi } else { -pi }));
+        }
+        // The tip's layers above the middle turn one way, those below the other: each half turns rigidly,
+        // so a crease within a half keeps its fold (a narrowed point's inner folds), and only a crease
+        // joining the halves (the spine) turns over.
+        let half = |g: FaceId| (height(g) - middle).signum();
+        for (e, edge) in paper.edges.iter().enumerate() {
+            let e = e as EdgeId;
+            let [a, b] = edge.faces;
+            if b != NO_FACE && in_tip(a) && in_tip(b) && edge.fold_angle.abs() > 0.5 * pi && half(a) != half(b) {
+                targets.push((e, -crate::kinematics::snapped(edge.fold_angle)));
+            }
+        }
+        targets
+    };
+    divisions
+        .into_iter()
+        .map(|k| targets_for(0.5 * (at_line[k - 1] + at_line[k])))
+        .find(|targets| crate::collapses::is_flat_state(paper, fixed, targets) && layers_exist(paper, fixed, targets))
+        .map(|targets| (fixed, targets))
+        .ok_or(HingeError::NotFlat)
+}
+
+/// Whether the paper, its creases driven to `targets` with `fixed` still
+/// (as `Sheet::fold_creases` would), has a valid order of its layers, or is
+/// too hard to tell (a commit does not refuse it either).
+fn layers_exist(paper: &Paper, fixed: FaceId, targets: &[(EdgeId, f64)]) -> bool {
+    use crate::kinematics::{face_motions, moved_positions, snapped};
+    let target = |e: EdgeId| targets.iter().find(|t| t.0 == e).map(|t| t.1);
+    let change = |e: EdgeId| target(e).map_or(0.0, |t| t - snapped(paper.edges[e as usize].fold_angle));
+    let mut moved = paper.clone();
+    moved.pos = moved_positions(paper, &face_motions(paper, fixed, change, |_, _| DVec3::ZERO));
+    for (e, edge) in moved.edges.iter_mut().enumerate() {
+        if edge.is_crease() {
+            edge.fold_angle = target(e as EdgeId).unwrap_or_else(|| snapped(edge.fold_angle));
         }
     }
-    if !crate::collapses::is_flat_state(paper, fixed, &targets) {
-        return Err(HingeError::NotFlat);
-    }
-    Ok((fixed, targets))
+    moved.update_fold_angles();
+    !matches!(crate::layer_order::solved_layers(&moved), Some(Err(crate::layer_order::LayerError::NoOrder { .. })))
 }
 
 /// The crease whose crease-pattern segment passes through `point` (the
