@@ -15,7 +15,6 @@ use std::collections::HashMap;
 
 use glam::DVec3;
 
-use crate::layers::stacked;
 use crate::model::{distance_to_segment, EdgeId, FaceId, Paper, NO_FACE, SEGMENT_TOLERANCE};
 use glam::DVec2;
 
@@ -332,6 +331,14 @@ pub fn moving_faces(paper: &Paper, f: FaceId, line: &CreaseLine, layers: Layers,
         let facing = if paper.face_normal(g).dot(n) < 0.0 { -1 } else { 1 };
         paper.faces[g as usize].layer * facing * towards_viewer
     };
+    // A face joined to another across an unfolded crease lies beside it, not
+    // on it, though the springs may leave the two a hair over each other.
+    let beside = |m: FaceId, g: FaceId| {
+        paper.faces[m as usize].edges.iter().any(|&e| {
+            let edge = &paper.edges[e as usize];
+            edge.faces.contains(&g) && edge.fold_angle.abs() < 0.5 * std::f64::consts::PI
+        })
+    };
     let mut taken = vec![false; paper.faces.len()];
     for &g in &moving {
         taken[g as usize] = true;
@@ -339,7 +346,7 @@ pub fn moving_faces(paper: &Paper, f: FaceId, line: &CreaseLine, layers: Layers,
     let mut frontier = moving.clone();
     while let Some(m) = frontier.pop() {
         for g in 0..paper.faces.len() as FaceId {
-            if taken[g as usize] || !on_own_side[g as usize] || !near(m as usize, g as usize) || !stacked(paper, m, g) {
+            if taken[g as usize] || !on_own_side[g as usize] || !near(m as usize, g as usize) || beside(m, g) || !crate::layers::stacked_within(paper, m, g, LINE_TOLERANCE) {
                 continue;
             }
             let in_the_way = match layers {

@@ -49,6 +49,11 @@ fn plane_basis(normal: DVec3) -> (DVec3, DVec3) {
 
 /// Do two convex polygons overlap in more than a border (separating axes)?
 fn convex_overlap(a: &[DVec2], b: &[DVec2]) -> bool {
+    convex_overlap_by(a, b, OVERLAP_TOLERANCE)
+}
+
+/// Whether two convex outlines overlap by more than `tolerance` across every separating axis.
+fn convex_overlap_by(a: &[DVec2], b: &[DVec2], tolerance: f64) -> bool {
     for polygon in [a, b] {
         let n = polygon.len();
         for i in 0..n {
@@ -64,7 +69,7 @@ fn convex_overlap(a: &[DVec2], b: &[DVec2]) -> bool {
             };
             let (a_lo, a_hi) = range(a);
             let (b_lo, b_hi) = range(b);
-            if a_hi.min(b_hi) - a_lo.max(b_lo) <= OVERLAP_TOLERANCE {
+            if a_hi.min(b_hi) - a_lo.max(b_lo) <= tolerance {
                 return false;
             }
         }
@@ -88,6 +93,13 @@ pub(crate) fn face_boxes(paper: &Paper, margin: f64) -> Vec<(DVec3, DVec3)> {
 
 /// Faces f and g lie in one plane and overlap there.
 pub fn stacked(paper: &Paper, f: FaceId, g: FaceId) -> bool {
+    stacked_within(paper, f, g, OVERLAP_TOLERANCE)
+}
+
+/// [`stacked`], the overlap counted only beyond `tolerance` (world units):
+/// faces that meet along a line, the springs leaving them a hair over each
+/// other there, are not stacked.
+pub fn stacked_within(paper: &Paper, f: FaceId, g: FaceId, tolerance: f64) -> bool {
     let (nf, ng) = (paper.face_normal(f), paper.face_normal(g));
     if nf.dot(ng).abs() < PARALLEL_COSINE {
         return false;
@@ -96,7 +108,7 @@ pub fn stacked(paper: &Paper, f: FaceId, g: FaceId) -> bool {
         return false;
     }
     let (u, v) = plane_basis(nf);
-    convex_overlap(&project(paper, f, u, v), &project(paper, g, u, v))
+    convex_overlap_by(&project(paper, f, u, v), &project(paper, g, u, v), tolerance)
 }
 
 /// After a rotation: the faces that moved and now lie in one plane with faces
