@@ -7,7 +7,7 @@
 import { expect, test, type Page } from '@playwright/test';
 import { readFileSync } from 'node:fs';
 import { openTsuru, tsuruReady, type ConsoleLog } from '../support/app';
-import { birdToCrane, gestures, kiteFoldsAndUnfold, precreaseAndCollapse } from '../support/crane';
+import { birdOf, birdToCrane, gestures, kiteFoldsAndUnfold, petalFold, precreaseAndCollapse, turnOver } from '../support/crane';
 import { isFlat, whereIs } from '../support/folding';
 import { parseGallerySequence } from '../../../web/sequence/gallery';
 import { encodeShareFragment } from '../../../web/sequence/share-link';
@@ -18,6 +18,29 @@ test('step 4: on the preliminary base, kite folds and the top triangle folded do
   const log = await openTsuru(page);
   await precreaseAndCollapse(page);
   await kiteFoldsAndUnfold(page, 'front');
+  console.log('gestures', JSON.stringify([...gestures]));
+  expect(log.errors).toEqual([]);
+});
+
+// FIXME (issue 10, open): every gesture of steps 1–6 now goes through (the back's kite folds and unfolds
+// included), but the back's petal fold ends with three of the sheet's corners at the open end and one at
+// the top: the front's petal is let down as the back's goes up (measured 2026-12-21). The compound-folds
+// spec's bird base (no kite folds behind) is sound; here the kite folds and unfolds behind come first.
+test.fixme('steps 1–6 by mouse: the bird base from a fresh sheet as the diagram folds it, the kite folds behind unfolding over the petal-folded front', async ({ page }) => {
+  const log = await openTsuru(page);
+  await precreaseAndCollapse(page);
+  await petalFold(page, 'front', await kiteFoldsAndUnfold(page, 'front'));
+  await turnOver(page, '6 turn over');
+  await petalFold(page, 'back', await kiteFoldsAndUnfold(page, 'back'));
+  const file = await page.evaluate(() => window.tsuru.exportFold());
+  expect(isFlat(file, 1e-5)).toBe(true);
+  // The long diamond: two of the sheet's corners at each end (the legs' tips at the bottom, the petals' at the top).
+  const bird = await birdOf(page);
+  const [bottom, top] = [await whereIs(page, bird.bottom), await whereIs(page, bird.top)];
+  const corners = [[0, 0], [1, 0], [1, 1], [0, 1]] as const;
+  const at = await Promise.all(corners.map((c) => whereIs(page, c)));
+  const near = (p: readonly number[], q: readonly number[]) => Math.hypot(p[0]! - q[0]!, p[1]! - q[1]!, p[2]! - q[2]!) < 1e-5;
+  expect([at.filter((p) => near(p, bottom)).length, at.filter((p) => near(p, top)).length]).toEqual([2, 2]);
   console.log('gestures', JSON.stringify([...gestures]));
   expect(log.errors).toEqual([]);
 });

@@ -194,7 +194,10 @@ export async function dragFold(page: Page, from: readonly [number, number], to: 
       const state = await page.evaluate(() => window.tsuru.tool().state);
       if (state === 'fold.idle') {
         // CRANE_DEBUG: the share link of the state the fold was refused in (to replay it in the engine's tests).
-        if (process.env['CRANE_DEBUG']) console.log('LINK', await page.evaluate(() => window.tsuru.shareLink()));
+        if (process.env['CRANE_DEBUG']) {
+          console.log('LINK', await page.evaluate(() => window.tsuru.shareLink()));
+          console.log('NOTICES', JSON.stringify(await notices(page)), 'PICK', JSON.stringify(await page.evaluate(([x, y]) => window.tsuru.pickAt(x, y), from)));
+        }
         return `idle: ${(await notices(page)).at(-1) ?? ''}`;
       }
       return state;
@@ -459,16 +462,21 @@ export async function narrowLegs(page: Page, bird: { bottom: Point2; top: Point2
   const vertices = await foldedVertices(page);
   const across = (p: readonly number[]) => ((p[0]! - open[0]) * (top[1] - open[1]) - (p[1]! - open[1]) * (top[0] - open[0])) / distance(open, top);
   const corners = [1, -1].map((sign) => vertices.reduce((best, p) => (sign * across(p) > sign * across(best) ? p : best)));
-  for (const [i, corner] of corners.entries()) {
-    // The line goes on across the hidden layers to the diamond's upper edge: stopped at the line between the
-    // side corners, it would leave the flap joined round its end (to the petal's inner layers beyond it).
-    const end = bisectorMeets(open, corner, top, corner, top);
-    if (side === 'front') {
+  // The line goes on across the hidden layers to the diamond's upper edge: stopped at the line between the
+  // side corners, it would leave the flap joined round its end (to the petal's inner layers beyond it).
+  const ends = corners.map((corner) => bisectorMeets(open, corner, top, corner, top));
+  if (side === 'front') {
+    // Both lines first, while the bird is as the bisectors see it (a folded flap changes the angles at the bottom).
+    for (const end of ends) {
       // The line may end where an earlier one through the hidden layers left a vertex: a corner there, or the bisector.
       await chooseTool(page, 'crease');
       await creaseSnapped(page, await screenOf(page, bird.bottom), view(end), ['corner', /^(1\/2 angle|corner)$/]);
       count(2);
-    } else await useFoldTool(page); // behind, the lines are there already: the front's went through every layer
+    }
+  }
+  for (const [i, corner] of corners.entries()) {
+    const end = ends[i]!;
+    await useFoldTool(page); // behind, the lines are there already: the front's went through every layer
     const middle = lerp(corners[0]!, corners[1]!, 0.5);
     const press = lerp(lerp(open, corner, 0.85), middle, 0.04);
     const landing = mirror(press, xy(open), end);
