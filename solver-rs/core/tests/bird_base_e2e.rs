@@ -6,11 +6,11 @@
 
 mod common;
 
-use common::{layers_valid, petal_press};
+use common::{layers_valid, petal_fold_back};
 use glam::{DVec2, DVec3};
 use tsuru_core::layer_order::{count_orders, flat_state_of};
 use tsuru_core::model::Paper;
-use tsuru_core::operation::{decode_log, CompoundKind, Operation};
+use tsuru_core::operation::{decode_log, Operation};
 use tsuru_core::recording::{Folding, Gesture};
 
 fn log() -> Vec<Operation> {
@@ -47,15 +47,9 @@ fn the_page_s_bird_base_has_a_layer_order_after_every_operation() {
 #[test]
 fn turned_over_the_page_s_bird_base_petal_folds_its_back_flap() {
     let (mut folding, _) = replayed();
+    petal_fold_back(&mut folding);
     let paper = &folding.sheet.paper;
-    // Turned over about the middle of its extent (x from 0 to 1/√2): the
-    // bottom corner is at (1/√2, 0) and the back flap's top line on y = x.
     let extent = paper.pos.iter().fold(0.0f64, |m, p| m.max(p.x));
-    let (pressed, hinge) = petal_press(paper, DVec2::new(extent - 0.15, 0.2), |p: DVec3| (p.x - p.y).abs() < 1e-4);
-    let op = folding.plan_compound_fold(CompoundKind::Petal, pressed, hinge).unwrap();
-    folding.commit(&Gesture::Recorded(op)).unwrap();
-    folding.settle_finish();
-    let paper = &folding.sheet.paper;
     assert!(orders(paper) >= 1);
     layers_valid(paper).unwrap();
     // The bird base: two corners of the sheet at each end of its long diagonal

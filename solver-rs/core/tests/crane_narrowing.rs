@@ -5,12 +5,12 @@
 
 mod common;
 
-use common::{layers_valid, petal_press, top_face_at, top_line, turn_flap};
+use common::{layers_valid, petal_fold_back, top_face_at, top_line, turn_flap};
 use glam::{DVec2, DVec3};
 use tsuru_core::hinges::Layers;
 use tsuru_core::layer_order::{count_orders, flat_state_of};
 use tsuru_core::model::Paper;
-use tsuru_core::operation::{decode_log, CompoundKind};
+use tsuru_core::operation::decode_log;
 use tsuru_core::recording::{Folding, Gesture};
 
 fn bird_base() -> Folding {
@@ -20,12 +20,7 @@ fn bird_base() -> Folding {
         folding.commit(&Gesture::Recorded(op)).unwrap();
         folding.settle_finish();
     }
-    let paper = &folding.sheet.paper;
-    let extent = paper.pos.iter().fold(0.0f64, |m, p| m.max(p.x));
-    let (pressed, hinge) = petal_press(paper, DVec2::new(extent - 0.15, 0.2), |p: DVec3| (p.x - p.y).abs() < 1e-4);
-    let op = folding.plan_compound_fold(CompoundKind::Petal, pressed, hinge).unwrap();
-    folding.commit(&Gesture::Recorded(op)).unwrap();
-    folding.settle_finish();
+    petal_fold_back(&mut folding);
     folding
 }
 

@@ -298,3 +298,16 @@ pub fn petal_press(paper: &Paper, at: DVec2, on_line: impl Fn(DVec3) -> bool) ->
         .expect("the pressed face is on the line");
     (pressed, hinge)
 }
+
+/// The back flap of a bird base half made (`folding` turned over after its
+/// front's petal fold, lying as the page's fixture does: x from 0 to 1/√2,
+/// the bottom corner at (1/√2, 0), the back flap's top line on y = x)
+/// petal-folded as the page does it: pressed near the bottom corner.
+pub fn petal_fold_back(folding: &mut Folding) {
+    let paper = &folding.sheet.paper;
+    let extent = paper.pos.iter().fold(0.0f64, |m, p| m.max(p.x));
+    let (pressed, hinge) = petal_press(paper, DVec2::new(extent - 0.15, 0.2), |p: DVec3| (p.x - p.y).abs() < 1e-4);
+    let op = folding.plan_compound_fold(tsuru_core::operation::CompoundKind::Petal, pressed, hinge).unwrap();
+    folding.commit(&Gesture::Recorded(op)).unwrap();
+    folding.settle_finish();
+}
