@@ -23,9 +23,10 @@ test('step 4: on the preliminary base, kite folds and the top triangle folded do
 });
 
 // FIXME (issue 10, open): every gesture of steps 1–6 now goes through (the back's kite folds and unfolds
-// included), but the back's petal fold ends with three of the sheet's corners at the open end and one at
-// the top: the front's petal is let down as the back's goes up (measured 2026-12-21). The compound-folds
-// spec's bird base (no kite folds behind) is sound; here the kite folds and unfolds behind come first.
+// included), but the front's petal fold, after the kite folds and their unfolding by mouse, lifts no corner
+// (replayed in the engine: all four sheet corners still at the open corner after it); the back's then
+// lifts one, so the end has three corners at the open end (measured 2026-12-21). The compound-folds
+// spec's bird base (lines creased, no kite folds and unfolds first) is sound.
 test.fixme('steps 1–6 by mouse: the bird base from a fresh sheet as the diagram folds it, the kite folds behind unfolding over the petal-folded front', async ({ page }) => {
   const log = await openTsuru(page);
   await precreaseAndCollapse(page);
