@@ -127,13 +127,38 @@ pub(crate) fn boundary_vertices(paper: &Paper) -> Vec<bool> {
 /// `fixed` staying still, is a rigid flat state: the walks agree and
 /// Maekawa's theorem holds.
 pub fn is_flat_state(paper: &Paper, fixed: FaceId, targets: &[(EdgeId, f64)]) -> bool {
-    let target = |e: EdgeId| targets.iter().find(|t| t.0 == e).map(|t| t.1);
+    let target = |e: EdgeId| target_of(targets, e);
     let angle = |e: EdgeId| target(e).unwrap_or(paper.edges[e as usize].fold_angle);
     if !maekawa(paper, &boundary_vertices(paper), angle) {
         return false;
     }
-    let change = |e: EdgeId| target(e).map_or(0.0, |t| t - crate::kinematics::snapped(paper.edges[e as usize].fold_angle));
-    walks_agree(paper, &face_motions(paper, fixed, change, |_, _| DVec3::ZERO))
+    walks_agree(paper, &target_motions(paper, fixed, targets))
+}
+
+/// Whether the paper, its creases driven to `targets` with `fixed` still
+/// (as `Sheet::fold_creases` would), has a valid order of its layers, or is
+/// too hard to tell (a commit does not refuse it either).
+pub(crate) fn layers_exist(paper: &Paper, fixed: FaceId, targets: &[(EdgeId, f64)]) -> bool {
+    let mut moved = paper.clone();
+    moved.pos = crate::kinematics::moved_positions(paper, &target_motions(paper, fixed, targets));
+    for (e, edge) in moved.edges.iter_mut().enumerate() {
+        if edge.is_crease() {
+            edge.fold_angle = target_of(targets, e as EdgeId).unwrap_or_else(|| crate::kinematics::snapped(edge.fold_angle));
+        }
+    }
+    moved.update_fold_angles();
+    !matches!(crate::layer_order::solved_layers(&moved), Some(Err(crate::layer_order::LayerError::NoOrder { .. })))
+}
+
+/// The angle `targets` drives crease `e` to, if any.
+fn target_of(targets: &[(EdgeId, f64)], e: EdgeId) -> Option<f64> {
+    targets.iter().find(|t| t.0 == e).map(|t| t.1)
+}
+
+/// Every face's motion when the creases go to `targets`, `fixed` still.
+fn target_motions(paper: &Paper, fixed: FaceId, targets: &[(EdgeId, f64)]) -> Vec<DAffine3> {
+    let change = |e: EdgeId| target_of(targets, e).map_or(0.0, |t| t - crate::kinematics::snapped(paper.edges[e as usize].fold_angle));
+    face_motions(paper, fixed, change, |_, _| DVec3::ZERO)
 }
 
 /// An unfolded crease made with a sense.

@@ -331,14 +331,6 @@ pub fn moving_faces(paper: &Paper, f: FaceId, line: &CreaseLine, layers: Layers,
         let facing = if paper.face_normal(g).dot(n) < 0.0 { -1 } else { 1 };
         paper.faces[g as usize].layer * facing * towards_viewer
     };
-    // A face joined to another across an unfolded crease lies beside it, not
-    // on it, though the springs may leave the two a hair over each other.
-    let beside = |m: FaceId, g: FaceId| {
-        paper.faces[m as usize].edges.iter().any(|&e| {
-            let edge = &paper.edges[e as usize];
-            edge.faces.contains(&g) && edge.fold_angle.abs() < 0.5 * std::f64::consts::PI
-        })
-    };
     let mut taken = vec![false; paper.faces.len()];
     for &g in &moving {
         taken[g as usize] = true;
@@ -346,7 +338,7 @@ pub fn moving_faces(paper: &Paper, f: FaceId, line: &CreaseLine, layers: Layers,
     let mut frontier = moving.clone();
     while let Some(m) = frontier.pop() {
         for g in 0..paper.faces.len() as FaceId {
-            if taken[g as usize] || !on_own_side[g as usize] || !near(m as usize, g as usize) || beside(m, g) || !crate::layers::stacked_within(paper, m, g, LINE_TOLERANCE) {
+            if taken[g as usize] || !on_own_side[g as usize] || !near(m as usize, g as usize) || !crate::layers::stacked_within(paper, m, g, LINE_TOLERANCE) {
                 continue;
             }
             let in_the_way = match layers {
@@ -444,27 +436,9 @@ pub fn reverse_fold_targets(paper: &Paper, f: FaceId, line: &CreaseLine, outside
     divisions
         .into_iter()
         .map(|k| targets_for(0.5 * (at_line[k - 1] + at_line[k])))
-        .find(|targets| crate::collapses::is_flat_state(paper, fixed, targets) && layers_exist(paper, fixed, targets))
+        .find(|targets| crate::collapses::is_flat_state(paper, fixed, targets) && crate::collapses::layers_exist(paper, fixed, targets))
         .map(|targets| (fixed, targets))
         .ok_or(HingeError::NotFlat)
-}
-
-/// Whether the paper, its creases driven to `targets` with `fixed` still
-/// (as `Sheet::fold_creases` would), has a valid order of its layers, or is
-/// too hard to tell (a commit does not refuse it either).
-fn layers_exist(paper: &Paper, fixed: FaceId, targets: &[(EdgeId, f64)]) -> bool {
-    use crate::kinematics::{face_motions, moved_positions, snapped};
-    let target = |e: EdgeId| targets.iter().find(|t| t.0 == e).map(|t| t.1);
-    let change = |e: EdgeId| target(e).map_or(0.0, |t| t - snapped(paper.edges[e as usize].fold_angle));
-    let mut moved = paper.clone();
-    moved.pos = moved_positions(paper, &face_motions(paper, fixed, change, |_, _| DVec3::ZERO));
-    for (e, edge) in moved.edges.iter_mut().enumerate() {
-        if edge.is_crease() {
-            edge.fold_angle = target(e as EdgeId).unwrap_or_else(|| snapped(edge.fold_angle));
-        }
-    }
-    moved.update_fold_angles();
-    !matches!(crate::layer_order::solved_layers(&moved), Some(Err(crate::layer_order::LayerError::NoOrder { .. })))
 }
 
 /// The crease whose crease-pattern segment passes through `point` (the

@@ -429,14 +429,14 @@ pub struct Folding {
     last_creases: Vec<EdgeId>,
     rotation: Option<OpenRotation>,
     settling: Settling,
-    /// The compound fold a preview located last, kept while the paper lies
+    /// The compound or reverse fold a preview located last, kept while the paper lies
     /// as it did then: a drag asks for a frame on every pointer move, and
     /// planning it (a search over the faces, the layer solver) need not be
     /// done again for each.
     preview: Option<PreviewPlan>,
 }
 
-/// A located compound fold, and the paper it was located on.
+/// A located compound or reverse fold, and the paper it was located on.
 #[derive(Clone, Debug)]
 struct PreviewPlan {
     op: Operation,
@@ -688,14 +688,21 @@ impl Folding {
         self.settle_finish();
         let (f, targets) = match *op {
             Operation::Collapse { face, ref segments, ref angles } => locate_collapse(&self.sheet.paper, face, segments, angles)?,
-            Operation::ReverseFold { face, axis, outside } => locate_reverse_fold(&self.sheet.paper, face, axis, outside)?,
-            Operation::CompoundFold { kind, face, axis } => match &self.preview {
+            // Planned folds (a search, layer solves) are located once per paper, not per frame.
+            Operation::ReverseFold { .. } | Operation::CompoundFold { .. } => match &self.preview {
                 Some(p) if p.op == *op && p.pos == self.sheet.paper.pos => (p.fixed, p.targets.clone()),
                 _ => {
-                    let (fixed, layered) = locate_compound_fold(&self.sheet.paper, kind, face, axis)?;
+                    let (fixed, targets) = match *op {
+                        Operation::ReverseFold { face, axis, outside } => locate_reverse_fold(&self.sheet.paper, face, axis, outside)?,
+                        Operation::CompoundFold { kind, face, axis } => {
+                            let (fixed, layered) = locate_compound_fold(&self.sheet.paper, kind, face, axis)?;
+                            (fixed, layered.targets)
+                        }
+                        _ => unreachable!("matched above"),
+                    };
                     let pos = self.sheet.paper.pos.clone();
-                    self.preview = Some(PreviewPlan { op: op.clone(), pos, fixed, targets: layered.targets.clone() });
-                    (fixed, layered.targets)
+                    self.preview = Some(PreviewPlan { op: op.clone(), pos, fixed, targets: targets.clone() });
+                    (fixed, targets)
                 }
             },
             _ => return Err(OperationError::new("not-a-collapse", "the operation is not a collapse")),
