@@ -25,11 +25,20 @@ export function mirrorAcross(point: Vec3, a: Vec3, b: Vec3): Vec3 | null {
 const TIE = 0.02;
 
 /**
+ * A landing nearer the pressed point than this on screen (CSS px) is no way
+ * to go: the line runs (all but) through the press, and its mirror image
+ * points wherever a pixel's noise puts it. Were it kept, the tie-break
+ * (nearest landing) would choose it over the line the drag means.
+ */
+const MIN_REACH_PX = 3;
+
+/**
  * Of things a drag could make, each landing the pressed point somewhere
  * (`landingOf`, world space; null: nowhere), the one whose landing lies the
  * way the drag goes on screen (the largest cosine between the drag and the
- * point's way to its landing); among near ties, the nearest landing. Null
- * when none lands anywhere, or the drag has no direction yet.
+ * point's way to its landing); among near ties, the nearest landing. A
+ * landing within a few pixels of the press counts as none. Null when none
+ * lands anywhere, or the drag has no direction yet.
  */
 export function chooseByLanding<T>(
   items: readonly T[],
@@ -50,7 +59,7 @@ export function chooseByLanding<T>(
     const landing = project(world);
     const [mx, my] = [landing.x - at.x, landing.y - at.y];
     const reach = Math.hypot(mx, my);
-    if (reach < 1e-9) continue;
+    if (reach < MIN_REACH_PX) continue;
     const cosine = (mx * dx + my * dy) / (reach * dragLength);
     const better = !best || cosine > best.cosine + TIE || (cosine > best.cosine - TIE && reach < best.reach);
     if (better) best = { item, cosine, reach };

@@ -14,11 +14,7 @@ import { isFlat } from '../support/folding';
 
 test.describe.configure({ timeout: 600_000 });
 
-// FIXME (issue 10, open): every gesture of steps 1–6 goes through by mouse, but the front's petal fold
-// lifts no corner after the kite folds and unfolds (see crane-steps.spec.ts), so
-// step 7 starts on a wrong base and its second narrowing line gets no snap. The engine folds 7–9 on the
-// page's sound bird base (solver-rs/core/tests/crane_narrowing.rs). The headline test, kept to be made to pass.
-test.fixme('the crane from a fresh sheet by mouse alone: precreases, square base, petal folds front and back, legs, neck, tail, head, wings', async ({ page }) => {
+test('the crane from a fresh sheet by mouse alone: precreases, square base, petal folds front and back, legs, neck, tail, head, wings', async ({ page }) => {
   gestures.clear();
   const log = await openTsuru(page);
   const started = Date.now();

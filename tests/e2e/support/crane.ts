@@ -67,8 +67,21 @@ async function pressButton(page: Page, selector: string): Promise<void> {
 
 /** The Crease or Fold tool: its key (C, F), or its toolbar button tapped on a touch screen. */
 async function chooseTool(page: Page, tool: 'crease' | 'fold'): Promise<void> {
-  if (touchHand?.page === page) await page.locator(`#tool-${tool}`).tap();
-  else await page.keyboard.press(tool[0]!);
+  if (touchHand?.page !== page) {
+    await page.keyboard.press(tool[0]!);
+    return;
+  }
+  // A tap just after a drag can go unnoticed (Chromium takes it for the end of the swipe): as a person
+  // does, look at the toolbar and tap again.
+  for (let attempt = 0; attempt < 3; attempt++) {
+    await page.locator(`#tool-${tool}`).tap();
+    const chosen = await expect
+      .poll(() => page.evaluate(() => window.tsuru.tool().active), { timeout: 1000 })
+      .toBe(tool)
+      .then(() => true, () => false);
+    if (chosen) return;
+  }
+  expect(await page.evaluate(() => window.tsuru.tool().active), `the ${tool} tool chosen by a tap`).toBe(tool);
 }
 
 /** Gestures made so far by the functions of this module, per step: every press–drag–release, toolbar choice and key. */
@@ -395,6 +408,10 @@ export async function petalFold(page: Page, side: 'front' | 'back', lines: Petal
   await page.locator('#fold-kind').selectOption('fold');
   count();
   expect(isFlat(await page.evaluate(() => window.tsuru.exportFold()), 1e-5)).toBe(true);
+  // The flap's bottom corner (a corner of the sheet) lands at the diamond's tip: the open corner's mirror image across the line.
+  const tip = mirror(xy(open), line[0], line[1]);
+  const corners = await Promise.all(([[0, 0], [1, 0], [1, 1], [0, 1]] as const).map((c) => whereIs(page, c)));
+  expect(corners.some((p) => distance(p, [...tip, 0]) < 1e-5), `a corner of the sheet at ${tip.join(', ')}`).toBe(true);
 }
 
 /** The exported crease-pattern edges lying on the crease-pattern segment a–b: their assignment and fold angle. */
@@ -526,12 +543,14 @@ export async function birdToCrane(page: Page, bird: BirdBase, until = 10): Promi
   await narrowLegs(page, bird, 'front');
   await narrowLegs(page, bird, 'back');
   if (until < 8) return [];
-  await reverseFoldUp(page, bird, 1, 'tail');
-  const neck = await reverseFoldUp(page, bird, -1, 'neck');
+  // The legs' tips leave the bottom point from here on: where it lies now.
+  const open = await whereIs(page, bird.bottom);
+  await reverseFoldUp(page, bird, open, 1, 'tail');
+  const neck = await reverseFoldUp(page, bird, open, -1, 'neck');
   await reverseFoldHead(page, bird, neck);
   // Flat before the wings open.
   expect(isFlat(await page.evaluate(() => window.tsuru.exportFold()), 1e-5)).toBe(true);
-  await wings(page, bird);
+  await wings(page, bird, open);
   return [];
 }
 
@@ -556,27 +575,18 @@ const REVERSE_ANGLE = (67.5 * Math.PI) / 180;
  * `which`: +1 the leg on one side of the centre line, −1 the other.
  * Returns the line (crease-pattern ends are not known here: world ends).
  */
-export async function reverseFoldUp(page: Page, bird: BirdBase, which: 1 | -1, name: string): Promise<[[number, number], [number, number]]> {
+export async function reverseFoldUp(page: Page, bird: BirdBase, open: readonly number[], which: 1 | -1, name: string): Promise<ReversedPoint> {
   begin(`8 inside-reverse-fold the ${name} up`);
   const view = await tableView(page, await stillPoints(page, bird));
-  const [open, top] = [await whereIs(page, bird.bottom), await whereIs(page, bird.top)];
+  const top = await whereIs(page, bird.top);
   const body = bodyFrame(open, top);
   // On the centre line just below the line between the side corners (as the gallery's crane: off the vertex
   // there, where the body's layers meet).
-  const start = body.at((Math.hypot(top[0] - open[0], top[1] - open[1]) / 2) * 0.96, 0);
+  const start = body.at((Math.hypot(top[0] - open[0]!, top[1] - open[1]!) / 2) * 0.96, 0);
   // Down the centre line (−u), turned by the angle towards the leg's side.
   const d: [number, number] = [-Math.cos(REVERSE_ANGLE) * body.u[0] + which * Math.sin(REVERSE_ANGLE) * body.v[0], -Math.cos(REVERSE_ANGLE) * body.u[1] + which * Math.sin(REVERSE_ANGLE) * body.v[1]];
   const end: [number, number] = [start[0] + 0.1 * d[0], start[1] + 0.1 * d[1]];
-  const creases = (await page.evaluate(() => window.tsuru.state())).creases;
-  await chooseTool(page, 'crease');
-  await hand(page).move(...view(start));
-  await hand(page).down();
-  const to = view(end);
-  await hand(page).move(to[0], to[1], { steps: 8 });
-  await hand(page).up();
-  await settle(page);
-  count(2);
-  expect((await page.evaluate(() => window.tsuru.state())).creases, 'the line creased the leg').toBeGreaterThan(creases);
+  const drawn = await lineByEye(page, view, start, end, 'the leg');
   await page.locator('#fold-kind').selectOption('insideReverse');
   count();
   // On the leg's own side of the centre line, near its point (the other leg's point is there too).
@@ -586,40 +596,28 @@ export async function reverseFoldUp(page: Page, bird: BirdBase, which: 1 | -1, n
   expect((await page.evaluate(() => window.tsuru.ops())).at(-1)).toMatchObject({ kind: 'reverseFold', side: 'inside' });
   await page.locator('#fold-kind').selectOption('fold');
   count();
-  // The point lands on its mirror image across the line (drawn by hand: to a pixel's width), up and out.
-  const pixel = pixelWidth(view);
-  const tips = (await foldedVertices(page)).filter((p) => distance(p, [...mirror(xy(open), start, end), 0]) < 2 * pixel);
-  expect(tips.length, `the ${name}'s point where the diagram puts it`).toBeGreaterThan(0);
+  // The point lands on its mirror image across the line drawn, up and out.
+  const tip = mirror(xy(open), drawn[0], drawn[1]);
+  const tips = (await foldedVertices(page)).filter((p) => distance(p, [...tip, 0]) < 1e-5);
+  expect(tips.length, `the ${name}'s point where the line drawn puts it`).toBeGreaterThan(0);
   expect(isFlat(await page.evaluate(() => window.tsuru.exportFold()), 1e-5)).toBe(true);
-  return [start, end];
+  return { line: drawn, tip };
 }
 
-/** One CSS pixel in world units, in the view of the table. */
-function pixelWidth(view: (world: readonly number[]) => [number, number]): number {
-  const [a, b] = [view([0, 0]), view([1, 0])];
-  return 1 / Math.hypot(b[0] - a[0], b[1] - a[1]);
+/** A point reverse-folded: the line it turned about (world, on the table) and where its tip lies now. */
+export interface ReversedPoint {
+  line: [[number, number], [number, number]];
+  tip: [number, number];
 }
 
 /**
- * Crane step 9: the head, an inside reverse fold of the neck's tip: the
- * line across the neck a sixth of its length below the tip, perpendicular
- * to the neck turned by 22.5°, drawn through the neck's layers, and the tip
- * dragged down to its mirror image.
+ * A line drawn by eye with the Crease tool, from the world point `start` to
+ * `end` on the table (pressed, dragged, released; wherever the snapping puts
+ * its ends), creasing `what`; two gestures. Returns the line as made (see
+ * `lastLine`).
  */
-export async function reverseFoldHead(page: Page, bird: BirdBase, neck: [[number, number], [number, number]]): Promise<[[number, number], [number, number]]> {
-  begin('9 inside-reverse-fold the head');
-  const view = await tableView(page, await stillPoints(page, bird));
-  const open = await whereIs(page, bird.bottom);
-  const tip = mirror(xy(open), neck[0], neck[1]);
-  const base = lerp(neck[0], neck[1], 0.5);
-  const along = [tip[0] - base[0], tip[1] - base[1]];
-  const length = Math.hypot(along[0]!, along[1]!);
-  const u = [along[0]! / length, along[1]! / length];
-  const turn = Math.PI / 2 + Math.PI / 8;
-  const d = [u[0]! * Math.cos(turn) - u[1]! * Math.sin(turn), u[0]! * Math.sin(turn) + u[1]! * Math.cos(turn)];
-  const centre = lerp(tip, base, 1 / 6);
-  const start: [number, number] = [centre[0] - 0.08 * d[0]!, centre[1] - 0.08 * d[1]!];
-  const end: [number, number] = [centre[0] + 0.08 * d[0]!, centre[1] + 0.08 * d[1]!];
+async function lineByEye(page: Page, view: (world: readonly number[]) => [number, number], start: Point2, end: Point2, what: string): Promise<[[number, number], [number, number]]> {
+  const creases = (await page.evaluate(() => window.tsuru.state())).creases;
   await chooseTool(page, 'crease');
   await hand(page).move(...view(start));
   await hand(page).down();
@@ -628,6 +626,46 @@ export async function reverseFoldHead(page: Page, bird: BirdBase, neck: [[number
   await hand(page).up();
   await settle(page);
   count(2);
+  expect((await page.evaluate(() => window.tsuru.state())).creases, `the line creased ${what}`).toBeGreaterThan(creases);
+  return lastLine(page, [start, end]);
+}
+
+/**
+ * The line the Crease tool made last, where it lies on the table (through
+ * the world ends of the first segment of the last operation, a crease): the
+ * feet on it of the points it was `aimed` from and to. A line drawn by hand
+ * runs where the snapping put it, a pixel or so from where it was aimed.
+ */
+async function lastLine(page: Page, aimed: readonly [Point2, Point2]): Promise<[[number, number], [number, number]]> {
+  const op = (await page.evaluate(() => window.tsuru.ops())).at(-1)!;
+  if (process.env['CRANE_DEBUG'] && op.kind !== 'crease') console.log('NO LINE', JSON.stringify(await notices(page)), 'LINK', await page.evaluate(() => window.tsuru.shareLink()));
+  if (op.kind !== 'crease') throw new Error(`the last operation is a ${op.kind}, not the line`);
+  const s = op.segments;
+  const [a, b] = [xy(await whereIsNear(page, [s[0]!, s[1]!])), xy(await whereIsNear(page, [s[2]!, s[3]!]))];
+  const foot = (p: Point2) => lerp(p, mirror(p, a, b), 0.5);
+  return [foot(aimed[0]), foot(aimed[1])];
+}
+
+/**
+ * Crane step 9: the head, an inside reverse fold of the neck's tip: the
+ * line across the neck a sixth of its length below the tip, perpendicular
+ * to the neck turned by 22.5°, drawn through the neck's layers, and the tip
+ * dragged down to its mirror image.
+ */
+export async function reverseFoldHead(page: Page, bird: BirdBase, neck: ReversedPoint): Promise<[[number, number], [number, number]]> {
+  begin('9 inside-reverse-fold the head');
+  const view = await tableView(page, await stillPoints(page, bird));
+  const tip = neck.tip;
+  const base = lerp(neck.line[0], neck.line[1], 0.5);
+  const along = [tip[0] - base[0], tip[1] - base[1]];
+  const length = Math.hypot(along[0]!, along[1]!);
+  const u = [along[0]! / length, along[1]! / length];
+  const turn = Math.PI / 2 + Math.PI / 8;
+  const d = [u[0]! * Math.cos(turn) - u[1]! * Math.sin(turn), u[0]! * Math.sin(turn) + u[1]! * Math.cos(turn)];
+  const centre = lerp(tip, base, 1 / 6);
+  const start: [number, number] = [centre[0] - 0.08 * d[0]!, centre[1] - 0.08 * d[1]!];
+  const end: [number, number] = [centre[0] + 0.08 * d[0]!, centre[1] + 0.08 * d[1]!];
+  const drawn = await lineByEye(page, view, start, end, 'the neck');
   await page.locator('#fold-kind').selectOption('insideReverse');
   count();
   const press = lerp(tip, base, 0.05);
@@ -635,35 +673,50 @@ export async function reverseFoldHead(page: Page, bird: BirdBase, neck: [[number
   count();
   await page.locator('#fold-kind').selectOption('fold');
   count();
-  const pixel = pixelWidth(view);
-  const heads = (await foldedVertices(page)).filter((p) => distance(p, [...mirror(tip, start, end), 0]) < 2 * pixel);
-  expect(heads.length, 'the head\'s tip where the diagram puts it').toBeGreaterThan(0);
+  // The tip lands on its mirror image across the line drawn.
+  const heads = (await foldedVertices(page)).filter((p) => distance(p, [...mirror(tip, drawn[0], drawn[1]), 0]) < 1e-5);
+  expect(heads.length, 'the head\'s tip where the line drawn puts it').toBeGreaterThan(0);
   expect(isFlat(await page.evaluate(() => window.tsuru.exportFold()), 1e-5)).toBe(true);
-  return [start, end];
+  return drawn;
 }
 
 /**
- * Crane step 10: each wing (the petal flaps, front and back) folded down at
- * the body — the line from the body's top across, through the top layer —
- * and opened to about 90° (a hinge fold let go at 90°). Front, turned over,
- * back.
+ * Crane step 10: the front wing (the front petal flap) folded down at the
+ * body — the line drawn across the body where the neck and tail leave it —
+ * and opened to 90° (a hinge fold let go when the disc reads 90°). The back
+ * wing is not folded yet.
  */
-export async function wings(page: Page, bird: BirdBase): Promise<[[number, number], [number, number]]> {
+export async function wings(page: Page, bird: BirdBase, open: readonly number[]): Promise<[[number, number], [number, number]]> {
   begin('10 wings');
   const view = await tableView(page, await stillPoints(page, bird));
-  const [open, top] = [await whereIs(page, bird.bottom), await whereIs(page, bird.top)];
+  const top = await whereIs(page, bird.top);
   const body = bodyFrame(open, top);
-  const half = Math.hypot(top[0] - open[0], top[1] - open[1]) / 2;
+  const half = Math.hypot(top[0] - open[0]!, top[1] - open[1]!) / 2;
   // The wing's hinge: across the body where the neck and tail leave it.
   const start = body.at(half * 0.9, -0.2);
   const end = body.at(half * 0.9, 0.2);
-  await chooseTool(page, 'crease');
-  await creaseSnapped(page, view(start), view(end), [/.*/, /.*/]);
-  count(2);
+  // No point of the paper marks it: across the whole body.
+  const hinge = await lineByEye(page, view, start, end, 'the wing');
   const press = body.at(half * 1.8, 0);
-  const snapped = await dragFold(page, view(press), view(body.at(half * 0.9, 0.3)));
+  // The wing taken near its tip and dragged straight towards the hinge, a hand feeling for the angle: let go
+  // when the disc reads 90°.
+  const foot = lerp(press, mirror(press, hinge[0], hinge[1]), 0.5);
+  const [a, b] = [view(press), view(lerp(press, foot, 1.5))];
+  const reading = () => page.evaluate(() => (window.tsuru.tool().state === 'fold.rotating' ? (window.tsuru.tool().disc?.label ?? '') : ''));
+  await hand(page).move(a[0], a[1]);
+  await hand(page).down();
+  const steps = Math.ceil(Math.hypot(b[0] - a[0], b[1] - a[1]) / 2);
+  for (let k = 1; k <= steps && !/ 90°$/.test(await reading()); k++) {
+    await hand(page).move(a[0] + ((b[0] - a[0]) * k) / steps, a[1] + ((b[1] - a[1]) * k) / steps);
+  }
+  expect(await reading(), 'the disc reads 90°').toMatch(/^Valley 90°$/);
+  await hand(page).up();
+  await settle(page);
   count();
-  expect(Math.abs(snapped ?? 0), 'the wing opened to about 90°').toBeGreaterThan(80);
+  const fold = (await page.evaluate(() => window.tsuru.ops())).at(-1) as { kind: string; angle: number };
+  expect(fold.kind).toBe('hingeFold');
+  expect(Math.abs(fold.angle) / 100, 'the wing opened to about 90°').toBeGreaterThan(80);
+  expect(Math.abs(fold.angle) / 100, 'the wing opened to about 90°').toBeLessThan(100);
   return [start, end];
 }
 /** The bird base as it lies: its legs' corners (the pair of sheet corners furthest from the centre) at the bottom, the petals' at the top. */

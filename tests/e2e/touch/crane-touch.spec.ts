@@ -10,8 +10,9 @@ import { isFlat } from '../support/folding';
 test.describe.configure({ timeout: 600_000 });
 test.use({ viewport: { width: 390, height: 844 }, hasTouch: true, isMobile: true });
 
-// FIXME (issue 10, open): stops at steps 1–3 (6 faces instead of 8 after the precreases: a tap after a
-// swipe swallowed by Chromium, not yet retried here), and then where the mouse crane stops.
+// FIXME (issue 10, open): the precreases go through (a tap the swipe before swallowed is tapped again),
+// but the collapse drag by touch makes the diagonal fold alone (the corner (1, 1) onto (0, 0), the
+// other two corners left), not the square base the same drag makes by mouse (measured 2026-12-21).
 test.fixme('the crane by touch on a phone-sized screen', async ({ page }) => {
   gestures.clear();
   const log = await openTsuru(page);

@@ -42,4 +42,13 @@ describe('choosing the hinge by the drag', () => {
     expect(chooseHinge(all, press, { from: { x: 5, y: 5 }, to: { x: 5, y: 5 } }, topView.project)).toBeNull();
     expect(chooseHinge([], press, dragTowards(press, [0.5, 0.2, 0]), topView.project)).toBeNull();
   });
+
+  it('a line through the press is no way to go, however its mirror image falls', () => {
+    // Pressed a hair off the diagonal and dragged square across it towards a parallel line beyond: both
+    // mirror images lie the drag's way, a tie the diagonal's (a fraction of a pixel away) would win.
+    const beyond = hinge(6, [0, 0.4, 0], [0.6, 1, 0]);
+    const press: Vec3 = [0.3 + 5e-5, 0.3 - 5e-5, 0];
+    const across = dragTowards(press, [0.1, 0.5, 0]);
+    expect(chooseHinge([diagonal, beyond], press, across, topView.project)).toBe(beyond);
+  });
 });
