@@ -469,6 +469,14 @@ export class Paper {
     return commit(call(() => this.raw.commitTurnOver()));
   }
   /**
+   * Commits, as one fold line, the creases a petal fold pressed on `face` at
+   * the world point `point` takes first when its flap has none of its own
+   * (its kite lines and top line, through every layer); nothing when it has.
+   */
+  commitPetalLines(face: number, point: Vec3): Commit {
+    return commit(call(() => this.raw.commitPetalLines(face, f64(point))));
+  }
+  /**
    * The lines face `face` can turn about, pressed at the world point
    * `press`, and the index of the one the paper's axis rule names (−1: none);
    * with `own`, the lines of the face's own creases (for a compound fold).

@@ -99,6 +99,12 @@ export type PaperOperation =
     }
   | { kind: 'turnOver' }
   | {
+      kind: 'petalLines';
+      /** The face a petal fold is pressed on and the world point pressed: its flap's kite lines and top line, creased as one fold line when it has none of its own (else nothing changes). */
+      face: number;
+      point: Vec3;
+    }
+  | {
       kind: 'recorded';
       /** An operation the solver planned (a compound fold), committed as it is: a log of one operation's bytes. */
       operation: Uint8Array;

@@ -135,6 +135,8 @@ function commitOperation(p: Paper, operation: PaperOperation): Commit {
       return p.commitSquash(operation.direction, operation.point, operation.factor);
     case 'turnOver':
       return p.commitTurnOver();
+    case 'petalLines':
+      return p.commitPetalLines(operation.face, operation.point);
     case 'recorded':
       return p.commitOperation(operation.operation);
     default:

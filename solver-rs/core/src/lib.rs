@@ -12,6 +12,7 @@ pub mod layer_order;
 pub mod layers;
 pub mod model;
 pub mod operation;
+pub mod petal_lines;
 pub mod recording;
 pub mod settle;
 pub mod sheet;

@@ -375,6 +375,9 @@ pub enum Gesture {
     /// The same, precreased: every crease it makes gets the sense (valley:
     /// towards the viewer) as seen.
     Precrease { wedge: Wedge, valley: bool },
+    /// Several fold lines made as one step, in order (the creases a petal
+    /// fold takes on a flap without them: see [`Folding::petal_lines`]).
+    Creases(Vec<Wedge>),
     /// Face `face` turned about its crease `edge` by `angle` (radians,
     /// right-handed about the edge's a → b).
     Rotate { face: FaceId, edge: EdgeId, angle: f64 },
@@ -541,6 +544,17 @@ impl Folding {
             }
             Gesture::Precrease { ref wedge, valley } => (self.crease(wedge)? > 0)
                 .then(|| Operation::Precrease { segments: grid_segments(&self.sheet.paper, &self.last_creases), valley }),
+            Gesture::Creases(ref wedges) => {
+                // Each line's segments as it made them: a later line that cuts one of them replays after it.
+                let (mut segments, mut creases) = (Vec::new(), Vec::new());
+                for wedge in wedges {
+                    self.crease(wedge)?;
+                    segments.extend(grid_segments(&self.sheet.paper, &self.last_creases));
+                    creases.extend_from_slice(&self.last_creases);
+                }
+                self.last_creases = creases;
+                (!segments.is_empty()).then_some(Operation::Crease { segments })
+            }
             Gesture::Rotate { face, edge, angle } => Some(record_fold(&self.sheet.paper, face, edge, angle)?),
             Gesture::Squash { direction, point, factor } => Some(record_squash(direction, point, factor)),
             Gesture::Collapse { face, ref segments, ref angles } => Some(record_collapse(face, segments, angles)),
@@ -749,6 +763,17 @@ impl Folding {
     /// over its crease `edge`: the operation to preview with
     /// `collapse_frame` and commit as `Gesture::Recorded`. Refused (nothing
     /// planned) when the paper cannot fold flat that way.
+    /// The fold lines a petal fold pressed on face `face` at the world
+    /// point `press` takes first, as one gesture: the kite lines and the
+    /// line across their ends (`crate::petal_lines`), each through every
+    /// layer under it; None when the flap has creases of its own already
+    /// (or no point to lift).
+    pub fn petal_lines(&self, face: FaceId, press: DVec3) -> Option<Gesture> {
+        let lines = crate::petal_lines::petal_lines(&self.sheet.paper, face, press.truncate())?;
+        let above = |p: DVec2| DVec3::new(p.x, p.y, 1.0);
+        Some(Gesture::Creases(lines.iter().map(|&[a, b]| Wedge::Orthographic { a: above(a), b: above(b), view: DVec3::NEG_Z }).collect()))
+    }
+
     pub fn plan_compound_fold(&self, kind: CompoundKind, face: FaceId, edge: EdgeId) -> Result<Operation, OperationError> {
         let (inside, axis) = line_fold_points(&self.sheet.paper, face, edge)?;
         locate_compound_fold(&self.sheet.paper, kind, grid_point(inside), grid_point(axis))?;

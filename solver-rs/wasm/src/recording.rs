@@ -141,6 +141,19 @@ impl PaperHandle {
         Ok(encode_operation(&self.folding.plan_compound_fold(kind, face, edge).map_err(operation_error)?))
     }
 
+    /// Commits, as one fold line of the log, the creases a petal fold
+    /// pressed on face `face` at the world point `point` takes first when
+    /// its flap has none of its own (the kite lines and the line across
+    /// their ends, through every layer); nothing (0 faces split, nothing
+    /// recorded) when it has.
+    #[wasm_bindgen(js_name = commitPetalLines)]
+    pub fn commit_petal_lines(&mut self, face: u32, point: &[f64]) -> Result<Commit, JsValue> {
+        match self.folding.petal_lines(face, vec3(point)?) {
+            Some(gesture) => self.commit(&gesture),
+            None => Ok(Commit { faces_split: 0, recorded: None }),
+        }
+    }
+
     /// Commits turning the model over (half a turn about the vertical line through its middle).
     #[wasm_bindgen(js_name = commitTurnOver)]
     pub fn commit_turn_over(&mut self) -> Result<Commit, JsValue> {

@@ -9,7 +9,7 @@
 import { expect, test } from '@playwright/test';
 import { writeFileSync } from 'node:fs';
 import { openTsuru } from '../support/app';
-import { birdOf, birdToCrane, checkCranePattern, gestures, kiteFoldsAndUnfold, petalFold, precreaseAndCollapse, turnOver } from '../support/crane';
+import { birdOf, birdToCrane, checkCranePattern, gestures, petalFold, precreaseAndCollapse, turnOver } from '../support/crane';
 import { isFlat } from '../support/folding';
 
 test.describe.configure({ timeout: 600_000 });
@@ -30,11 +30,11 @@ test('the crane from a fresh sheet by mouse alone: precreases, square base, peta
   try {
     // 1–3.
     await precreaseAndCollapse(page);
-    // 4–5 on the front flap.
-    await petalFold(page, 'front', await kiteFoldsAndUnfold(page, 'front'));
-    // 6: turned over, 4–5 again: the bird base.
+    // 4–5 on the front flap, as one gesture: the petal fold makes the creases step 4 would.
+    await petalFold(page, 'front');
+    // 6: turned over, 4–5 again (the lines are there, through every layer): the bird base.
     await turnOver(page, '6 turn over');
-    await petalFold(page, 'back', await kiteFoldsAndUnfold(page, 'back'));
+    await petalFold(page, 'back');
     expect(isFlat(await page.evaluate(() => window.tsuru.exportFold()), 1e-5)).toBe(true);
     // 7–10, from the bird's points: the legs' corners at the bottom, the petals' at the top.
     const lines = await birdToCrane(page, await birdOf(page));

@@ -104,31 +104,37 @@ async function lineBetween(page: Page, from: Point2, to: Point2, miss: [number, 
   await settle(page);
 }
 
-/** Crane steps 1–3: the diagonals valley-creased, turned over, the midlines valley-creased, turned back, and collapsed into the preliminary base by one drag. */
+/** A menu of the toolbar (crease sense, fold kind, layers) set to `value`: one gesture when it changes. */
+async function choose(page: Page, menu: '#crease-sense' | '#fold-kind' | '#fold-layers', value: string): Promise<void> {
+  if ((await page.locator(menu).inputValue()) === value) return;
+  await page.locator(menu).selectOption(value);
+  count();
+}
+
+/**
+ * Crane steps 1–3: the diagonals precreased valley and the midlines
+ * mountain (the diagram's valley folds from the other side, without
+ * turning the sheet over to make them), one line each, the Crease tool
+ * staying for the series; then collapsed into the preliminary base by one
+ * drag.
+ */
 export async function precreaseAndCollapse(page: Page): Promise<void> {
   begin('1-3 precrease and collapse');
-  await page.locator('#crease-sense').selectOption('valley');
-  count();
+  expect(await page.evaluate(() => window.tsuru.tool().active)).toBe('crease');
+  await choose(page, '#crease-sense', 'valley');
   await lineBetween(page, [0, 0], [1, 1]);
-  count();
-  await chooseTool(page, 'crease');
   await lineBetween(page, [1, 0], [0, 1]);
   count(2);
-  await pressButton(page, '#turn-over');
-  await settle(page);
-  count();
-  await chooseTool(page, 'crease');
+  await choose(page, '#crease-sense', 'mountain');
   await lineBetween(page, [0.5, 0], [0.5, 1]);
-  await chooseTool(page, 'crease');
   await lineBetween(page, [0, 0.5], [1, 0.5]);
-  count(4);
-  await pressButton(page, '#turn-over');
-  await settle(page);
-  count();
-  expect((await page.evaluate(() => window.tsuru.state())).faces).toBe(8);
-  await page.locator('#fold-kind').selectOption('collapse');
-  await dragFold(page, await screenOf(page, [0.95, 0.9]), await screenOf(page, [0.1, 0.05]));
   count(2);
+  expect((await page.evaluate(() => window.tsuru.state())).faces).toBe(8);
+  expect((await page.evaluate(() => window.tsuru.ops())).map((op) => op.kind)).toEqual(['precrease', 'precrease', 'precrease', 'precrease']);
+  await choose(page, '#fold-kind', 'collapse');
+  await useFoldTool(page);
+  await dragFold(page, await screenOf(page, [0.95, 0.9]), await screenOf(page, [0.1, 0.05]));
+  count();
   expect((await page.evaluate(() => window.tsuru.ops())).at(-1)!.kind).toBe('collapse');
   for (const corner of [[0, 0], [1, 0], [1, 1], [0, 1]] as const) {
     expect(distance(await whereIs(page, corner), [0, 0, 0])).toBeLessThan(1e-6);
@@ -296,9 +302,8 @@ export async function kiteFoldsAndUnfold(page: Page, side: 'front' | 'back'): Pr
   const footprint = footprintArea(await page.evaluate(() => window.tsuru.exportFold()));
   const { open, top, still } = base;
   // Plain creases from here on: a fold and its unfolding give each its sense, in the layers it folds.
-  await page.locator('#crease-sense').selectOption('plain');
-  await page.locator('#fold-kind').selectOption('fold');
-  count(2);
+  await choose(page, '#crease-sense', 'plain');
+  await choose(page, '#fold-kind', 'fold');
   const view = await tableView(page, still);
   const screen = async (world: readonly number[]) => view(world);
   // The two kite lines: from the open corner to the sides, the bisectors of the angles between the edges and the centre line.
@@ -341,16 +346,14 @@ export async function kiteFoldsAndUnfold(page: Page, side: 'front' | 'back'): Pr
   // flaps as "this flap only": lifted, they are refused as held by a layer in the way (see the branch's report).
   for (const [k, fold] of folded.reverse().entries()) {
     if (side === 'back' && k === 1) {
-      await page.locator('#fold-layers').selectOption('flap');
-      count();
+      await choose(page, '#fold-layers', 'flap');
     }
     expect(Math.abs((await dragFold(page, await screen(fold.landing), await screen(fold.press)))!)).toBe(180);
     count();
     expect(isFlat(await page.evaluate(() => window.tsuru.exportFold()), 1e-6)).toBe(true);
   }
   if (side === 'back') {
-    await page.locator('#fold-layers').selectOption('lifted');
-    count();
+    await choose(page, '#fold-layers', 'lifted');
   }
   // The preliminary base again, every point where it was.
   // (Behind, over the petal-folded front, the springs leave 2e-6.)
@@ -378,16 +381,20 @@ export interface PetalLines {
 }
 
 /**
- * Crane step 5: "Petal fold" from the Fold tool's kind menu, then the front
- * flap's bottom corner pressed and dragged straight up past the line across
- * the kite creases to where it lands (its mirror image across that line).
- * Two gestures, and one to set the menu back.
+ * Crane step 5: "Petal fold" from the Fold tool's kind menu (left so for
+ * the next petal fold), then the front flap's bottom corner pressed and
+ * dragged straight up past the line across the kite creases to where it
+ * lands (its mirror image across that line). Without `lines`, steps 4–5 as
+ * one gesture: the flap has no creases of its own, and the petal fold
+ * makes the kite lines and the top line itself, where step 4's folds would
+ * have put them.
  */
-export async function petalFold(page: Page, side: 'front' | 'back', lines: PetalLines): Promise<void> {
-  begin(`5 petal fold (${side})`);
-  const { view, open, top, line } = lines;
-  await page.locator('#fold-kind').selectOption('petal');
-  count();
+export async function petalFold(page: Page, side: 'front' | 'back', lines?: PetalLines): Promise<void> {
+  begin(lines ? `5 petal fold (${side})` : `4-5 petal fold (${side})`);
+  const base = lines ? null : await preliminaryBase(page);
+  const { view, open, top, line } = lines ?? (await petalLinesOf(page, base!));
+  const ops = (await page.evaluate(() => window.tsuru.ops())).length;
+  await choose(page, '#fold-kind', 'petal');
   const press = lerp(open, top, 0.12);
   const landing = mirror(press, line[0], line[1]);
   await hand(page).move(...view(press));
@@ -404,14 +411,33 @@ export async function petalFold(page: Page, side: 'front' | 'back', lines: Petal
   await hand(page).up();
   await settle(page);
   count();
-  expect((await page.evaluate(() => window.tsuru.ops())).at(-1)).toMatchObject({ kind: 'compoundFold', fold: 'petal' });
-  await page.locator('#fold-kind').selectOption('fold');
-  count();
+  const made = (await page.evaluate(() => window.tsuru.ops())).slice(ops);
+  expect(made.at(-1)).toMatchObject({ kind: 'compoundFold', fold: 'petal' });
   expect(isFlat(await page.evaluate(() => window.tsuru.exportFold()), 1e-5)).toBe(true);
   // The flap's bottom corner (a corner of the sheet) lands at the diamond's tip: the open corner's mirror image across the line.
   const tip = mirror(xy(open), line[0], line[1]);
   const corners = await Promise.all(([[0, 0], [1, 0], [1, 1], [0, 1]] as const).map((c) => whereIs(page, c)));
   expect(corners.some((p) => distance(p, [...tip, 0]) < 1e-5), `a corner of the sheet at ${tip.join(', ')}`).toBe(true);
+  if (base) {
+    // The creases step 4 would have made, made by the gesture (one fold line before the petal fold, or none
+    // when an earlier line through every layer left them), now folded: from the flap's corner to the kite
+    // lines' ends, and between those.
+    expect(made.map((op) => op.kind)).toEqual(side === 'front' ? ['crease', 'compoundFold'] : ['compoundFold']);
+    const file = await page.evaluate(() => window.tsuru.exportFold());
+    const cpKiteEnds = base.sides.map((s) => lerp(s.cp, [0.5, 0.5], TAN_22_5));
+    for (const [a, b] of [[base.corner, cpKiteEnds[0]!], [base.corner, cpKiteEnds[1]!], [cpKiteEnds[0]!, cpKiteEnds[1]!]] as const) {
+      const creases = creasesAlong(file, a, b);
+      expect(creases.length, `creases from ${a.join(', ')} to ${b.join(', ')}`).toBeGreaterThan(0);
+      for (const crease of creases) expect(Math.abs(crease.angle), `folded from ${a.join(', ')} to ${b.join(', ')}`).toBeGreaterThan(179);
+    }
+  }
+}
+
+/** Where the petal fold of a preliminary base as it lies puts its line (what step 4 creases): see PetalLines. */
+async function petalLinesOf(page: Page, base: PreliminaryBase): Promise<PetalLines> {
+  const view = await tableView(page, base.still);
+  const kiteEnds = base.sides.map((s) => lerp(s.world, base.top, TAN_22_5));
+  return { view, open: base.open, top: base.top, line: [kiteEnds[0]!, kiteEnds[1]!] };
 }
 
 /** The exported crease-pattern edges lying on the crease-pattern segment a–b: their assignment and fold angle. */
@@ -471,6 +497,9 @@ async function foldedVertices(page: Page): Promise<number[][]> {
  */
 export async function narrowLegs(page: Page, bird: { bottom: Point2; top: Point2; sides: [Point2, Point2] }, side: 'front' | 'back'): Promise<void> {
   begin(`7 narrow the legs (${side})`);
+  // Plain folds, about plain lines (each line then folded at once).
+  await choose(page, '#fold-kind', 'fold');
+  await choose(page, '#crease-sense', 'plain');
   if (side === 'back') await turnOver(page);
   const view = await tableView(page, await stillPoints(page, bird));
   const [open, top] = [await whereIs(page, bird.bottom), await whereIs(page, bird.top)];
@@ -525,7 +554,8 @@ export interface BirdBase {
 async function stillPoints(page: Page, bird: BirdBase): Promise<Point2[]> {
   const [open, top] = [await whereIs(page, bird.bottom), await whereIs(page, bird.top)];
   const file = await page.evaluate(() => window.tsuru.exportFold());
-  const off = foldedCoords(file).map((p) => offLine(p, open, top));
+  // Of the vertices on the table (an opened wing stands off it).
+  const off = foldedCoords(file).map((p) => (Math.abs(p[2] ?? 0) < 1e-3 ? offLine(xy(p), open, top) : -1));
   const far = file.vertices_coords![off.indexOf(Math.max(...off))]!;
   return [bird.bottom, bird.top, [far[0]!, far[1]!]];
 }
@@ -587,15 +617,12 @@ export async function reverseFoldUp(page: Page, bird: BirdBase, open: readonly n
   const d: [number, number] = [-Math.cos(REVERSE_ANGLE) * body.u[0] + which * Math.sin(REVERSE_ANGLE) * body.v[0], -Math.cos(REVERSE_ANGLE) * body.u[1] + which * Math.sin(REVERSE_ANGLE) * body.v[1]];
   const end: [number, number] = [start[0] + 0.1 * d[0], start[1] + 0.1 * d[1]];
   const drawn = await lineByEye(page, view, start, end, 'the leg');
-  await page.locator('#fold-kind').selectOption('insideReverse');
-  count();
+  await choose(page, '#fold-kind', 'insideReverse');
   // On the leg's own side of the centre line, near its point (the other leg's point is there too).
   const press = body.at(0.15, which * 0.012);
   expect(Math.abs((await dragFold(page, view(press), view(mirror(press, start, end))))!), `the ${name} reverse-folded flat`).toBe(180);
   count();
   expect((await page.evaluate(() => window.tsuru.ops())).at(-1)).toMatchObject({ kind: 'reverseFold', side: 'inside' });
-  await page.locator('#fold-kind').selectOption('fold');
-  count();
   // The point lands on its mirror image across the line drawn, up and out.
   const tip = mirror(xy(open), drawn[0], drawn[1]);
   const tips = (await foldedVertices(page)).filter((p) => distance(p, [...tip, 0]) < 1e-5);
@@ -666,12 +693,9 @@ export async function reverseFoldHead(page: Page, bird: BirdBase, neck: Reversed
   const start: [number, number] = [centre[0] - 0.08 * d[0]!, centre[1] - 0.08 * d[1]!];
   const end: [number, number] = [centre[0] + 0.08 * d[0]!, centre[1] + 0.08 * d[1]!];
   const drawn = await lineByEye(page, view, start, end, 'the neck');
-  await page.locator('#fold-kind').selectOption('insideReverse');
-  count();
+  await choose(page, '#fold-kind', 'insideReverse');
   const press = lerp(tip, base, 0.05);
   expect(Math.abs((await dragFold(page, view(press), view(mirror(press, start, end))))!), 'the head reverse-folded flat').toBe(180);
-  count();
-  await page.locator('#fold-kind').selectOption('fold');
   count();
   // The tip lands on its mirror image across the line drawn.
   const heads = (await foldedVertices(page)).filter((p) => distance(p, [...mirror(tip, drawn[0], drawn[1]), 0]) < 1e-5);
@@ -681,28 +705,42 @@ export async function reverseFoldHead(page: Page, bird: BirdBase, neck: Reversed
 }
 
 /**
- * Crane step 10: the front wing (the front petal flap) folded down at the
- * body — the line drawn across the body where the neck and tail leave it —
- * and opened to 90° (a hinge fold let go when the disc reads 90°). The back
- * wing is not folded yet.
+ * Crane step 10, as far as it goes: the wings (the petal flaps) taken near
+ * their tip and dragged straight down the body, across the petal folds'
+ * own line (between the bird base's side corners, where the neck and tail
+ * leave the body), let go when the disc reads 90°. Both wings turn
+ * together: above that line the front and back halves are joined through
+ * the top of the body (the legs' spines run up to the sheet's centre), and
+ * a hinge fold turns what is joined beyond its line. Folding each wing its
+ * own way needs the top of the body to open as it does in paper, which the
+ * hinge fold does not do yet (issue 10, left).
  */
-export async function wings(page: Page, bird: BirdBase, open: readonly number[]): Promise<[[number, number], [number, number]]> {
+export async function wings(page: Page, bird: BirdBase, open: readonly number[]): Promise<void> {
   begin('10 wings');
+  await choose(page, '#fold-kind', 'fold');
   const view = await tableView(page, await stillPoints(page, bird));
   const top = await whereIs(page, bird.top);
   const body = bodyFrame(open, top);
   const half = Math.hypot(top[0] - open[0]!, top[1] - open[1]!) / 2;
-  // The wing's hinge: across the body where the neck and tail leave it.
-  const start = body.at(half * 0.9, -0.2);
-  const end = body.at(half * 0.9, 0.2);
-  // No point of the paper marks it: across the whole body.
-  const hinge = await lineByEye(page, view, start, end, 'the wing');
-  const press = body.at(half * 1.8, 0);
-  // The wing taken near its tip and dragged straight towards the hinge, a hand feeling for the angle: let go
-  // when the disc reads 90°.
-  const foot = lerp(press, mirror(press, hinge[0], hinge[1]), 0.5);
-  const [a, b] = [view(press), view(lerp(press, foot, 1.5))];
+  // The wings' tips: the two corners of the sheet at the top point.
+  const corners = [[0, 0], [1, 0], [1, 1], [0, 1]] as const;
+  const tips = (await Promise.all(corners.map(async (c) => ({ c, at: await whereIs(page, c) })))).filter(({ at }) => distance(at, top) < 1e-4);
+  expect(tips, 'both wings\' tips at the top point').toHaveLength(2);
+  await openWing(page, view(body.at(half * 1.8, 0)), view(body.at(half * 0.6, 0)));
+  // Both tips off the table together, a quarter turn about the line: as far from the line as they were, up.
+  const [a, b] = await Promise.all(tips.map(({ c }) => whereIs(page, c)));
+  expect(distance(a!, b!), 'the wings turned together').toBeLessThan(1e-3);
+  expect(Math.abs(a![2]!), 'the wings stand up off the body').toBeGreaterThan(0.3 * half);
+}
+
+/**
+ * A wing taken at the screen point `a` and dragged straight towards `b`
+ * (across its hinge), a hand feeling for the angle: let go when the disc
+ * reads 90°. One gesture.
+ */
+async function openWing(page: Page, a: readonly [number, number], b: readonly [number, number]): Promise<void> {
   const reading = () => page.evaluate(() => (window.tsuru.tool().state === 'fold.rotating' ? (window.tsuru.tool().disc?.label ?? '') : ''));
+  const ops = (await page.evaluate(() => window.tsuru.ops())).length;
   await hand(page).move(a[0], a[1]);
   await hand(page).down();
   const steps = Math.ceil(Math.hypot(b[0] - a[0], b[1] - a[1]) / 2);
@@ -713,12 +751,14 @@ export async function wings(page: Page, bird: BirdBase, open: readonly number[])
   await hand(page).up();
   await settle(page);
   count();
-  const fold = (await page.evaluate(() => window.tsuru.ops())).at(-1) as { kind: string; angle: number };
+  const made = (await page.evaluate(() => window.tsuru.ops())).slice(ops);
+  expect(made).toHaveLength(1);
+  const fold = made[0] as { kind: string; angle: number };
   expect(fold.kind).toBe('hingeFold');
   expect(Math.abs(fold.angle) / 100, 'the wing opened to about 90°').toBeGreaterThan(80);
   expect(Math.abs(fold.angle) / 100, 'the wing opened to about 90°').toBeLessThan(100);
-  return [start, end];
 }
+
 /** The bird base as it lies: its legs' corners (the pair of sheet corners furthest from the centre) at the bottom, the petals' at the top. */
 export async function birdOf(page: Page): Promise<BirdBase> {
   const corners = [[0, 0], [1, 0], [1, 1], [0, 1]] as const;

@@ -4,7 +4,7 @@
 
 import { expect, test } from '@playwright/test';
 import { openTsuru } from '../support/app';
-import { birdOf, birdToCrane, gestures, kiteFoldsAndUnfold, petalFold, precreaseAndCollapse, turnOver, useTouch } from '../support/crane';
+import { birdOf, birdToCrane, gestures, petalFold, precreaseAndCollapse, turnOver, useTouch } from '../support/crane';
 import { isFlat } from '../support/folding';
 
 test.describe.configure({ timeout: 600_000 });
@@ -19,9 +19,9 @@ test.fixme('the crane by touch on a phone-sized screen', async ({ page }) => {
   await useTouch(page);
   try {
     await precreaseAndCollapse(page);
-    await petalFold(page, 'front', await kiteFoldsAndUnfold(page, 'front'));
+    await petalFold(page, 'front');
     await turnOver(page, '6 turn over');
-    await petalFold(page, 'back', await kiteFoldsAndUnfold(page, 'back'));
+    await petalFold(page, 'back');
     expect(isFlat(await page.evaluate(() => window.tsuru.exportFold()), 1e-5)).toBe(true);
     await birdToCrane(page, await birdOf(page));
   } finally {

@@ -40,6 +40,19 @@ describe('the crease tool', () => {
     expect(ctx.messages).toEqual([]);
   });
 
+  it('stays the Crease tool after a precrease (folded and unfolded, nothing follows it): the next line of the series needs no tool choice', async () => {
+    const ctx = new FakeContext();
+    const tool = new CreaseTool(ctx, { creaseSense: 'valley' });
+    tool.pointerDown({ x: 104, y: 296 });
+    tool.pointerMove({ x: 150, y: 250 });
+    tool.pointerMove({ x: 196, y: 205 });
+    tool.pointerUp({ x: 197, y: 204 });
+    await tool.whenIdle();
+    expect(ctx.calls[0]!.args[0]).toMatchObject({ kind: 'splitOrthographic', sense: 'valley' });
+    expect(ctx.commits).toHaveLength(1);
+    expect(ctx.suggestions).toEqual([]);
+  });
+
   it('snaps the end live while it moves, then lets go of the snap', () => {
     const { ctx, tool } = setup();
     tool.pointerDown({ x: 100, y: 300 });

@@ -18,7 +18,9 @@ export class CreaseApplying extends ToolState<CreaseTool> {
           ctx.message(creaseMessages.crossesNoFace);
         } else {
           ctx.commit(recorded, snapshot);
-          ctx.suggestTool('fold');
+          // A plain line is there to be folded about next; a precrease is done (folded and unfolded): the next
+          // line of the series is drawn with the same tool.
+          if (!('sense' in operation) || operation.sense === undefined) ctx.suggestTool('fold');
         }
       },
       (error: unknown) => {

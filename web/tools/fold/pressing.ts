@@ -24,6 +24,7 @@ export class FoldPressing extends ToolState<FoldTool> {
     const g = this.tool.gesture;
     this.collapses = null;
     if (g && this.tool.options.foldKind === 'collapse') void this.findCollapses(g);
+    else if (g && this.tool.options.foldKind === 'petal') void this.creasePetalLines(g).then((go) => (go ? this.findHinges(g) : undefined));
     else if (g) void this.findHinges(g);
   }
 
@@ -47,6 +48,28 @@ export class FoldPressing extends ToolState<FoldTool> {
 
   override onCancel(): void {
     this.tool.abandon();
+  }
+
+  /**
+   * A petal fold pressed on a flap with no creases of its own but its centre
+   * line: its kite lines and top line are creased first (one step of the
+   * log, as the diagram's three folds and unfolds leave them), and the press
+   * is on the face under it now. True to go on.
+   */
+  private async creasePetalLines(g: FoldGesture): Promise<boolean> {
+    const { ctx } = this.tool;
+    try {
+      const { snapshot, recorded } = await this.tool.track(ctx.apply({ kind: 'petalLines', face: g.hit.face, point: g.hit.world }));
+      if (recorded) {
+        ctx.commit(recorded, snapshot);
+        const hit = ctx.pick({ x: g.press.x, y: g.press.y });
+        if (hit) g.hit = hit;
+      }
+      return this.tool.isCurrent(g);
+    } catch (error) {
+      if (this.tool.isCurrent(g)) this.tool.fail(error);
+      return false;
+    }
   }
 
   private async findHinges(g: FoldGesture): Promise<void> {
