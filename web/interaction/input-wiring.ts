@@ -6,6 +6,14 @@
 // stopped (in the capture phase, on the canvas's container) before it reaches
 // them, except for touch: there the controls must see every finger to orbit
 // and pinch with two, and they ignore a single finger.
+//
+// A finger's moves on the canvas are consumed (touchmove's default
+// prevented): the paper never scrolls (touch-action: none), but without this
+// Chromium still takes a quick swipe's end for a fling, and the next tap
+// anywhere on the page, within the second or two that fling would last, only
+// stops it: no click, so a toolbar button tapped just after a fold or a
+// crease did nothing. The pointer events (the tools, the camera controls)
+// come before the touch events and are unaffected.
 
 import { isMacPlatform, shortcutFor, type Shortcut } from '../tools/shortcuts';
 import type { ToolPointerInput } from '../tools/tool';
@@ -67,6 +75,10 @@ export function wireInput({ container, canvas, manager, onShortcut, keysEnabled 
     showGesture();
   };
 
+  const onTouchMove = (event: TouchEvent) => {
+    if (event.cancelable) event.preventDefault();
+  };
+
   const onKeyDown = (event: KeyboardEvent) => {
     if (!keysEnabled()) return;
     const shortcut = shortcutFor(event, isMacPlatform(navigator));
@@ -92,6 +104,7 @@ export function wireInput({ container, canvas, manager, onShortcut, keysEnabled 
   canvas.addEventListener('pointercancel', onCancel, { signal });
   canvas.addEventListener('lostpointercapture', onCancel, { signal });
   canvas.addEventListener('pointerleave', () => manager.pointerLeave(), { signal });
+  canvas.addEventListener('touchmove', onTouchMove, { passive: false, signal });
   window.addEventListener('keydown', onKeyDown, { signal });
   window.addEventListener('keyup', onKeyUp, { signal });
   showGesture();

@@ -94,4 +94,47 @@ test.describe('on a phone-sized screen', () => {
     await tap(page, '#turn-over', async () => (await page.evaluate(() => window.tsuru.ops())).at(-1)?.kind === 'turnOver');
     expect((await page.evaluate(() => window.tsuru.ops())).map((op) => op.kind)).toEqual(['crease', 'hingeFold', 'crease', 'hingeFold', 'turnOver']);
   });
+
+  // A quick swipe's end is a fling to Chromium (even on the paper, which never scrolls), and a tap
+  // during that fling only stops it, with no click, unless the page consumes the swipe's moves
+  // (input-wiring.ts). The crane by touch lost its first turn-over this way, so its collapse went wrong.
+  test('a single tap on a button just after a swipe takes', async ({ page }) => {
+    await openTsuru(page);
+    const cdp = await page.context().newCDPSession(page);
+    const kinds = async () => (await page.evaluate(() => window.tsuru.ops())).map((op) => op.kind);
+    await swipe(cdp, page, [0, 0.5], [1, 0.5]);
+    await page.locator('#turn-over').tap();
+    await expect.poll(kinds, { timeout: 3000 }).toEqual(['crease', 'turnOver']);
+    await settle(page);
+    await swipe(cdp, page, [0.5, 0.95], [0.5, 0.05]);
+    expect(await kinds()).toEqual(['crease', 'turnOver', 'hingeFold']);
+    await page.locator('#turn-over').tap();
+    await expect.poll(kinds, { timeout: 3000 }).toEqual(['crease', 'turnOver', 'hingeFold', 'turnOver']);
+  });
+
+  // The steps' player was wider than a phone, and the body (overflow: hidden, still scrollable by a
+  // script) was scrolled sideways by the step list's scrollIntoView and again by a tap on the toolbar:
+  // the canvas moved under the finger between looking and pressing (the crane by touch's kite crease
+  // missed its corner by 11 px).
+  test('the page stays put: no step or tap scrolls it sideways', async ({ page }) => {
+    await openTsuru(page);
+    const cdp = await page.context().newCDPSession(page);
+    const layout = () =>
+      page.evaluate(() => ({
+        canvasLeft: document.querySelector('#paper')!.getBoundingClientRect().left,
+        bodyScroll: document.body.scrollLeft,
+        playerRight: document.querySelector('#sequence .player')!.getBoundingClientRect().right,
+        corner: window.tsuru.screenOf([0, 0]),
+      }));
+    const start = await layout();
+    expect(start).toMatchObject({ canvasLeft: 0, bodyScroll: 0 });
+    expect(start.playerRight).toBeLessThanOrEqual(390);
+    await swipe(cdp, page, [0, 0.5], [1, 0.5]);
+    await page.locator('#tool-crease').tap();
+    await page.locator('#tool-crease').tap();
+    await page.locator('#step-speed').tap();
+    await page.keyboard.press('Escape');
+    await settle(page);
+    expect(await layout()).toEqual(start);
+  });
 });
