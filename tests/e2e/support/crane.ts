@@ -71,16 +71,7 @@ async function chooseTool(page: Page, tool: 'crease' | 'fold'): Promise<void> {
     await page.keyboard.press(tool[0]!);
     return;
   }
-  // A tap just after a drag can go unnoticed (Chromium takes it for the end of the swipe): as a person
-  // does, look at the toolbar and tap again.
-  for (let attempt = 0; attempt < 3; attempt++) {
-    await page.locator(`#tool-${tool}`).tap();
-    const chosen = await expect
-      .poll(() => page.evaluate(() => window.tsuru.tool().active), { timeout: 1000 })
-      .toBe(tool)
-      .then(() => true, () => false);
-    if (chosen) return;
-  }
+  await page.locator(`#tool-${tool}`).tap();
   expect(await page.evaluate(() => window.tsuru.tool().active), `the ${tool} tool chosen by a tap`).toBe(tool);
 }
 

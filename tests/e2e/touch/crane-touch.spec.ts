@@ -4,16 +4,13 @@
 
 import { expect, test } from '@playwright/test';
 import { openTsuru } from '../support/app';
-import { birdOf, birdToCrane, gestures, petalFold, precreaseAndCollapse, turnOver, useTouch } from '../support/crane';
+import { birdOf, birdToCrane, checkCranePattern, gestures, petalFold, precreaseAndCollapse, turnOver, useTouch } from '../support/crane';
 import { isFlat } from '../support/folding';
 
 test.describe.configure({ timeout: 600_000 });
 test.use({ viewport: { width: 390, height: 844 }, hasTouch: true, isMobile: true });
 
-// FIXME (issue 10, open): the precreases go through (a tap the swipe before swallowed is tapped again),
-// but the collapse drag by touch makes the diagonal fold alone (the corner (1, 1) onto (0, 0), the
-// other two corners left), not the square base the same drag makes by mouse (measured 2026-12-21).
-test.fixme('the crane by touch on a phone-sized screen', async ({ page }) => {
+test('the crane by touch on a phone-sized screen', async ({ page }) => {
   gestures.clear();
   const log = await openTsuru(page);
   await useTouch(page);
@@ -23,7 +20,7 @@ test.fixme('the crane by touch on a phone-sized screen', async ({ page }) => {
     await turnOver(page, '6 turn over');
     await petalFold(page, 'back');
     expect(isFlat(await page.evaluate(() => window.tsuru.exportFold()), 1e-5)).toBe(true);
-    await birdToCrane(page, await birdOf(page));
+    await checkCranePattern(page, await birdToCrane(page, await birdOf(page)));
   } finally {
     console.log('gestures', JSON.stringify([...gestures]));
   }

@@ -53,7 +53,8 @@ class RealContext implements ToolContext {
   pick(s: ScreenPoint): PickHit | null {
     const { origin, direction } = this.ray(s);
     const triangles = this.paper.triangles();
-    let best: { t: number; face: number } | null = null;
+    const [layers, normals] = [this.paper.faceLayers(), this.paper.faceNormals()];
+    let best: { t: number; seen: number; face: number } | null = null;
     for (let i = 0; i < triangles.length; i += 4) {
       const [a, b, c] = [0, 1, 2].map((k) => this.position(triangles[i + k]!)) as [Vec3, Vec3, Vec3];
       // Möller–Trumbore.
@@ -68,7 +69,10 @@ class RealContext implements ToolContext {
       const v = dot(direction, q) / det;
       const t = dot(e2, q) / det;
       if (u < 0 || v < 0 || u + v > 1 || t < 0) continue;
-      if (!best || t < best.t) best = { t, face: triangles[i + 3]! };
+      // Faces lying in one plane: the one the page draws nearest the eye, the highest layer (as its normal faces).
+      const face = triangles[i + 3]!;
+      const seen = t - 1e-9 * layers[face]! * Math.sign(normals[face * 3 + 2]!);
+      if (!best || seen < best.seen) best = { t, seen, face };
     }
     if (!best) return null;
     const world = add(origin, scale(direction, best.t));
@@ -96,8 +100,8 @@ class RealContext implements ToolContext {
     const edges = this.paper.edges();
     return edge < this.paper.edgeCount() ? [this.position(edges[edge * 3]!), this.position(edges[edge * 3 + 1]!)] : null;
   }
-  async hinges(face: number, w: Vec3): Promise<{ hinges: Hinge[]; preferred: number }> {
-    return this.paper.hinges(face, w);
+  async hinges(face: number, w: Vec3, own: boolean): Promise<{ hinges: Hinge[]; preferred: number }> {
+    return this.paper.hinges(face, w, own);
   }
   async planFold(face: number, edge: number, kind: CompoundFold): Promise<RecordedOperation> {
     return operationOf(this.paper.planFold(face, edge, kind));
@@ -128,6 +132,10 @@ class RealContext implements ToolContext {
     if (operation.kind === 'recorded') {
       const { recorded } = this.paper.commitOperation(operation.operation);
       return { facesSplit: 0, snapshot: this.paper.snapshot(), recorded: recorded && operationOf(recorded) };
+    }
+    if (operation.kind === 'petalLines') {
+      const { facesSplit, recorded } = this.paper.commitPetalLines(operation.face, operation.point);
+      return { facesSplit, snapshot: this.paper.snapshot(), recorded: recorded && operationOf(recorded) };
     }
     if (operation.kind !== 'splitOrthographic') throw new Error(`not used here: ${operation.kind}`);
     const { facesSplit, recorded } = this.paper.commitOrthographic(operation.pointA, operation.pointB, operation.viewDirection);
@@ -293,6 +301,59 @@ describe('the tools on the real solver', () => {
     const p = ctx.paper.positionsF64();
     const corner = Array.from({ length: ctx.paper.vertexCount() }, (_, v) => v).find((v) => cp[2 * v] === 1 && cp[2 * v + 1] === 1)!;
     [0.6, 0.6, 0].forEach((x, k) => expect(p[3 * corner + k]!).toBeCloseTo(x, 5));
+    ctx.paper.free();
+  });
+
+  it('a petal fold pressed on the bare preliminary base: one drag creases its lines (one fold line of the log) and folds it', async () => {
+    // The diagonals valley, the midlines mountain, from above; collapsed with the corner (1, 1) onto (0, 0).
+    const paper = new PaperClass();
+    for (const [a, b, sense] of [[[0, 0], [1, 1], 'valley'], [[1, 0], [0, 1], 'valley'], [[0.5, 0], [0.5, 1], 'mountain'], [[0, 0.5], [1, 0.5], 'mountain']] as const) {
+      paper.commitOrthographic([a[0], a[1], 10], [b[0], b[1], 10], [0, 0, -1], sense);
+    }
+    paper.settleFully();
+    const [collapse] = paper.planCollapses(paper.faceAt(0.95, 0.9), [0.95, 0.9, 0]).filter(({ landing }) => Math.hypot(...landing) < 0.15);
+    paper.commitOperation(collapse!.operation);
+    paper.settleFully();
+    const faces = paper.faceCount();
+    const commits: RecordedOperation[] = [];
+    const ctx = new RealContext(paper, (operation) => commits.push(operation));
+    const manager = new ToolManager(ctx, { initialTool: 'fold' });
+    manager.setOption('foldKind', 'petal');
+    const errors: unknown[] = [];
+    ctx.reportError = (error: unknown) => void errors.push(error);
+    // The base lies corners at the origin, centre at (½, ½): the bottom corner's flap pressed near it and dragged
+    // straight up to where it lands, its mirror image across the top line x + y = ½ + K.
+    const K = Math.tan(Math.PI / 8) / 2;
+    const press: Vec3 = [0.08, 0.1, 0];
+    const onto: Vec3 = [0.5 + K - 0.1, 0.5 + K - 0.08, 0];
+    // Pressed and let go where it was: nothing made, not even the lines.
+    manager.pointerDown(ctx.project(press));
+    await manager.whenIdle();
+    manager.pointerUp(ctx.project(press));
+    await manager.whenIdle();
+    expect(commits).toEqual([]);
+    expect(ctx.paper.faceCount()).toBe(faces);
+    await dragInSteps(manager, ctx, press, onto);
+    // The lines made at the press, the fold previewed along the drag.
+    expect(ctx.messages).toEqual([]);
+    expect(commits.map((op) => op.kind)).toEqual(['crease']);
+    expect(errors.map(String)).toEqual([]);
+    expect(manager.state).toBe('fold.compounding');
+    expect(ctx.previews.length).toBeGreaterThanOrEqual(2);
+    manager.pointerUp(ctx.project(onto));
+    await manager.whenIdle();
+    // Two steps: the lines (through every layer under them), then the petal fold on them.
+    expect(commits.map((op) => op.kind)).toEqual(['crease', 'compoundFold']);
+    expect(commits[1]).toMatchObject({ fold: 'petal' });
+    expect(ctx.paper.faceCount()).toBeGreaterThan(faces);
+    relaxFully(ctx.paper);
+    // A corner of the sheet at the diamond's tip.
+    const cp = ctx.paper.creasePatternPositionsF64();
+    const p = ctx.paper.positionsF64();
+    const atTip = Array.from({ length: ctx.paper.vertexCount() }, (_, v) => v)
+      .filter((v) => [0, 1].includes(cp[2 * v]!) && [0, 1].includes(cp[2 * v + 1]!))
+      .filter((v) => Math.hypot(p[3 * v]! - 0.5 - K, p[3 * v + 1]! - 0.5 - K, p[3 * v + 2]!) < 1e-5);
+    expect(atTip).toHaveLength(1);
     ctx.paper.free();
   });
 

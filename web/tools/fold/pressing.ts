@@ -19,18 +19,28 @@ export class FoldPressing extends ToolState<FoldTool> {
 
   /** The collapses planned for the press (the Fold tool collapsing), until one is chosen. */
   private collapses: { operation: RecordedOperation; landing: Vec3 }[] | null = null;
+  /** A petal fold pressed: its flap's lines are made (if it has none) once the press becomes a drag. */
+  private petalLinesWaiting = false;
 
   override onEnter(): void {
     const g = this.tool.gesture;
     this.collapses = null;
+    this.petalLinesWaiting = false;
     if (g && this.tool.options.foldKind === 'collapse') void this.findCollapses(g);
-    else if (g && this.tool.options.foldKind === 'petal') void this.creasePetalLines(g).then((go) => (go ? this.findHinges(g) : undefined));
+    else if (g && this.tool.options.foldKind === 'petal') this.petalLinesWaiting = true; // made once the press becomes a drag
     else if (g) void this.findHinges(g);
   }
 
   override onPointerMove(event: ToolPointerEvent): void {
     this.tool.updateAngle(event);
     const g = this.tool.gesture;
+    if (g && this.petalLinesWaiting) {
+      // A press that is not yet a drag leaves the paper as it is.
+      if (Math.hypot(event.x - g.press.x, event.y - g.press.y) < this.tool.options.hingeChoicePx) return;
+      this.petalLinesWaiting = false;
+      void this.creasePetalLines(g).then((go) => (go ? this.findHinges(g) : undefined));
+      return;
+    }
     if (g) this.chooseWhenReady(g);
   }
 
@@ -43,6 +53,11 @@ export class FoldPressing extends ToolState<FoldTool> {
     if (!g) return;
     this.tool.updateAngle(event);
     g.released = true; // finished once the rotation has begun
+    if (this.petalLinesWaiting) {
+      this.petalLinesWaiting = false;
+      this.tool.finish(); // pressed and let go: nothing made
+      return;
+    }
     this.chooseWhenReady(g);
   }
 
@@ -51,10 +66,11 @@ export class FoldPressing extends ToolState<FoldTool> {
   }
 
   /**
-   * A petal fold pressed on a flap with no creases of its own but its centre
-   * line: its kite lines and top line are creased first (one step of the
-   * log, as the diagram's three folds and unfolds leave them), and the press
-   * is on the face under it now. True to go on.
+   * A petal fold dragged from a flap with no creases of its own but its
+   * centre line: its kite lines and top line are creased first (one step of
+   * the log, as the diagram's three folds and unfolds leave them), and the
+   * press is on the face under it now. True to go on. (Let go before the
+   * fold is made, the lines stay: creases, as paper keeps them.)
    */
   private async creasePetalLines(g: FoldGesture): Promise<boolean> {
     const { ctx } = this.tool;
