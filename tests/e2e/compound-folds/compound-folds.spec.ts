@@ -18,17 +18,16 @@ const distance = (p: readonly number[], q: readonly number[]) => Math.hypot(p[0]
 
 /** The crane's steps 1–3: valley diagonals, mountain midlines (from the white side), collapsed by one drag. */
 async function preliminaryBase(page: Page): Promise<void> {
+  // Precreases: the Crease tool stays for the series.
   await page.locator('#crease-sense').selectOption('valley');
   await drawLine(page, [0, 0], [1, 1]);
-  await page.keyboard.press('c');
   await drawLine(page, [1, 0], [0, 1]);
   await page.locator('#crease-sense').selectOption('mountain');
-  await page.keyboard.press('c');
   await drawLine(page, [0.5, 0], [0.5, 1]);
-  await page.keyboard.press('c');
   await drawLine(page, [0, 0.5], [1, 0.5]);
   await page.locator('#crease-sense').selectOption('plain');
   await page.locator('#fold-kind').selectOption('collapse');
+  await page.keyboard.press('f');
   await foldOnto(page, [0.95, 0.9], [0.1, 0.05]);
   expect((await page.evaluate(() => window.tsuru.ops())).at(-1)!.kind).toBe('collapse');
   await page.locator('#fold-kind').selectOption('fold');

@@ -183,20 +183,21 @@ test('the crane\'s first steps by mouse: precreases, turning over, and the preli
   // 1. Valley-fold both diagonals and unfold (the white side up).
   await page.locator('#crease-sense').selectOption('valley');
   await drawLine(page, [0, 0], [1, 1]);
-  await page.keyboard.press('c');
+  // A precrease is folded and unfolded: the Crease tool stays on for the next line of the series.
+  expect(await page.evaluate(() => window.tsuru.tool().active)).toBe('crease');
   await drawLine(page, [1, 0], [0, 1]);
   // 2. Turn over; valley-fold in half both ways and unfold (mountains from the white side).
   await page.locator('#turn-over').click();
   await settle(page);
-  await page.keyboard.press('c');
   await drawLine(page, [0.5, 0], [0.5, 1]);
-  await page.keyboard.press('c');
   await drawLine(page, [0, 0.5], [1, 0.5]);
   await page.locator('#turn-over').click();
   await settle(page);
   expect((await page.evaluate(() => window.tsuru.state())).faces).toBe(8);
-  // 3. Collapse: the corner (1, 1) taken straight down onto the corner (0, 0).
+  expect(await page.evaluate(() => window.tsuru.tool().active)).toBe('crease');
+  // 3. Collapse: the corner (1, 1) taken straight down onto the corner (0, 0), with the Fold tool.
   await page.locator('#fold-kind').selectOption('collapse');
+  await page.keyboard.press('f');
   await foldOnto(page, [0.95, 0.9], [0.1, 0.05]);
   const op = (await page.evaluate(() => window.tsuru.ops())).at(-1)!;
   expect(op.kind).toBe('collapse');

@@ -708,6 +708,8 @@ export async function reverseFoldHead(page: Page, bird: BirdBase, neck: Reversed
  */
 export async function wings(page: Page, bird: BirdBase, open: readonly number[]): Promise<void> {
   begin('10 wings');
+  // CRANE_DEBUG: the share link of the flat crane before its wings (to fold them in the engine's tests).
+  if (process.env['CRANE_DEBUG']) console.log('BEFORE WINGS', await page.evaluate(() => window.tsuru.shareLink()));
   await choose(page, '#fold-kind', 'fold');
   const view = await tableView(page, await stillPoints(page, bird));
   const top = await whereIs(page, bird.top);

@@ -14,11 +14,9 @@ export async function fold(page: Page): Promise<string[]> {
   await page.locator('#crease-sense').selectOption('mountain');
   await drawLine(page, [0, 0], [1, 1]);
   step('Mountain-crease the diagonal (fold it behind and unfold)');
-  await page.keyboard.press('c');
   await drawLine(page, [1, 0], [0, 1]);
   step('Mountain-crease the other diagonal');
   await page.locator('#crease-sense').selectOption('valley');
-  await page.keyboard.press('c');
   await drawLine(page, [0, 0.5], [1, 0.5]);
   step('Valley-crease the horizontal midline (fold it towards you and unfold)');
 
@@ -28,6 +26,7 @@ export async function fold(page: Page): Promise<string[]> {
   // point there, the one folding the most precreases: the top half goes
   // behind and the sides fold in along the diagonals (not only the midline).
   await page.locator('#fold-kind').selectOption('collapse');
+  await page.keyboard.press('f');
   await foldOnto(page, [0.5, 0.95], [0.5, 0.05]);
   step('Collapse: take the middle of the top edge down to the bottom edge; the sides fold in and the top half goes behind');
   return captions;
