@@ -6,7 +6,7 @@ import { shortcutHelp } from '../tools/shortcuts';
 const gestures: { input: string; action: string }[] = [
   { input: 'Crease tool: drag', action: 'Draw a fold line; it creases every layer under it. Ends snap to corners, to halves, quarters and thirds of edges, and to angle bisectors.' },
   { input: 'Fold tool: drag the paper to where it must go', action: 'It folds towards you about the line the drag goes across, and snaps flat near where it lands. Shift: fold behind. Ctrl at the press: every layer.' },
-  { input: 'Fold tool, the menu beside it', action: 'Inside or outside reverse fold of a point; petal fold or open sink (drag the face across one of its creases: it turns over flat, the paper round it following as little as it must; a sink turns it inside out between the layers); or collapse the precreases (a preliminary base from the diagonals and midlines).' },
+  { input: 'Fold tool, the menu beside it', action: 'Inside or outside reverse fold of a point; petal fold or open sink (drag the face across one of its creases: it turns over flat, the paper round it following as little as it must; a sink turns it inside out between the layers; a petal fold of a flap with no creases of its own, as the front of a preliminary base, makes its kite lines and top line first); or collapse the precreases (a preliminary base from the diagonals and midlines).' },
   { input: 'Right-drag, or left-drag off the paper (Fold tool)', action: 'Orbit the view' },
   { input: 'Middle-drag, or Shift + right-drag', action: 'Pan' },
   { input: 'Wheel', action: 'Zoom' },
