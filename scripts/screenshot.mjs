@@ -22,9 +22,9 @@ try {
   const [x, y] = [box.x + box.width / 2, box.y + box.height / 2];
   await page.mouse.move(x, y);
   await page.mouse.down({ button: 'right' });
-  await page.mouse.move(x - 70, y - 45, { steps: 12 });
+  await page.mouse.move(x - 90, y - 150, { steps: 12 });
   await page.mouse.up({ button: 'right' });
-  for (let k = 0; k < 6; k++) await page.mouse.wheel(0, -200);
+  for (let k = 0; k < 1; k++) await page.mouse.wheel(0, -200);
   // Off the canvas: no hover guide in the picture; and the notices gone.
   await page.mouse.move(2, 2);
   await page.locator('#notice').waitFor({ state: 'hidden', timeout: 15_000 }).catch(() => {});

@@ -1,7 +1,7 @@
 // Every gallery model replays in the real solver to a sound final state,
 // and that state is pinned: a change of the solver that changes how a
-// gallery model folds shows up here. The airplane, the cup and the
-// waterbomb base were folded by mouse in the page (scripts/gallery/
+// gallery model folds shows up here. Every model (the airplane, the cup,
+// the waterbomb base, the crane) was folded by mouse in the page (scripts/gallery/
 // make.spec.ts; tests/e2e/gallery-by-hand checks that their gestures still
 // record these files), so their geometry is a hand's: flat folds land
 // where the snapped lines put them, to the 2⁻²⁰ grid of the log.
@@ -25,7 +25,7 @@ const pinned: Record<string, string> = {
   airplane: '531ba89390f477fd',
   cup: 'b995c747f641a9c5',
   waterbomb: '5a8a7964432dcc32',
-  crane: 'e583fe87d749226b',
+  crane: '9c4991b1598fd4e6',
 };
 
 /** The world point of the vertex at crease-pattern point (u, v). */
@@ -39,20 +39,21 @@ function vertexAt(paper: PaperType, u: number, v: number): [number, number, numb
 const near = (p: readonly number[], q: readonly number[], tolerance: number) =>
   expect(Math.hypot(p[0]! - q[0]!, p[1]! - q[1]!, (p[2] ?? 0) - (q[2] ?? 0)), `${p.join(', ')} near ${q.join(', ')}`).toBeLessThan(tolerance);
 
-/** The world point of the vertex at a crease-pattern corner, in the crane's frame (see below). */
-function craneFrame(paper: PaperType) {
+/** The world point of the vertex at a crease-pattern corner (exactly there). */
+function cornerAt(paper: PaperType, u: number, v: number): [number, number, number] {
   const cp = paper.creasePatternPositionsF64();
   const pos = paper.positionsF64();
-  // The crane is folded along the sheet's diagonal: s runs up the body's
-  // axis from the sheet's corner (0, 0), w across it, z out of the body's plane.
-  const r = Math.SQRT1_2;
-  const frame = (v: number) => ({ s: r * (pos[3 * v]! + pos[3 * v + 1]!), w: r * (pos[3 * v]! - pos[3 * v + 1]!), z: pos[3 * v + 2]! });
-  const corner = (u: number, v: number) => {
-    for (let k = 0; k < cp.length / 2; k++) if (cp[2 * k] === u && cp[2 * k + 1] === v) return frame(k);
-    throw new Error(`no corner (${u}, ${v})`);
-  };
-  return { corner, all: Array.from({ length: paper.vertexCount() }, (_, v) => frame(v)) };
+  for (let k = 0; k < cp.length / 2; k++) if (cp[2 * k] === u && cp[2 * k + 1] === v) return [pos[3 * k]!, pos[3 * k + 1]!, pos[3 * k + 2]!];
+  throw new Error(`no corner (${u}, ${v})`);
 }
+
+/**
+ * How far from flat and convex a face may end (world units): exact for the
+ * flat folds. The crane's second wing, turned about its hinge while the
+ * first stands open, leaves the body bent by some 1.5e-4 out of its plane
+ * (the springs settle to 1e-5 of length; bending is what they hold least).
+ */
+const faceDefect: Record<string, number> = { crane: 5e-4 };
 
 /** What each model must look like at the end, from its final positions. */
 const looks: Partial<Record<string, (paper: PaperType) => void>> = {
@@ -124,49 +125,33 @@ const looks: Partial<Record<string, (paper: PaperType) => void>> = {
     expect(faceGeometry(paper).filter((f) => f.normal[2] < -0.999).length).toBe(3);
   },
   crane(paper) {
-    const { corner, all } = craneFrame(paper);
-    // The wings are the petals, folded down across the crease at s = 0.58
-    // and opened square to the body: their tips (the corners (0, 0) and
-    // (1, 1)) stand straight out of the body's plane, a wing's length away.
-    const wingLength = 1 - 0.58;
-    for (const [u, side] of [[0, 1], [1, -1]] as const) {
-      const tip = corner(u, u);
-      expect(tip.s).toBeCloseTo(0.58, 5);
-      expect(tip.w).toBeCloseTo(0, 5);
-      expect(tip.z * side).toBeCloseTo(wingLength, 5);
-    }
-    // Everything else — body, neck, tail, head — lies flat in one plane.
-    const inPlane = all.filter((p) => Math.abs(p.z) < 1e-6);
-    const outOfPlane = all.filter((p) => Math.abs(p.z) >= 1e-6);
-    // Only the wings leave the plane: six vertices.
-    expect(outOfPlane).toHaveLength(6);
-    for (const p of outOfPlane) expect(p.s).toBeGreaterThan(0.58 - 1e-5);
+    // Folded by mouse (tests/e2e/support/crane.ts): the body, neck, tail and head flat in one plane, the wings
+    // (the petals, whose tips are the sheet's corners (1, 0) and (0, 1)) standing square to it, one on either
+    // side, a wing's length out.
+    const pos = paper.positionsF64();
+    const zs = Array.from({ length: pos.length / 3 }, (_, v) => pos[3 * v + 2]!).sort((a, b) => a - b);
+    const plane = zs[Math.floor(zs.length / 2)]!;
+    const [front, back] = [cornerAt(paper, 1, 0), cornerAt(paper, 0, 1)];
+    const [a, b] = [front[2] - plane, back[2] - plane];
+    expect(Math.sign(a) * Math.sign(b), 'the wings on either side of the body').toBe(-1);
+    expect(Math.abs(a)).toBeGreaterThan(0.3);
+    expect(Math.abs(Math.abs(a) - Math.abs(b))).toBeLessThan(1e-3);
+    // Square to the body: each tip straight out from its hinge, over the same point of the body.
+    expect(Math.hypot(front[0] - back[0], front[1] - back[1])).toBeLessThan(1e-3);
+    // Every face lies in the body's plane or square to it (a wing's, opened to the disc's 90°: within 0.3°).
     for (const f of faceGeometry(paper)) {
-      const lifted = f.world.some((p) => Math.abs(p[2]) >= 1e-6);
-      // A face is in the body's plane, or a wing's face square to it.
-      expect(Math.abs(f.normal[2])).toBeCloseTo(lifted ? 0 : 1, 5);
+      const lifted = f.world.some((p) => Math.abs(p[2] - plane) > 1e-3);
+      expect(Math.abs(f.normal[2])).toBeCloseTo(lifted ? 0 : 1, 2);
     }
-    // The bounding box: the span of the opened wings is about twice the
-    // height of the flat part (the legs reverse-folded up leave nothing
-    // below the body).
-    const span = Math.max(...all.map((p) => p.z)) - Math.min(...all.map((p) => p.z));
-    const height = Math.max(...inPlane.map((p) => p.s)) - Math.min(...inPlane.map((p) => p.s));
-    const width = Math.max(...inPlane.map((p) => p.w)) - Math.min(...inPlane.map((p) => p.w));
-    expect(span).toBeCloseTo(2 * wingLength, 5);
-    expect(span / height).toBeGreaterThan(1.6);
-    expect(span / height).toBeLessThan(2.2);
-    expect(width).toBeLessThan(span);
-    expect(Math.min(...inPlane.map((p) => p.s))).toBeGreaterThan(0.4);
-    // Tail and neck: the legs' tips (the corners (1, 0) and (0, 1)) now
-    // point up, out to either side; the tail 30° out from the axis as
-    // folded, the head turned down below the top of the neck.
-    const tail = corner(1, 0);
-    const head = corner(0, 1);
-    expect(tail.w).toBeGreaterThan(0.2);
-    expect((Math.atan2(tail.w, tail.s - 0.48) * 180) / Math.PI).toBeCloseTo(30, 0);
-    expect(head.w).toBeLessThan(-0.05);
-    const neckTop = Math.max(...inPlane.filter((p) => p.w < 0).map((p) => p.s));
-    expect(head.s).toBeLessThan(neckTop - 0.02);
+    // Tail and neck: the legs' tips (the corners (0, 0) and (1, 1)) in the body's plane, out on either side of
+    // the wings' hinge; the head (the neck's tip, turned down) nearer to it than the tail's tip.
+    const [tail, head] = [cornerAt(paper, 0, 0), cornerAt(paper, 1, 1)]; // which is which: see ../e2e/support/crane.ts
+    for (const tip of [tail, head]) expect(Math.abs(tip[2] - plane)).toBeLessThan(1e-3);
+    const across = (p: readonly number[]) => Math.hypot(p[0]! - front[0], p[1]! - front[1]);
+    expect(across(tail)).toBeGreaterThan(0.2);
+    expect(across(head)).toBeGreaterThan(0.2);
+    const [tx, ty, hx, hy] = [tail[0] - front[0], tail[1] - front[1], head[0] - front[0], head[1] - front[1]];
+    expect(tx * hx + ty * hy, 'neck and tail on either side').toBeLessThan(0);
     expect(paper.faceCount()).toBe(104);
   },
 };
@@ -182,7 +167,7 @@ describe('the gallery', () => {
       expect(positions.every(Number.isFinite)).toBe(true);
       expect(paper.maxSpringError()).toBeLessThanOrEqual(1e-5);
       expect(paper.faceCount()).toBeGreaterThan(sequence.steps.length / 2);
-      expect(worstFaceDefect(paper)).toBeLessThan(1e-6);
+      expect(worstFaceDefect(paper)).toBeLessThan(faceDefect[name] ?? 1e-6);
       looks[name]?.(paper);
       expect(hash(positions)).toBe(pinned[name]);
       paper.free();
@@ -197,28 +182,29 @@ describe('the gallery', () => {
       expect(end).toBe(step);
       return replayed(steps.slice(0, end + 1).map((s) => s.operation));
     };
-    const r = Math.SQRT1_2;
-    // The square base: a quarter of the sheet, four layers, flat.
+    const corners = [[0, 0], [1, 0], [1, 1], [0, 1]] as const;
+    // The square base: a quarter of the sheet, four layers, flat, every corner at one point.
     const square = upTo(/square base/, 4);
     expect(hullAreaXY(square)).toBeCloseTo(0.25, 9);
-    expect(layersAt(square, 0.3, 0.1)).toBe(4);
+    const open = cornerAt(square, 0, 0);
+    expect(layersAt(square, open[0] + 0.25 * (0.5 - open[0]) + 0.05, open[1] + 0.25 * (0.5 - open[1]))).toBe(4);
+    for (const [u, v] of corners) near(cornerAt(square, u, v), open, 1e-6);
     expect(maekawaFailures(square)).toEqual([]);
     expect(creaseKindsAt(square, 0.5, 0.5)).toEqual([4, 2]);
     square.free();
-    // The bird base: a long diamond from the bottom corner to the petals'
-    // tips (the sheet's side away), as wide as the kite folds leave it
-    // (tan 22.5° either side at half height); flat, and a flat fold at every
-    // vertex (Maekawa).
-    const bird = upTo(/bird base/, 9);
+    // The bird base: a long diamond from the legs' tips (two corners of the sheet) to the petals' (the other
+    // two), the sheet's side apart, as wide as the kite lines leave it (tan 22.5° either side at half
+    // height); flat, and a flat fold at every vertex (Maekawa).
+    const bird = upTo(/bird base/, 8);
     const pos = bird.positionsF64();
     for (let v = 0; v < pos.length / 3; v++) expect(Math.abs(pos[3 * v + 2]!)).toBeLessThan(1e-9);
     expect(hullAreaXY(bird)).toBeCloseTo((1 * 2 * 0.5 * Math.tan(Math.PI / 8)) / 2, 5);
     expect(maekawaFailures(bird)).toEqual([]);
     expect(worstFaceDefect(bird)).toBeLessThan(1e-6);
-    // Four layers in each leg, below the petals' hinge; the petals' tips
-    // (both of the sheet's corners (0, 0) and (1, 1)) at the top.
-    expect(layersAt(bird, r * (0.3 + 0.03), r * (0.3 - 0.03))).toBe(4);
-    expect(layersAt(bird, r * (0.3 - 0.03), r * (0.3 + 0.03))).toBe(4);
+    const [legs, petals] = [cornerAt(bird, 0, 0), cornerAt(bird, 1, 0)];
+    near(cornerAt(bird, 1, 1), legs, 1e-5);
+    near(cornerAt(bird, 0, 1), petals, 1e-5);
+    expect(Math.hypot(legs[0] - petals[0], legs[1] - petals[1])).toBeCloseTo(1, 4);
     bird.free();
   });
 

@@ -1,6 +1,6 @@
 // Gallery sequences: models folded in Tsuru, shipped in public/gallery/
 // (made by `npm run gallery`: scripts/gallery/make.spec.ts folds them by
-// mouse in the page, make.mjs the crane). A file is a titled operation log
+// mouse in the page, as a person does). A file is a titled operation log
 // with a caption per step, checked like any other untrusted input.
 
 import * as v from 'valibot';

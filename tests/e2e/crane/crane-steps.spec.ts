@@ -22,28 +22,29 @@ test('step 4: on the preliminary base, kite folds and the top triangle folded do
   expect(log.errors).toEqual([]);
 });
 
-/** The bird base as a user gets it: the link of the gallery crane's first 10 operations, opened and skipped to its end. */
+/** The bird base as a user gets it: the link of the gallery crane's operations up to its bird base, opened and skipped to its end. */
 async function openBirdBase(page: Page): Promise<ConsoleLog> {
   const json: unknown = JSON.parse(readFileSync(new URL('../../../public/gallery/crane.json', import.meta.url), 'utf8'));
-  const ops = parseGallerySequence(json).steps.slice(0, 10).map((s) => s.operation);
-  // 4 creases, the square-base collapse, 3 creases, 2 petal collapses.
-  expect(ops.map((op) => op.kind)).toEqual(['crease', 'crease', 'crease', 'crease', 'collapse', 'crease', 'crease', 'crease', 'collapse', 'collapse']);
+  const steps = parseGallerySequence(json).steps;
+  const ops = steps.slice(0, steps.findIndex((s) => /bird base/.test(s.caption)) + 1).map((s) => s.operation);
+  // 4 precreases, the square-base collapse, the petal's lines, the petal folds front and (turned over) back.
+  expect(ops.map((op) => op.kind)).toEqual(['precrease', 'precrease', 'precrease', 'precrease', 'collapse', 'crease', 'compoundFold', 'turnOver', 'compoundFold']);
   const log = await openTsuru(page, `/${encodeShareFragment(ops)}`);
   await page.locator('#step-skip').click();
   await tsuruReady(page);
-  expect(await page.evaluate(() => window.tsuru.steps())).toEqual({ position: 10, length: 10, playing: false });
+  expect(await page.evaluate(() => window.tsuru.steps())).toEqual({ position: ops.length, length: ops.length, playing: false });
   return log;
 }
-
-/** The bird base of the gallery: its points, as crease-pattern points (the legs' tip, the petals' tip, the side corners). */
-const bird = { bottom: [1, 0], top: [0, 0], sides: [[0.7928934097290039, 0.5], [0.2071065902709961, 0.5]] } as const;
 
 test('the bird base a share link opens: a long diamond, flat, legs at the bottom and petals at the top', async ({ page }) => {
   const log = await openBirdBase(page);
   const file = await page.evaluate(() => window.tsuru.exportFold());
   expect(isFlat(file, 1e-6)).toBe(true);
-  const [bottom, top] = [await whereIs(page, bird.bottom), await whereIs(page, bird.top)];
-  expect(await whereIs(page, [0, 1])).toEqual(bottom.map((c) => expect.closeTo(c, 6)));
-  expect(await whereIs(page, [1, 1])).toEqual(top.map((c) => expect.closeTo(c, 6)));
+  // The legs' tips (two corners of the sheet) at one point, the petals' (the other two) at another, the
+  // sheet's side apart.
+  const [legs, petals] = [await whereIs(page, [0, 0]), await whereIs(page, [1, 0])];
+  expect(await whereIs(page, [1, 1])).toEqual(legs.map((c) => expect.closeTo(c, 5)));
+  expect(await whereIs(page, [0, 1])).toEqual(petals.map((c) => expect.closeTo(c, 5)));
+  expect(Math.hypot(legs[0]! - petals[0]!, legs[1]! - petals[1]!)).toBeCloseTo(1, 4);
   expect(log.errors).toEqual([]);
 });

@@ -11,7 +11,8 @@ import { parseGallerySequence } from '../../../web/sequence/gallery';
 import { openTsuru } from '../support/app';
 import { handFolded } from '../support/models';
 
-test.describe.configure({ timeout: 180_000 });
+// The crane takes some 2 minutes on a loaded 2-core machine.
+test.describe.configure({ timeout: 420_000 });
 
 for (const [name, model] of Object.entries(handFolded)) {
   test(`${name}: the gestures record the gallery file's operations`, async ({ page }) => {

@@ -559,21 +559,33 @@ export async function turnOver(page: Page, name?: string): Promise<void> {
   count();
 }
 
-/** Crane steps 7–10 from a bird base lying legs down: the legs narrowed front and back, the neck and tail, the head, the wings. */
-export async function birdToCrane(page: Page, bird: BirdBase, until = 10): Promise<[Point2, Point2][]> {
+/**
+ * Crane steps 7–10 from a bird base lying legs down: the legs narrowed front
+ * and back, the neck and tail, the head, the wings; `done` is told each
+ * step's name once it is made.
+ */
+export async function birdToCrane(page: Page, bird: BirdBase, done: (step: CraneStep) => Promise<void> = async () => {}): Promise<[Point2, Point2][]> {
   await narrowLegs(page, bird, 'front');
+  await done('narrow front');
   await narrowLegs(page, bird, 'back');
-  if (until < 8) return [];
+  await done('narrow back');
   // The legs' tips leave the bottom point from here on: where it lies now.
   const open = await whereIs(page, bird.bottom);
   await reverseFoldUp(page, bird, open, 1, 'tail');
+  await done('tail');
   const neck = await reverseFoldUp(page, bird, open, -1, 'neck');
+  await done('neck');
   await reverseFoldHead(page, bird, neck);
+  await done('head');
   // Flat before the wings open.
   expect(isFlat(await page.evaluate(() => window.tsuru.exportFold()), 1e-5)).toBe(true);
   await wings(page, bird, open);
+  await done('wings');
   return [];
 }
+
+/** The steps birdToCrane makes. */
+export type CraneStep = 'narrow front' | 'narrow back' | 'tail' | 'neck' | 'head' | 'wings';
 
 /** The world frame of the bird's body: the bottom point, the unit way up its centre line, and the unit way across (xy). */
 function bodyFrame(open: readonly number[], top: readonly number[]): { o: [number, number]; u: [number, number]; v: [number, number]; at: (along: number, out: number) => [number, number] } {
@@ -696,20 +708,14 @@ export async function reverseFoldHead(page: Page, bird: BirdBase, neck: Reversed
 }
 
 /**
- * Crane step 10, as far as it goes: the wings (the petal flaps) taken near
- * their tip and dragged straight down the body, across the petal folds'
- * own line (between the bird base's side corners, where the neck and tail
- * leave the body), let go when the disc reads 90°. Both wings turn
- * together: above that line the front and back halves are joined through
- * the top of the body (the legs' spines run up to the sheet's centre), and
- * a hinge fold turns what is joined beyond its line. Folding each wing its
- * own way needs the top of the body to open as it does in paper, which the
- * hinge fold does not do yet (issue 10, left).
+ * Crane step 10: the wings (the petal flaps) folded down at the body and
+ * opened to 90° (a hinge fold let go when the disc reads 90°), the front
+ * wing, then, turned over, the back wing. The line is drawn across the body
+ * through every layer just above where the neck and tail end inside it
+ * (lower, they and the body's top join the wings: both turn together).
  */
-export async function wings(page: Page, bird: BirdBase, open: readonly number[]): Promise<void> {
+export async function wings(page: Page, bird: BirdBase, open: readonly number[]): Promise<[[number, number], [number, number]]> {
   begin('10 wings');
-  // CRANE_DEBUG: the share link of the flat crane before its wings (to fold them in the engine's tests).
-  if (process.env['CRANE_DEBUG']) console.log('BEFORE WINGS', await page.evaluate(() => window.tsuru.shareLink()));
   await choose(page, '#fold-kind', 'fold');
   const view = await tableView(page, await stillPoints(page, bird));
   const top = await whereIs(page, bird.top);
@@ -719,11 +725,30 @@ export async function wings(page: Page, bird: BirdBase, open: readonly number[])
   const corners = [[0, 0], [1, 0], [1, 1], [0, 1]] as const;
   const tips = (await Promise.all(corners.map(async (c) => ({ c, at: await whereIs(page, c) })))).filter(({ at }) => distance(at, top) < 1e-4);
   expect(tips, 'both wings\' tips at the top point').toHaveLength(2);
+  // No point of the paper marks the line: across the whole body.
+  const [start, end] = [body.at(half * 1.2, -0.2), body.at(half * 1.2, 0.2)];
+  await lineByEye(page, view, start, end, 'the wings');
+  // The front wing taken near its tip, dragged straight down the body, across the line.
   await openWing(page, view(body.at(half * 1.8, 0)), view(body.at(half * 0.6, 0)));
-  // Both tips off the table together, a quarter turn about the line: as far from the line as they were, up.
-  const [a, b] = await Promise.all(tips.map(({ c }) => whereIs(page, c)));
-  expect(distance(a!, b!), 'the wings turned together').toBeLessThan(1e-3);
-  expect(Math.abs(a![2]!), 'the wings stand up off the body').toBeGreaterThan(0.3 * half);
+  const moved = await Promise.all(tips.map(async ({ c, at }) => distance(await whereIs(page, c), at)));
+  expect(moved.filter((d) => d > 0.1), 'one wing opened').toHaveLength(1);
+  const back = tips[moved.findIndex((d) => d < 1e-4)];
+  expect(back, 'the back wing stayed').toBeDefined();
+  const front = tips.find((t) => t !== back)!;
+  // Behind: turned over, the back wing on top (the line is through it already): its tip taken near the corner,
+  // dragged down the body (towards the sheet's centre and on), across the line.
+  await turnOver(page);
+  const [from, towards] = [await screenOf(page, lerp(back!.c, [0.5, 0.5], 0.1)), await screenOf(page, [0.5, 0.5])];
+  const [backTip, frontTip] = [await whereIs(page, back!.c), await whereIs(page, front.c)];
+  await openWing(page, from, lerp(from, towards, 2.5));
+  expect(distance(await whereIs(page, back!.c), backTip), 'the back wing opened').toBeGreaterThan(0.1);
+  expect(distance(await whereIs(page, front.c), frontTip), 'the front wing as it was').toBeLessThan(1e-3);
+  // Opened each its own way: the tips on either side of the body, as far out of it.
+  const plane = (await whereIs(page, bird.bottom))[2]!;
+  const [a, b] = [(await whereIs(page, back!.c))[2]! - plane, (await whereIs(page, front.c))[2]! - plane];
+  expect(Math.sign(a) * Math.sign(b), 'the wings on either side of the body').toBe(-1);
+  expect(Math.abs(Math.abs(a) - Math.abs(b)), 'as far out').toBeLessThan(1e-2);
+  return [start, end];
 }
 
 /**

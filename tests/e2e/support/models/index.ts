@@ -5,6 +5,7 @@
 
 import type { Page } from '@playwright/test';
 import * as airplane from './airplane';
+import * as crane from './crane';
 import * as cup from './cup';
 import * as waterbomb from './waterbomb';
 
@@ -14,8 +15,5 @@ export interface HandFoldedModel {
   fold(page: Page): Promise<string[]>;
 }
 
-/**
- * The models folded by hand. The crane is not here yet: it is still made by
- * scripts/gallery/make.mjs until its hand steps (petal folds) are gestures.
- */
-export const handFolded: Record<'airplane' | 'cup' | 'waterbomb', HandFoldedModel> = { airplane, cup, waterbomb };
+/** Every model of the gallery, folded by hand. */
+export const handFolded: Record<'airplane' | 'cup' | 'waterbomb' | 'crane', HandFoldedModel> = { airplane, cup, waterbomb, crane };
