@@ -224,50 +224,63 @@ fn bad_collapses_are_refused_and_change_nothing() {
     assert_eq!(sheet.paper, before);
 }
 
-proptest! {
-    /// Driving the one crease of a sheet cut by a line to any angle turns the
-    /// far side rigidly about that line by exactly that angle, and nothing
-    /// else; the crease reads back that angle.
-    #[test]
-    fn one_crease_turns_its_side_rigidly(x in 0.1..0.9f64, tilt in -0.6..0.6f64, degrees in -180.0..180.0f64) {
-        let mut sheet = Sheet::default();
-        let (a, b) = ([x - tilt * 0.5, -0.5], [x + tilt * 1.5, 1.5]);
-        let creases = sheet.crease(&top_line(a, b)).unwrap();
-        prop_assume!(creases.len() == 1);
-        let e = creases[0];
-        let edge = sheet.paper.edges[e as usize].clone();
-        let fixed = edge.faces[0];
-        let before = sheet.paper.clone();
-        let angle = degrees.to_radians();
-        sheet.fold_creases(fixed, &[(e, angle)]).unwrap();
-        prop_assert!(sheet.max_spring_error() < 1e-12);
-        prop_assert!((sheet.paper.edges[e as usize].fold_angle - angle).abs() < 1e-9);
-        let (p, q) = (before.pos[edge.a as usize], before.pos[edge.b as usize]);
-        let axis = (q - p).normalize();
-        let fixed_vertices = &before.faces[fixed as usize].vertices;
-        for v in 0..before.pos.len() {
-            let was = before.pos[v];
-            let now = sheet.paper.pos[v];
-            if fixed_vertices.contains(&(v as u32)) {
-                prop_assert!(now.distance(was) < 1e-12);
-            } else {
-                // Same distance from the axis, turned about it by |angle|.
-                let (r0, r1) = ((was - p).reject_from_normalized(axis), (now - p).reject_from_normalized(axis));
-                prop_assert!((r0.length() - r1.length()).abs() < 1e-12);
-                prop_assert!(((was - p).dot(axis) - (now - p).dot(axis)).abs() < 1e-12);
-                let turned = r0.angle_between(r1);
-                prop_assert!((turned - angle.abs()).abs() < 1e-6, "turned {turned} for {angle}");
-            }
-        }
-        // A valley lifts the far side towards the front (+z).
-        let lifted = sheet.paper.pos.iter().map(|p| p.z).fold(f64::NEG_INFINITY, f64::max);
-        let lowered = sheet.paper.pos.iter().map(|p| p.z).fold(f64::INFINITY, f64::min);
-        if degrees > 1.0 && degrees < 179.0 {
-            prop_assert!(lifted > 1e-6 && lowered > -1e-12);
-        } else if degrees < -1.0 && degrees > -179.0 {
-            prop_assert!(lowered < -1e-6 && lifted < 1e-12);
+/// Driving the one crease of a sheet cut by a line to any angle turns the
+/// far side rigidly about that line by exactly that angle, and nothing
+/// else; the crease reads back that angle. (The springs hold to 1e-10 of
+/// length: a line passing within 1e-5 of a corner leaves a sliver whose
+/// rounding is some 1e-12.)
+fn one_crease_turns_its_side(x: f64, tilt: f64, degrees: f64) -> Result<(), TestCaseError> {
+    let mut sheet = Sheet::default();
+    let (a, b) = ([x - tilt * 0.5, -0.5], [x + tilt * 1.5, 1.5]);
+    let creases = sheet.crease(&top_line(a, b)).unwrap();
+    prop_assume!(creases.len() == 1);
+    let e = creases[0];
+    let edge = sheet.paper.edges[e as usize].clone();
+    let fixed = edge.faces[0];
+    let before = sheet.paper.clone();
+    let angle = degrees.to_radians();
+    sheet.fold_creases(fixed, &[(e, angle)]).unwrap();
+    prop_assert!(sheet.max_spring_error() < 1e-10, "spring error {}", sheet.max_spring_error());
+    prop_assert!((sheet.paper.edges[e as usize].fold_angle - angle).abs() < 1e-9);
+    let (p, q) = (before.pos[edge.a as usize], before.pos[edge.b as usize]);
+    let axis = (q - p).normalize();
+    let fixed_vertices = &before.faces[fixed as usize].vertices;
+    for v in 0..before.pos.len() {
+        let was = before.pos[v];
+        let now = sheet.paper.pos[v];
+        if fixed_vertices.contains(&(v as u32)) {
+            prop_assert!(now.distance(was) < 1e-12);
+        } else {
+            // Same distance from the axis, turned about it by |angle|.
+            let (r0, r1) = ((was - p).reject_from_normalized(axis), (now - p).reject_from_normalized(axis));
+            prop_assert!((r0.length() - r1.length()).abs() < 1e-12);
+            prop_assert!(((was - p).dot(axis) - (now - p).dot(axis)).abs() < 1e-12);
+            let turned = r0.angle_between(r1);
+            prop_assert!((turned - angle.abs()).abs() < 1e-6, "turned {turned} for {angle}");
         }
     }
+    // A valley lifts the far side towards the front (+z).
+    let lifted = sheet.paper.pos.iter().map(|p| p.z).fold(f64::NEG_INFINITY, f64::max);
+    let lowered = sheet.paper.pos.iter().map(|p| p.z).fold(f64::INFINITY, f64::min);
+    if degrees > 1.0 && degrees < 179.0 {
+        prop_assert!(lifted > 1e-6 && lowered > -1e-12);
+    } else if degrees < -1.0 && degrees > -179.0 {
+        prop_assert!(lowered < -1e-6 && lifted < 1e-12);
+    }
+    Ok(())
+}
+
+proptest! {
+    #[test]
+    fn one_crease_turns_its_side_rigidly(x in 0.1..0.9f64, tilt in -0.6..0.6f64, degrees in -180.0..180.0f64) {
+        one_crease_turns_its_side(x, tilt, degrees)?;
+    }
+}
+
+/// The case proptest found: the line passes some 1.2e-5 from a corner of the sheet, and the springs read 2.3e-12.
+#[test]
+fn one_crease_turns_its_side_rigidly_past_a_corner() {
+    one_crease_turns_its_side(0.556479942659648, 0.44353304109860675, 54.438805107088065).unwrap();
 }
 
 /// The sheet folded in half (right half over the left), then creased

@@ -725,14 +725,18 @@ export async function wings(page: Page, bird: BirdBase, open: readonly number[])
   const corners = [[0, 0], [1, 0], [1, 1], [0, 1]] as const;
   const tips = (await Promise.all(corners.map(async (c) => ({ c, at: await whereIs(page, c) })))).filter(({ at }) => distance(at, top) < 1e-4);
   expect(tips, 'both wings\' tips at the top point').toHaveLength(2);
-  // No point of the paper marks the line: across the whole body.
-  const [start, end] = [body.at(half * 1.2, -0.2), body.at(half * 1.2, 0.2)];
+  // No point of the paper marks the line: across the whole body. On a phone, out further: the snapping radius
+  // (10 px) is more of the paper on a small screen, and an end near the neck's edge snapped onto it, tilting
+  // the line down to where both wings turn together.
+  const reach = touchHand?.page === page ? 0.3 : 0.2;
+  const [start, end] = [body.at(half * 1.2, -reach), body.at(half * 1.2, reach)];
   await lineByEye(page, view, start, end, 'the wings');
   // The front wing taken near its tip, dragged straight down the body, across the line.
   await openWing(page, view(body.at(half * 1.8, 0)), view(body.at(half * 0.6, 0)));
   const moved = await Promise.all(tips.map(async ({ c, at }) => distance(await whereIs(page, c), at)));
   expect(moved.filter((d) => d > 0.1), 'one wing opened').toHaveLength(1);
-  const back = tips[moved.findIndex((d) => d < 1e-4)];
+  // The other stays, to the springs' settling of the body between the wings.
+  const back = tips[moved.findIndex((d) => d < 5e-3)];
   expect(back, 'the back wing stayed').toBeDefined();
   const front = tips.find((t) => t !== back)!;
   // Behind: turned over, the back wing on top (the line is through it already): its tip taken near the corner,
@@ -742,7 +746,8 @@ export async function wings(page: Page, bird: BirdBase, open: readonly number[])
   const [backTip, frontTip] = [await whereIs(page, back!.c), await whereIs(page, front.c)];
   await openWing(page, from, lerp(from, towards, 2.5));
   expect(distance(await whereIs(page, back!.c), backTip), 'the back wing opened').toBeGreaterThan(0.1);
-  expect(distance(await whereIs(page, front.c), frontTip), 'the front wing as it was').toBeLessThan(1e-3);
+  // The front wing as it was, to the springs' settling (a third of a degree at the tip).
+  expect(distance(await whereIs(page, front.c), frontTip), 'the front wing as it was').toBeLessThan(5e-3);
   // Opened each its own way: the tips on either side of the body, as far out of it.
   const plane = (await whereIs(page, bird.bottom))[2]!;
   const [a, b] = [(await whereIs(page, back!.c))[2]! - plane, (await whereIs(page, front.c))[2]! - plane];
