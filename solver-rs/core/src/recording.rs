@@ -759,10 +759,6 @@ impl Folding {
         Ok(Operation::ReverseFold { face: grid_point(inside), axis: grid_point(axis), outside })
     }
 
-    /// Plans a compound fold (`crate::compound_folds`) turning face `face`
-    /// over its crease `edge`: the operation to preview with
-    /// `collapse_frame` and commit as `Gesture::Recorded`. Refused (nothing
-    /// planned) when the paper cannot fold flat that way.
     /// The fold lines a petal fold pressed on face `face` at the world
     /// point `press` takes first, as one gesture: the kite lines and the
     /// line across their ends (`crate::petal_lines`), each through every
@@ -774,6 +770,10 @@ impl Folding {
         Some(Gesture::Creases(lines.iter().map(|&[a, b]| Wedge::Orthographic { a: above(a), b: above(b), view: DVec3::NEG_Z }).collect()))
     }
 
+    /// Plans a compound fold (`crate::compound_folds`) turning face `face`
+    /// over its crease `edge`: the operation to preview with
+    /// `collapse_frame` and commit as `Gesture::Recorded`. Refused (nothing
+    /// planned) when the paper cannot fold flat that way.
     pub fn plan_compound_fold(&self, kind: CompoundKind, face: FaceId, edge: EdgeId) -> Result<Operation, OperationError> {
         let (inside, axis) = line_fold_points(&self.sheet.paper, face, edge)?;
         locate_compound_fold(&self.sheet.paper, kind, grid_point(inside), grid_point(axis))?;

@@ -287,7 +287,7 @@ async function preliminaryBase(page: Page): Promise<PreliminaryBase> {
  * corner, then corner to corner), each fold a drag of the flap straight onto
  * where it lands, each unfold a drag back. The creases remember their sense.
  */
-export async function kiteFoldsAndUnfold(page: Page, side: 'front' | 'back'): Promise<PetalLines> {
+export async function kiteFoldsAndUnfold(page: Page, side: 'front' | 'back'): Promise<void> {
   begin(`4 kite folds and unfold (${side})`);
   const base = await preliminaryBase(page);
   const footprint = footprintArea(await page.evaluate(() => window.tsuru.exportFold()));
@@ -298,7 +298,7 @@ export async function kiteFoldsAndUnfold(page: Page, side: 'front' | 'back'): Pr
   const view = await tableView(page, still);
   const screen = async (world: readonly number[]) => view(world);
   // The two kite lines: from the open corner to the sides, the bisectors of the angles between the edges and the centre line.
-  const kiteEnds = base.sides.map((s) => lerp(s.world, top, TAN_22_5));
+  const kiteEnds = kiteEndsOf(base);
   const folded: { press: [number, number]; landing: [number, number]; line: [[number, number], [number, number]] }[] = [];
   for (const [i, s] of base.sides.entries()) {
     const end = kiteEnds[i]!;
@@ -354,36 +354,40 @@ export async function kiteFoldsAndUnfold(page: Page, side: 'front' | 'back'): Pr
   expect(isFlat(file, 1e-6)).toBe(true);
   expect(footprintArea(file)).toBeCloseTo(footprint, 6);
   // The three creases of the front layer remember the valley folds they were: flat, and valley.
-  const cpKiteEnds = base.sides.map((s) => lerp(s.cp, [0.5, 0.5], TAN_22_5));
-  for (const [a, b] of [[base.corner, cpKiteEnds[0]!], [base.corner, cpKiteEnds[1]!], [cpKiteEnds[0]!, cpKiteEnds[1]!]] as const) {
+  for (const [a, b] of petalCreases(base)) {
     const creases = creasesAlong(file, a, b);
     expect(creases.length, `creases from ${a.join(', ')} to ${b.join(', ')}`).toBeGreaterThan(0);
     for (const crease of creases) expect(crease).toEqual({ assignment: 'V', angle: expect.closeTo(0, 6) });
   }
-  return { view, open, top, line: [kiteEnds[0]!, kiteEnds[1]!] };
 }
 
-/** What the petal fold needs of step 4: the view of the table, the base's open and closed points, the line across the kite creases' ends (world). */
-export interface PetalLines {
-  view: (world: readonly number[]) => [number, number];
-  open: [number, number, number];
-  top: [number, number, number];
-  line: [[number, number], [number, number]];
+/** Where the kite lines of a preliminary base's front flap, as it lies, meet its upper edges (world): the ends of the petal fold's top line. */
+function kiteEndsOf(base: PreliminaryBase): [[number, number], [number, number]] {
+  const [a, b] = base.sides.map((s) => lerp(s.world, base.top, TAN_22_5));
+  return [a!, b!];
+}
+
+/** The crease-pattern segments of the front flap's petal creases: the two kite lines from its corner, and the top line between their ends. */
+function petalCreases(base: PreliminaryBase): [Point2, Point2][] {
+  const [a, b] = base.sides.map((s) => lerp(s.cp, [0.5, 0.5], TAN_22_5));
+  return [[base.corner, a!], [base.corner, b!], [a!, b!]];
 }
 
 /**
- * Crane step 5: "Petal fold" from the Fold tool's kind menu (left so for
- * the next petal fold), then the front flap's bottom corner pressed and
- * dragged straight up past the line across the kite creases to where it
- * lands (its mirror image across that line). Without `lines`, steps 4–5 as
- * one gesture: the flap has no creases of its own, and the petal fold
- * makes the kite lines and the top line itself, where step 4's folds would
- * have put them.
+ * Crane steps 4–5 as one gesture: "Petal fold" from the Fold tool's kind
+ * menu (left so for the next petal fold), then the front flap's bottom
+ * corner pressed and dragged straight up past where the top line goes to
+ * where it lands (its mirror image across that line). The flap has no
+ * creases of its own, and the petal fold makes the kite lines and the top
+ * line itself, where step 4's folds would have put them; behind, the
+ * front's lines went through every layer and are there already.
  */
-export async function petalFold(page: Page, side: 'front' | 'back', lines?: PetalLines): Promise<void> {
-  begin(lines ? `5 petal fold (${side})` : `4-5 petal fold (${side})`);
-  const base = lines ? null : await preliminaryBase(page);
-  const { view, open, top, line } = lines ?? (await petalLinesOf(page, base!));
+export async function petalFold(page: Page, side: 'front' | 'back'): Promise<void> {
+  begin(`4-5 petal fold (${side})`);
+  const base = await preliminaryBase(page);
+  const view = await tableView(page, base.still);
+  const { open, top } = base;
+  const line = kiteEndsOf(base);
   const ops = (await page.evaluate(() => window.tsuru.ops())).length;
   await choose(page, '#fold-kind', 'petal');
   const press = lerp(open, top, 0.12);
@@ -409,26 +413,16 @@ export async function petalFold(page: Page, side: 'front' | 'back', lines?: Peta
   const tip = mirror(xy(open), line[0], line[1]);
   const corners = await Promise.all(([[0, 0], [1, 0], [1, 1], [0, 1]] as const).map((c) => whereIs(page, c)));
   expect(corners.some((p) => distance(p, [...tip, 0]) < 1e-5), `a corner of the sheet at ${tip.join(', ')}`).toBe(true);
-  if (base) {
-    // The creases step 4 would have made, made by the gesture (one fold line before the petal fold, or none
-    // when an earlier line through every layer left them), now folded: from the flap's corner to the kite
-    // lines' ends, and between those.
-    expect(made.map((op) => op.kind)).toEqual(side === 'front' ? ['crease', 'compoundFold'] : ['compoundFold']);
-    const file = await page.evaluate(() => window.tsuru.exportFold());
-    const cpKiteEnds = base.sides.map((s) => lerp(s.cp, [0.5, 0.5], TAN_22_5));
-    for (const [a, b] of [[base.corner, cpKiteEnds[0]!], [base.corner, cpKiteEnds[1]!], [cpKiteEnds[0]!, cpKiteEnds[1]!]] as const) {
-      const creases = creasesAlong(file, a, b);
-      expect(creases.length, `creases from ${a.join(', ')} to ${b.join(', ')}`).toBeGreaterThan(0);
-      for (const crease of creases) expect(Math.abs(crease.angle), `folded from ${a.join(', ')} to ${b.join(', ')}`).toBeGreaterThan(179);
-    }
+  // The creases step 4 would have made, made by the gesture (one fold line before the petal fold, or none
+  // when an earlier line through every layer left them), now folded: from the flap's corner to the kite
+  // lines' ends, and between those.
+  expect(made.map((op) => op.kind)).toEqual(side === 'front' ? ['crease', 'compoundFold'] : ['compoundFold']);
+  const file = await page.evaluate(() => window.tsuru.exportFold());
+  for (const [a, b] of petalCreases(base)) {
+    const creases = creasesAlong(file, a, b);
+    expect(creases.length, `creases from ${a.join(', ')} to ${b.join(', ')}`).toBeGreaterThan(0);
+    for (const crease of creases) expect(Math.abs(crease.angle), `folded from ${a.join(', ')} to ${b.join(', ')}`).toBeGreaterThan(179);
   }
-}
-
-/** Where the petal fold of a preliminary base as it lies puts its line (what step 4 creases): see PetalLines. */
-async function petalLinesOf(page: Page, base: PreliminaryBase): Promise<PetalLines> {
-  const view = await tableView(page, base.still);
-  const kiteEnds = base.sides.map((s) => lerp(s.world, base.top, TAN_22_5));
-  return { view, open: base.open, top: base.top, line: [kiteEnds[0]!, kiteEnds[1]!] };
 }
 
 /** The exported crease-pattern edges lying on the crease-pattern segment a–b: their assignment and fold angle. */
@@ -545,8 +539,7 @@ export interface BirdBase {
 async function stillPoints(page: Page, bird: BirdBase): Promise<Point2[]> {
   const [open, top] = [await whereIs(page, bird.bottom), await whereIs(page, bird.top)];
   const file = await page.evaluate(() => window.tsuru.exportFold());
-  // Of the vertices on the table (an opened wing stands off it).
-  const off = foldedCoords(file).map((p) => (Math.abs(p[2] ?? 0) < 1e-3 ? offLine(xy(p), open, top) : -1));
+  const off = foldedCoords(file).map((p) => offLine(p, open, top));
   const far = file.vertices_coords![off.indexOf(Math.max(...off))]!;
   return [bird.bottom, bird.top, [far[0]!, far[1]!]];
 }
