@@ -72,8 +72,8 @@ const senseCode = (sense: CreaseSense | undefined): number | undefined => (sense
 const layerCodes: Record<Layers, number> = { lifted: 0, flap: 1, all: 2 };
 
 /** The compound folds planned as the least motion (solver-rs/core/src/compound_folds.rs), by their engine codes. */
-export type CompoundFoldKind = 'petal' | 'openSink';
-const compoundCodes: Record<CompoundFoldKind, number> = { petal: 0, openSink: 1 };
+export type CompoundFoldKind = 'petal' | 'openSink' | 'squash';
+const compoundCodes: Record<CompoundFoldKind, number> = { petal: 0, openSink: 1, squash: 2 };
 /** The compound folds the Fold tool makes by one drag about a line: a reverse fold of the tip beyond it, or one of those. */
 export type CompoundFold = 'insideReverse' | 'outsideReverse' | CompoundFoldKind;
 
@@ -451,8 +451,8 @@ export class Paper {
   }
   /**
    * Plans a compound fold of `face` about its crease `edge`: a reverse fold
-   * of the tip beyond the line (inside or outside), or a petal fold or an
-   * open sink turning the face over it. The operation's bytes.
+   * of the tip beyond the line (inside or outside), or a petal fold, an
+   * open sink or a squash fold turning the face over it. The operation's bytes.
    */
   planFold(face: number, edge: number, fold: CompoundFold): Uint8Array {
     return call(() => {
@@ -475,6 +475,15 @@ export class Paper {
    */
   commitPetalLines(face: number, point: Vec3): Commit {
     return commit(call(() => this.raw.commitPetalLines(face, f64(point))));
+  }
+  /**
+   * Commits, as one fold line, the creases a squash fold of `face`'s flap
+   * over the line of its crease `edge`, pressed at the world point `point`,
+   * takes first when the flap has none (the lines halving the angle between
+   * its spine and its hinge, through its own layers); nothing when it has.
+   */
+  commitSquashLines(face: number, edge: number, point: Vec3): Commit {
+    return commit(call(() => this.raw.commitSquashLines(face, edge, f64(point))));
   }
   /**
    * The lines face `face` can turn about, pressed at the world point

@@ -105,6 +105,13 @@ export type PaperOperation =
       point: Vec3;
     }
   | {
+      kind: 'squashLines';
+      /** The face a squash fold is pressed on, the crease of the line its flap turns over, and the world point pressed: the flap's squash lines, creased as one fold line when it has none (else nothing changes). */
+      face: number;
+      edge: number;
+      point: Vec3;
+    }
+  | {
       kind: 'recorded';
       /** An operation the solver planned (a compound fold), committed as it is: a log of one operation's bytes. */
       operation: Uint8Array;

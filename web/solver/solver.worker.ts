@@ -137,6 +137,8 @@ function commitOperation(p: Paper, operation: PaperOperation): Commit {
       return p.commitTurnOver();
     case 'petalLines':
       return p.commitPetalLines(operation.face, operation.point);
+    case 'squashLines':
+      return p.commitSquashLines(operation.face, operation.edge, operation.point);
     case 'recorded':
       return p.commitOperation(operation.operation);
     default:

@@ -70,6 +70,9 @@ pub enum CompoundError {
     /// No order of the layers allows the fold: these two faces would have
     /// to pass through each other.
     Blocked { faces: (FaceId, FaceId) },
+    /// A squash fold whose flap would turn over whole, not open: it has no
+    /// spine on the hinge to press down (see `crate::squash_lines`).
+    NotOpened,
 }
 
 impl CompoundError {
@@ -80,6 +83,7 @@ impl CompoundError {
             CompoundError::Impossible => "cannot-fold",
             CompoundError::TooComplex => "too-complex",
             CompoundError::Blocked { .. } => "blocked",
+            CompoundError::NotOpened => "not-a-squash",
         }
     }
 }
@@ -95,6 +99,9 @@ impl std::fmt::Display for CompoundError {
                 f,
                 "the paper cannot fold that way: layers {} and {} would have to pass through each other",
                 faces.0, faces.1
+            ),
+            CompoundError::NotOpened => f.write_str(
+                "a squash fold opens a flap of two layers folded along a spine that meets its hinge: this flap would only turn over whole",
             ),
         }
     }
@@ -169,6 +176,14 @@ pub fn plan(paper: &Paper, f: FaceId, e: EdgeId) -> Result<CompoundFold, Compoun
         .map(|(k, edge)| (k as EdgeId, edge.fold_angle.abs() < FLAT_ANGLE))
         .collect();
     Ok(CompoundFold { fixed, motions, changes })
+}
+
+/// Whether the planned fold opens the flap of face `f` about the line of
+/// its crease `e` (some of the flap moves as `f` does, some not): what a
+/// squash fold does and a plain fold of the flap does not.
+pub fn opens_flap(paper: &Paper, plan: &CompoundFold, f: FaceId, e: EdgeId) -> bool {
+    let flap = crate::hinges::line_of(paper, e).and_then(|line| crate::hinges::flap_about(paper, f, &line));
+    flap.is_some_and(|flap| flap.iter().any(|&g| !same(plan.motions[g as usize], plan.motions[f as usize])))
 }
 
 struct Search<'a> {

@@ -19,6 +19,7 @@ pub mod sheet;
 pub mod snapshot;
 pub mod split;
 pub mod springs;
+pub mod squash_lines;
 
 pub use model::{Assignment, Paper};
 pub use sheet::{Sheet, SheetError};

@@ -77,12 +77,14 @@ pub enum Operation {
 /// What a person chose a compound fold as, planned as the least motion
 /// (`crate::compound_folds`): a petal fold lifts the pressed face towards
 /// the viewer; an open sink turns the paper that moves inside out, in
-/// between the layers it lay on. (A squash or a rabbit-ear fold needs more
-/// than the least motion; the kind byte leaves room.)
+/// between the layers it lay on; a squash fold opens a flap and presses its
+/// spine onto its hinge, on the squash lines (`crate::squash_lines`) that
+/// make the opened flap the least motion.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum CompoundKind {
     Petal,
     OpenSink,
+    Squash,
 }
 
 impl CompoundKind {
@@ -90,6 +92,7 @@ impl CompoundKind {
         match self {
             CompoundKind::Petal => 0,
             CompoundKind::OpenSink => 1,
+            CompoundKind::Squash => 2,
         }
     }
 
@@ -97,6 +100,7 @@ impl CompoundKind {
         match code {
             0 => Some(CompoundKind::Petal),
             1 => Some(CompoundKind::OpenSink),
+            2 => Some(CompoundKind::Squash),
             _ => None,
         }
     }

@@ -166,8 +166,11 @@ pub fn locate_compound_fold(paper: &Paper, kind: CompoundKind, face: [i64; 2], a
     let f = paper.face_at_cp(point_of(face)).ok_or_else(not_there)?;
     let e = crease_at_cp(paper, point_of(axis)).ok_or_else(not_there)?;
     let plan = crate::compound_folds::plan(paper, f, e).map_err(refused)?;
+    if kind == CompoundKind::Squash && !crate::compound_folds::opens_flap(paper, &plan, f, e) {
+        return Err(refused(crate::compound_folds::CompoundError::NotOpened));
+    }
     let layering = match kind {
-        CompoundKind::Petal => crate::compound_folds::Layering::Lift,
+        CompoundKind::Petal | CompoundKind::Squash => crate::compound_folds::Layering::Lift,
         CompoundKind::OpenSink => crate::compound_folds::Layering::Sink,
     };
     Ok((plan.fixed, crate::compound_folds::targets(paper, &plan, f, e, layering).map_err(refused)?))
@@ -378,6 +381,9 @@ pub enum Gesture {
     /// Several fold lines made as one step, in order (the creases a petal
     /// fold takes on a flap without them: see [`Folding::petal_lines`]).
     Creases(Vec<Wedge>),
+    /// Creases along crease-pattern segments, one face each, as one step
+    /// (the squash lines of a flap: see [`Folding::squash_lines`]).
+    CreaseAlong(Vec<[DVec2; 2]>),
     /// Face `face` turned about its crease `edge` by `angle` (radians,
     /// right-handed about the edge's a → b).
     Rotate { face: FaceId, edge: EdgeId, angle: f64 },
@@ -554,6 +560,9 @@ impl Folding {
                 }
                 self.last_creases = creases;
                 (!segments.is_empty()).then_some(Operation::Crease { segments })
+            }
+            Gesture::CreaseAlong(ref segments) => {
+                (self.crease_along(segments)? > 0).then(|| Operation::Crease { segments: grid_segments(&self.sheet.paper, &self.last_creases) })
             }
             Gesture::Rotate { face, edge, angle } => Some(record_fold(&self.sheet.paper, face, edge, angle)?),
             Gesture::Squash { direction, point, factor } => Some(record_squash(direction, point, factor)),
@@ -770,11 +779,27 @@ impl Folding {
         Some(Gesture::Creases(lines.iter().map(|&[a, b]| Wedge::Orthographic { a: above(a), b: above(b), view: DVec3::NEG_Z }).collect()))
     }
 
+    /// The creases a squash fold of face `face`'s flap over the line of its
+    /// crease `edge`, pressed at the world point `press`, takes first, as
+    /// one gesture: the lines halving the angle between the flap's spine and
+    /// its hinge, through the flap's own layers (`crate::squash_lines`);
+    /// None when the flap has them already (or no spine on the hinge).
+    pub fn squash_lines(&self, face: FaceId, edge: EdgeId, press: DVec3) -> Option<Gesture> {
+        crate::squash_lines::squash_lines(&self.sheet.paper, face, edge, press.truncate()).map(Gesture::CreaseAlong)
+    }
+
     /// Plans a compound fold (`crate::compound_folds`) turning face `face`
     /// over its crease `edge`: the operation to preview with
     /// `collapse_frame` and commit as `Gesture::Recorded`. Refused (nothing
     /// planned) when the paper cannot fold flat that way.
+    /// A squash fold may be pressed on any face of the flap's top layer and
+    /// given any crease of its hinge's line (`crate::squash_lines::squash_press`).
     pub fn plan_compound_fold(&self, kind: CompoundKind, face: FaceId, edge: EdgeId) -> Result<Operation, OperationError> {
+        let (face, edge) = match kind {
+            CompoundKind::Squash => crate::squash_lines::squash_press(&self.sheet.paper, face, edge)
+                .ok_or_else(|| OperationError::new("not-a-hinge", "the pressed layer does not reach the line it would turn over"))?,
+            _ => (face, edge),
+        };
         let (inside, axis) = line_fold_points(&self.sheet.paper, face, edge)?;
         locate_compound_fold(&self.sheet.paper, kind, grid_point(inside), grid_point(axis))?;
         Ok(Operation::CompoundFold { kind, face: grid_point(inside), axis: grid_point(axis) })

@@ -39,7 +39,7 @@ fn damaged_and_hostile_bytes_are_refused_by_kind() {
     assert_eq!(read_log(&[]), Err(DecodeError::Corrupt("truncated")));
     assert_eq!(read_log(&[0, 0]), Err(DecodeError::Corrupt("trailing bytes")));
     assert_eq!(read_log(&[1, 10]), Err(DecodeError::Invalid("unknown operation 10".into())));
-    assert_eq!(read_log(&[1, 9, 2, 0, 0, 0, 0]), Err(DecodeError::Invalid("a compound fold of unknown kind 2".into())));
+    assert_eq!(read_log(&[1, 9, 9, 0, 0, 0, 0]), Err(DecodeError::Invalid("a compound fold of unknown kind 9".into())));
     assert_eq!(read_log(&[0xff; 9]), Err(DecodeError::Corrupt("number too long")));
     // More operations than a log holds, however many bytes follow.
     let mut many = Vec::new();

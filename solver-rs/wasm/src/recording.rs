@@ -131,7 +131,7 @@ impl PaperHandle {
         Ok(encode_operation(&self.folding.plan_reverse_fold(face, edge, outside).map_err(operation_error)?))
     }
 
-    /// Plans a compound fold (kind 0: a petal fold) turning
+    /// Plans a compound fold (kind 0: a petal fold, 1: an open sink, 2: a squash fold) turning
     /// face `face` over its crease `edge`, flat, the paper round it folding
     /// as little as it must: the operation's bytes, to preview with
     /// `collapseFrame` and commit with `commitOperation`.
@@ -149,6 +149,19 @@ impl PaperHandle {
     #[wasm_bindgen(js_name = commitPetalLines)]
     pub fn commit_petal_lines(&mut self, face: u32, point: &[f64]) -> Result<Commit, JsValue> {
         match self.folding.petal_lines(face, vec3(point)?) {
+            Some(gesture) => self.commit(&gesture),
+            None => Ok(Commit { faces_split: 0, recorded: None }),
+        }
+    }
+
+    /// Commits, as one fold line of the log, the creases a squash fold of
+    /// face `face`'s flap over the line of its crease `edge`, pressed at the
+    /// world point `point`, takes first when the flap has none (the lines
+    /// halving the angle between its spine and its hinge, through its own
+    /// layers); nothing (0 faces split, nothing recorded) when it has.
+    #[wasm_bindgen(js_name = commitSquashLines)]
+    pub fn commit_squash_lines(&mut self, face: u32, edge: u32, point: &[f64]) -> Result<Commit, JsValue> {
+        match self.folding.squash_lines(face, edge, vec3(point)?) {
             Some(gesture) => self.commit(&gesture),
             None => Ok(Commit { faces_split: 0, recorded: None }),
         }

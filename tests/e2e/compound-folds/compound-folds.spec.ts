@@ -33,9 +33,11 @@ async function preliminaryBase(page: Page): Promise<void> {
   await page.locator('#fold-kind').selectOption('fold');
 }
 
-/** Where a point of the table (z = 0) is on screen, fitted to three vertices of the base as far from a line as can be. */
-async function screenOfTable(page: Page, point: Point2): Promise<[number, number]> {
-  const candidates: Point2[] = [[0, 0], [0.5, 0.5], [0.5, 0], [0, 0.5], [1, 0.5], [0.5, 1]];
+/** The vertices of the preliminary base that the table's screen fit may use. */
+const baseVertices: Point2[] = [[0, 0], [0.5, 0.5], [0.5, 0], [0, 0.5], [1, 0.5], [0.5, 1]];
+
+/** Where a point of the table (z = 0) is on screen, fitted to three of the `candidates` vertices as far from a line as can be. */
+async function screenOfTable(page: Page, point: Point2, candidates: Point2[] = baseVertices): Promise<[number, number]> {
   const places = await Promise.all(candidates.map((v) => whereIs(page, v)));
   const area = ([i, j, k]: number[]) => {
     const [a, b, c] = [places[i!]!, places[j!]!, places[k!]!];
@@ -61,9 +63,9 @@ async function drawTableLine(page: Page, from: Point2, to: Point2): Promise<void
 }
 
 /** With the Fold tool making a compound fold: a press at the table point `press`, a straight drag to `onto`, previewed, let go. */
-async function compoundDrag(page: Page, press: Point2, onto: Point2): Promise<void> {
-  const from = await screenOfTable(page, press);
-  const to = await screenOfTable(page, onto);
+async function compoundDrag(page: Page, press: Point2, onto: Point2, candidates: Point2[] = baseVertices): Promise<void> {
+  const from = await screenOfTable(page, press, candidates);
+  const to = await screenOfTable(page, onto, candidates);
   await page.mouse.move(from[0], from[1]);
   await page.mouse.down();
   await page.mouse.move(to[0], to[1], { steps: 16 });
@@ -158,5 +160,66 @@ test('an open sink of the square base\'s closed point by one drag: the point tur
   await page.keyboard.press('Control+z');
   await settle(page);
   expect(distance(await whereIs(page, [0.5, 0.5]), [0.5, 0.5, 0])).toBeLessThan(1e-6);
+  expect(log.errors).toEqual([]);
+});
+
+test('squash folds by one drag each from the folded triangle, the second from an orbited view: the preliminary base', async ({ page }) => {
+  const log = await openTsuru(page);
+  // The square folded in half along a diagonal (the corner (1, 1) onto (0, 0)), then in half again
+  // (the corner (1, 0) onto (0, 1)), as a person folds them: a triangle of four layers where x < y, x + y < 1.
+  await drawLine(page, [1, 0], [0, 1]);
+  await page.keyboard.press('f');
+  await foldOnto(page, [0.9, 0.9], [0.1, 0.1]);
+  await page.keyboard.press('c');
+  await drawLine(page, [0, 0], [0.5, 0.5]);
+  await page.keyboard.press('f');
+  await foldOnto(page, [0.7, 0.1], [0.1, 0.7]);
+  expect(distance(await whereIs(page, [1, 0]), [0, 1, 0])).toBeLessThan(1e-6);
+  expect(footprintArea(await page.evaluate(() => window.tsuru.exportFold()))).toBeCloseTo(0.25, 4);
+  const folded = (await page.evaluate(() => window.tsuru.ops())).length;
+
+  await page.locator('#fold-kind').selectOption('squash');
+  // The top flap pressed near its hinge (the diagonal y = x) and dragged straight across it to where that
+  // point of the flap lands: its mirror across the hinge.
+  const triangle: Point2[] = [[0, 0], [1, 0], [0.5, 0.5]];
+  await compoundDrag(page, [0.1, 0.3], [0.3, 0.1], triangle);
+  const ops = (await page.evaluate(() => window.tsuru.ops())).slice(folded);
+  // Two steps: the squash lines in the flap's two layers, then the squash fold.
+  expect(ops.map((op) => op.kind)).toEqual(['crease', 'compoundFold']);
+  expect(ops[0]!.kind === 'crease' && ops[0]!.segments.length / 4).toBe(2);
+  expect(ops[1]).toMatchObject({ fold: 'squash' });
+  await expect(page.locator('#steps')).toContainText('Squash fold');
+  // Half a preliminary base: the flap opened into a square beside the triangle's other half, its spine on the hinge.
+  expect(distance(await whereIs(page, [1, 0]), [0, 0, 0])).toBeLessThan(1e-5);
+  expect(distance(await whereIs(page, [0.5, 0]), [0.5, 0, 0])).toBeLessThan(1e-5);
+  expect(distance(await whereIs(page, [1, 0.5]), [0, 0.5, 0])).toBeLessThan(1e-5);
+  let file = await page.evaluate(() => window.tsuru.exportFold());
+  expect(isFlat(file, 1e-5)).toBe(true);
+  expect(footprintArea(file)).toBeCloseTo(0.375, 4);
+
+  // Turned over, and the view orbited with the right button as a person turns the paper to look at it.
+  await page.locator('#turn-over').click();
+  await settle(page);
+  const centre = await screenOf(page, [0.5, 0.5]);
+  await page.mouse.move(centre[0], centre[1]);
+  await page.mouse.down({ button: 'right' });
+  await page.mouse.move(centre[0] + 80, centre[1] - 60, { steps: 6 });
+  await page.mouse.up({ button: 'right' });
+  // Turned over about x = ¼: the other flap on top, its hinge on x + y = ½; the same drag across it.
+  const turned: Point2[] = [[0, 0], [0.5, 0.5], [0.5, 0], [0, 1]];
+  await compoundDrag(page, [0.4, 0.3], [0.2, 0.1], turned);
+  expect((await page.evaluate(() => window.tsuru.ops())).slice(folded + 2).map((op) => op.kind)).toEqual(['turnOver', 'crease', 'compoundFold']);
+  // The preliminary base: the four corners together, the centre and the edges' middles round a square of side ½.
+  const corner = await whereIs(page, [0, 0]);
+  for (const c of [[1, 0], [1, 1], [0, 1]] as const) expect(distance(await whereIs(page, c), corner)).toBeLessThan(1e-5);
+  expect(distance(await whereIs(page, [0.5, 0.5]), corner)).toBeCloseTo(Math.SQRT1_2, 5);
+  for (const side of [[0.5, 0], [1, 0.5], [0.5, 1], [0, 0.5]] as const) expect(distance(await whereIs(page, side), corner)).toBeCloseTo(0.5, 5);
+  file = await page.evaluate(() => window.tsuru.exportFold());
+  expect(isFlat(file, 1e-5)).toBe(true);
+  expect(footprintArea(file)).toBeCloseTo(0.25, 4);
+  // Undone, the second squash goes (its lines stay a step of their own).
+  await page.keyboard.press('Control+z');
+  await settle(page);
+  expect(footprintArea(await page.evaluate(() => window.tsuru.exportFold()))).toBeCloseTo(0.375, 4);
   expect(log.errors).toEqual([]);
 });

@@ -133,8 +133,9 @@ class RealContext implements ToolContext {
       const { recorded } = this.paper.commitOperation(operation.operation);
       return { facesSplit: 0, snapshot: this.paper.snapshot(), recorded: recorded && operationOf(recorded) };
     }
-    if (operation.kind === 'petalLines') {
-      const { facesSplit, recorded } = this.paper.commitPetalLines(operation.face, operation.point);
+    if (operation.kind === 'petalLines' || operation.kind === 'squashLines') {
+      const { facesSplit, recorded } =
+        operation.kind === 'petalLines' ? this.paper.commitPetalLines(operation.face, operation.point) : this.paper.commitSquashLines(operation.face, operation.edge, operation.point);
       return { facesSplit, snapshot: this.paper.snapshot(), recorded: recorded && operationOf(recorded) };
     }
     if (operation.kind !== 'splitOrthographic') throw new Error(`not used here: ${operation.kind}`);
@@ -357,6 +358,51 @@ describe('the tools on the real solver', () => {
     ctx.paper.free();
   });
 
+  it('a squash fold dragged across the hinge of the folded triangle: one drag creases its lines in the flap and opens it flat', async () => {
+    // The square folded along its diagonal (1, 0)–(0, 1), then along the other (the corner (1, 0) onto (0, 1)):
+    // four layers where x < y and x + y < 1, the top flap's spine from the centre to (0, 1).
+    const paper = paperOf([
+      { kind: 'crease', segments: [1, 0, 0, 1] },
+      { kind: 'hingeFold', face: [0.9, 0.9], axis: [0.5, 0.5], angle: 18000, layers: 'lifted' },
+      { kind: 'crease', segments: [0, 0, 0.5, 0.5, 1, 1, 0.5, 0.5] },
+      { kind: 'hingeFold', face: [0.8, 0.4], axis: [0.75, 0.75], angle: 18000, layers: 'lifted' },
+    ]);
+    /** Where the vertex at crease-pattern point `cp` of `paper` lies. */
+    const at = (paper: Paper, cp: readonly [number, number]): Vec3 => {
+      const [c, p] = [paper.creasePatternPositionsF64(), paper.positionsF64()];
+      const v = Array.from({ length: paper.vertexCount() }, (_, k) => k).find((k) => Math.hypot(c[2 * k]! - cp[0], c[2 * k + 1]! - cp[1]) < 1e-6)!;
+      return [p[3 * v]!, p[3 * v + 1]!, p[3 * v + 2]!];
+    };
+    expect(at(paper, [1, 0])[1]).toBeCloseTo(1, 6);
+    const faces = paper.faceCount();
+    const commits: RecordedOperation[] = [];
+    const ctx = new RealContext(paper, (operation) => commits.push(operation));
+    const errors: unknown[] = [];
+    ctx.reportError = (error: unknown) => void errors.push(error);
+    const manager = new ToolManager(ctx, { initialTool: 'fold' });
+    manager.setOption('foldKind', 'squash');
+    // Pressed on the flap near its hinge y = x and dragged straight across it to where that point lands.
+    await dragInSteps(manager, ctx, [0.1, 0.3, 0], [0.3, 0.1, 0]);
+    expect(ctx.messages).toEqual([]);
+    expect(errors.map(String)).toEqual([]);
+    // The squash lines made once the line was chosen (in the flap's two layers), the fold previewed along the drag.
+    expect(commits.map((op) => op.kind)).toEqual(['crease']);
+    expect(commits[0]).toMatchObject({ segments: { length: 8 } });
+    expect(manager.state).toBe('fold.compounding');
+    manager.pointerUp(ctx.project([0.3, 0.1, 0]));
+    await manager.whenIdle();
+    expect(commits.map((op) => op.kind)).toEqual(['crease', 'compoundFold']);
+    expect(commits[1]).toMatchObject({ fold: 'squash' });
+    expect(ctx.paper.faceCount()).toBe(faces + 2);
+    relaxFully(ctx.paper);
+    // Half a preliminary base: the corners (1, 0) and (0, 0) at the origin, the flap's edges' middles at (½, 0) and (0, ½).
+    for (const [cp, world] of [[[1, 0], [0, 0]], [[0, 0], [0, 0]], [[0.5, 0], [0.5, 0]], [[1, 0.5], [0, 0.5]]] as const) {
+      const p = at(ctx.paper, cp);
+      world.forEach((x, k) => expect(p[k]!).toBeCloseTo(x, 5));
+    }
+    ctx.paper.free();
+  });
+
   it('a reverse fold of one layer is refused, saying why, and the paper stays', async () => {
     const paper = new PaperClass();
     paper.apply(operationBytes({ kind: 'crease', segments: [0, 0.5, 1, 0.5] }));
@@ -375,6 +421,27 @@ describe('the tools on the real solver', () => {
     await manager.whenIdle();
     expect(manager.state).toBe('fold.idle');
     expect(String(errors[0])).toMatch(/two layers or more/);
+    expect(ctx.paper.positionsF64()).toEqual(before);
+    ctx.paper.free();
+  });
+
+  it('a squash fold of a flap of one layer is refused, saying why, and the paper stays', async () => {
+    // The sheet folded in half: its flap has no spine to press onto the hinge.
+    const paper = paperOf([
+      { kind: 'crease', segments: [0.5, 0, 0.5, 1] },
+      { kind: 'hingeFold', face: [0.9, 0.5], axis: [0.5, 0.5], angle: 18000, layers: 'lifted' },
+    ]);
+    const before = paper.positionsF64().slice();
+    const ctx = new RealContext(paper, () => {
+      throw new Error('nothing should be committed');
+    });
+    const errors: unknown[] = [];
+    ctx.reportError = (error: unknown) => void errors.push(error);
+    const manager = new ToolManager(ctx, { initialTool: 'fold' });
+    manager.setOption('foldKind', 'squash');
+    await dragInSteps(manager, ctx, [0.3, 0.5, 0], [0.7, 0.5, 0]);
+    expect(manager.state).toBe('fold.idle');
+    expect(String(errors[0])).toMatch(/two layers folded along a spine/);
     expect(ctx.paper.positionsF64()).toEqual(before);
     ctx.paper.free();
   });

@@ -4,6 +4,8 @@
 // the line whose flat fold sends the pressed point that way (see
 // ../hinge-choice.ts). The cursor is followed meanwhile, so that nothing of a
 // quick drag is lost; a release before any line is chosen folds nothing.
+// A petal fold or a squash fold on a flap without its lines creases them
+// first (one step), then finds the lines again on the creased paper.
 
 import type { FoldGesture, FoldTool } from '../fold-tool';
 import { chooseByLanding, chooseHinge } from '../hinge-choice';
@@ -13,6 +15,7 @@ import { axisThrough, discFor } from '../rotation-angle';
 import { ToolState, type ToolPointerEvent } from '../tool';
 import { foldMessages } from './messages';
 import type { Hinge } from '../../solver/paper';
+import type { PaperOperation } from '../../solver/protocol';
 
 export class FoldPressing extends ToolState<FoldTool> {
   readonly id = 'pressing';
@@ -21,11 +24,14 @@ export class FoldPressing extends ToolState<FoldTool> {
   private collapses: { operation: RecordedOperation; landing: Vec3 }[] | null = null;
   /** A petal fold pressed: its flap's lines are made (if it has none) once the press becomes a drag. */
   private petalLinesWaiting = false;
+  /** A squash fold: its flap's lines have been asked for (once its line is chosen). */
+  private squashLinesAsked = false;
 
   override onEnter(): void {
     const g = this.tool.gesture;
     this.collapses = null;
     this.petalLinesWaiting = false;
+    this.squashLinesAsked = false;
     if (g && this.tool.options.foldKind === 'collapse') void this.findCollapses(g);
     else if (g && this.tool.options.foldKind === 'petal') this.petalLinesWaiting = true; // made once the press becomes a drag
     else if (g) void this.findHinges(g);
@@ -38,7 +44,7 @@ export class FoldPressing extends ToolState<FoldTool> {
       // A press that is not yet a drag leaves the paper as it is.
       if (Math.hypot(event.x - g.press.x, event.y - g.press.y) < this.tool.options.hingeChoicePx) return;
       this.petalLinesWaiting = false;
-      void this.creasePetalLines(g).then((go) => (go ? this.findHinges(g) : undefined));
+      void this.creaseLinesFirst(g, { kind: 'petalLines', face: g.hit.face, point: g.hit.world }).then((go) => (go ? this.findHinges(g) : undefined));
       return;
     }
     if (g) this.chooseWhenReady(g);
@@ -67,19 +73,22 @@ export class FoldPressing extends ToolState<FoldTool> {
 
   /**
    * A petal fold dragged from a flap with no creases of its own but its
-   * centre line: its kite lines and top line are creased first (one step of
-   * the log, as the diagram's three folds and unfolds leave them), and the
-   * press is on the face under it now. True to go on. (Let go before the
-   * fold is made, the lines stay: creases, as paper keeps them.)
+   * centre line, or a squash fold of a flap without its squash lines: the
+   * lines the fold takes are creased first (one step of the log, as the
+   * diagram's folds and unfolds leave them), and the press is on the face
+   * under it now. True to go on; `made` says whether anything was creased.
+   * (Let go before the fold is made, the lines stay: creases, as paper
+   * keeps them.)
    */
-  private async creasePetalLines(g: FoldGesture): Promise<boolean> {
+  private async creaseLinesFirst(g: FoldGesture, lines: PaperOperation, made?: { creased: boolean }): Promise<boolean> {
     const { ctx } = this.tool;
     try {
-      const { snapshot, recorded } = await this.tool.track(ctx.apply({ kind: 'petalLines', face: g.hit.face, point: g.hit.world }));
+      const { snapshot, recorded } = await this.tool.track(ctx.apply(lines));
       if (recorded) {
         ctx.commit(recorded, snapshot);
         const hit = ctx.pick({ x: g.press.x, y: g.press.y });
         if (hit) g.hit = hit;
+        if (made) made.creased = true;
       }
       return this.tool.isCurrent(g);
     } catch (error) {
@@ -155,6 +164,17 @@ export class FoldPressing extends ToolState<FoldTool> {
   private async begin(g: FoldGesture, hinge: Hinge): Promise<void> {
     const { ctx, options } = this.tool;
     g.hinge = hinge;
+    if (options.foldKind === 'squash' && !this.squashLinesAsked) {
+      // The flap's squash lines first, if it has none; then the line is found again on the creased paper.
+      this.squashLinesAsked = true;
+      const made = { creased: false };
+      if (!(await this.creaseLinesFirst(g, { kind: 'squashLines', face: g.hit.face, edge: hinge.edge, point: g.hit.world }, made))) return;
+      if (made.creased) {
+        Object.assign(g, { hinge: null, hinges: null });
+        void this.findHinges(g);
+        return;
+      }
+    }
     try {
       const ends = ctx.edgeEndpoints(hinge.edge);
       const axis = ends ? axisThrough(ends[0], ends[1]) : null;
