@@ -137,8 +137,8 @@ export type RecordedOperation =
       axis: Point2;
     };
 
-/** The compound folds planned as the least motion, in the order of their share-link codes (0: petal, 1: open sink, 2: squash). */
-export const compoundFoldKinds = ['petal', 'openSink', 'squash'] as const satisfies readonly CompoundFoldKind[];
+/** The compound folds planned as the least motion, in the order of their share-link codes (0: petal, 1: open sink, 2: squash, 3: rabbit ear). */
+export const compoundFoldKinds = ['petal', 'openSink', 'squash', 'rabbitEar'] as const satisfies readonly CompoundFoldKind[];
 
 /**
  * Which layers a hand fold turns: `lifted`, the pressed flap and the layers

@@ -3,7 +3,7 @@
 
 import type { RecordedOperation } from './recorded-operation';
 
-export type StepName = 'Crease pattern' | 'Crease' | 'Valley crease' | 'Mountain crease' | 'Valley fold' | 'Mountain fold' | 'Collapse' | 'Squash' | 'Turn over' | 'Inside reverse fold' | 'Outside reverse fold' | 'Petal fold' | 'Open sink' | 'Squash fold';
+export type StepName = 'Crease pattern' | 'Crease' | 'Valley crease' | 'Mountain crease' | 'Valley fold' | 'Mountain fold' | 'Collapse' | 'Squash' | 'Turn over' | 'Inside reverse fold' | 'Outside reverse fold' | 'Petal fold' | 'Open sink' | 'Squash fold' | 'Rabbit-ear fold';
 
 /**
  * A hand fold's recorded angle is as the viewer saw it: positive towards the
@@ -27,7 +27,7 @@ export function stepName(op: RecordedOperation): StepName {
     case 'reverseFold':
       return op.side === 'inside' ? 'Inside reverse fold' : 'Outside reverse fold';
     case 'compoundFold':
-      return ({ petal: 'Petal fold', openSink: 'Open sink', squash: 'Squash fold' } as const)[op.fold];
+      return ({ petal: 'Petal fold', openSink: 'Open sink', squash: 'Squash fold', rabbitEar: 'Rabbit-ear fold' } as const)[op.fold];
     case 'collapse':
       return 'Collapse';
     case 'squash':

@@ -72,8 +72,8 @@ const senseCode = (sense: CreaseSense | undefined): number | undefined => (sense
 const layerCodes: Record<Layers, number> = { lifted: 0, flap: 1, all: 2 };
 
 /** The compound folds planned as the least motion (solver-rs/core/src/compound_folds.rs), by their engine codes. */
-export type CompoundFoldKind = 'petal' | 'openSink' | 'squash';
-const compoundCodes: Record<CompoundFoldKind, number> = { petal: 0, openSink: 1, squash: 2 };
+export type CompoundFoldKind = 'petal' | 'openSink' | 'squash' | 'rabbitEar';
+const compoundCodes: Record<CompoundFoldKind, number> = { petal: 0, openSink: 1, squash: 2, rabbitEar: 3 };
 /** The compound folds the Fold tool makes by one drag about a line: a reverse fold of the tip beyond it, or one of those. */
 export type CompoundFold = 'insideReverse' | 'outsideReverse' | CompoundFoldKind;
 
@@ -452,7 +452,7 @@ export class Paper {
   /**
    * Plans a compound fold of `face` about its crease `edge`: a reverse fold
    * of the tip beyond the line (inside or outside), or a petal fold, an
-   * open sink or a squash fold turning the face over it. The operation's bytes.
+   * open sink, a squash fold or a rabbit ear turning the face over it. The operation's bytes.
    */
   planFold(face: number, edge: number, fold: CompoundFold): Uint8Array {
     return call(() => {
@@ -484,6 +484,15 @@ export class Paper {
    */
   commitSquashLines(face: number, edge: number, point: Vec3): Commit {
     return commit(call(() => this.raw.commitSquashLines(face, edge, f64(point))));
+  }
+  /**
+   * Commits, as one fold line, the creases a rabbit ear pressed on `face` at
+   * the world point `point` and dragged towards `towards` takes first when
+   * its triangle has none (the ear's spine and the lines halving the angles
+   * at the base's ends, through every layer); nothing when it has.
+   */
+  commitRabbitEarLines(face: number, point: Vec3, towards: Vec3): Commit {
+    return commit(call(() => this.raw.commitRabbitEarLines(face, f64(point), f64(towards))));
   }
   /**
    * The lines face `face` can turn about, pressed at the world point

@@ -112,6 +112,13 @@ export type PaperOperation =
       point: Vec3;
     }
   | {
+      kind: 'rabbitEarLines';
+      /** The face a rabbit ear is pressed on, the world point pressed and the world point the drag heads for: the triangle's lines, creased as one fold line when it has none (else nothing changes). */
+      face: number;
+      point: Vec3;
+      towards: Vec3;
+    }
+  | {
       kind: 'recorded';
       /** An operation the solver planned (a compound fold), committed as it is: a log of one operation's bytes. */
       operation: Uint8Array;

@@ -139,6 +139,8 @@ function commitOperation(p: Paper, operation: PaperOperation): Commit {
       return p.commitPetalLines(operation.face, operation.point);
     case 'squashLines':
       return p.commitSquashLines(operation.face, operation.edge, operation.point);
+    case 'rabbitEarLines':
+      return p.commitRabbitEarLines(operation.face, operation.point, operation.towards);
     case 'recorded':
       return p.commitOperation(operation.operation);
     default:

@@ -393,9 +393,10 @@ export abstract class Tool<TStateId extends string> {
     return !event[this.options.snapOffModifier];
   }
 
-  /** Whether the Fold tool makes a compound fold that turns the pressed face over one of its own creases (a petal fold, an open sink). */
+  /** Whether the Fold tool makes a compound fold that turns the pressed face over one of its own creases (a petal fold, an open sink, a rabbit ear). */
   get turnsFaceOver(): boolean {
-    return this.options.foldKind === 'petal' || this.options.foldKind === 'openSink';
+    const kind = this.options.foldKind;
+    return kind === 'petal' || kind === 'openSink' || kind === 'rabbitEar';
   }
 
   /** Whether a fold goes behind (a mountain fold as seen): the toggle, reversed while the modifier is held. */

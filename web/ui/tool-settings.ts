@@ -17,7 +17,7 @@ type Setter = <K extends 'creaseSense' | 'foldLayers' | 'foldKind' | 'foldBehind
 
 const creaseSenses: readonly ToolOptions['creaseSense'][] = ['plain', 'valley', 'mountain'];
 const foldLayers: readonly ToolOptions['foldLayers'][] = ['lifted', 'flap', 'all'];
-const foldKinds: readonly ToolOptions['foldKind'][] = ['fold', 'insideReverse', 'outsideReverse', 'petal', 'squash', 'openSink', 'collapse'];
+const foldKinds: readonly ToolOptions['foldKind'][] = ['fold', 'insideReverse', 'outsideReverse', 'petal', 'squash', 'rabbitEar', 'openSink', 'collapse'];
 
 /** Wires the controls to `set`. */
 export function mountToolSettings(elements: ToolSettingsElements, set: Setter): void {

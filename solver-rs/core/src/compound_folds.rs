@@ -1,8 +1,11 @@
-//! Compound folds by hand — the petal fold: the pressed face turns over one
-//! of its creases, flat, and the rest of the paper moves as little as it
-//! must, folding and unfolding whatever creases that takes. (A squash fold
-//! is not the least motion: folding the flap over whole moves less paper
-//! than opening it, so it needs a further choice of the person's.)
+//! Compound folds by hand — the petal fold, the open sink, the squash fold,
+//! the rabbit ear: the pressed face turns over one of its creases, flat,
+//! and the rest of the paper moves as little as it must, folding and
+//! unfolding whatever creases that takes. (Without its squash lines a flap
+//! can only turn over whole, and a triangle without its rabbit-ear lines
+//! has no ear: `crate::squash_lines` and `crate::rabbit_ear_lines` make
+//! them, and the least motion on them is the fold the person means; the
+//! layers of a rabbit ear's flap are held together, `plan_together`.)
 //!
 //! In a flat state every face lies in the table's plane, and a flat fold
 //! moves each face by a motion of the plane: the identity (it stays), or a
@@ -73,6 +76,9 @@ pub enum CompoundError {
     /// A squash fold whose flap would turn over whole, not open: it has no
     /// spine on the hinge to press down (see `crate::squash_lines`).
     NotOpened,
+    /// A rabbit ear with no ear: the triangle has no lines meeting inside it
+    /// to fold on (see `crate::rabbit_ear_lines`).
+    NoEar,
 }
 
 impl CompoundError {
@@ -84,6 +90,7 @@ impl CompoundError {
             CompoundError::TooComplex => "too-complex",
             CompoundError::Blocked { .. } => "blocked",
             CompoundError::NotOpened => "not-a-squash",
+            CompoundError::NoEar => "not-a-rabbit-ear",
         }
     }
 }
@@ -99,6 +106,9 @@ impl std::fmt::Display for CompoundError {
                 f,
                 "the paper cannot fold that way: layers {} and {} would have to pass through each other",
                 faces.0, faces.1
+            ),
+            CompoundError::NoEar => f.write_str(
+                "a rabbit ear folds two sides of a triangle onto its third along lines that meet inside it: this triangle has none to fold on",
             ),
             CompoundError::NotOpened => f.write_str(
                 "a squash fold opens a flap of two layers folded along a spine that meets its hinge: this flap would only turn over whole",
@@ -123,6 +133,13 @@ fn same(p: DAffine2, q: DAffine2) -> bool {
 /// unfolding it), the face across `e` staying, moving as little paper as
 /// the creases allow. Ties go to the first found (faces in handle order).
 pub fn plan(paper: &Paper, f: FaceId, e: EdgeId) -> Result<CompoundFold, CompoundError> {
+    plan_together(paper, f, e, &[])
+}
+
+/// [`plan`], each group of faces in `together` taking one motion (layers
+/// lying exactly on one another that the fold takes as one: a rabbit ear
+/// of a flap of several layers).
+pub fn plan_together(paper: &Paper, f: FaceId, e: EdgeId, together: &[Vec<FaceId>]) -> Result<CompoundFold, CompoundError> {
     if paper.pos.iter().any(|p| p.z.abs() > FLAT) {
         return Err(CompoundError::NotFlat);
     }
@@ -152,9 +169,18 @@ pub fn plan(paper: &Paper, f: FaceId, e: EdgeId) -> Result<CompoundFold, Compoun
                 .collect()
         })
         .collect();
+    let mut partners: Vec<Vec<FaceId>> = vec![Vec::new(); paper.faces.len()];
+    for group in together {
+        for &g in group {
+            if let Some(list) = partners.get_mut(g as usize) {
+                list.extend(group.iter().copied().filter(|&h| h != g && (h as usize) < paper.faces.len()));
+            }
+        }
+    }
     let mut search = Search {
         mirror: &mirror,
         neighbours: &neighbours,
+        partners: &partners,
         area: (0..paper.faces.len() as FaceId).map(|g| paper.face_cp_area(g)).collect(),
         motions: vec![None; paper.faces.len()],
         best: None,
@@ -162,6 +188,9 @@ pub fn plan(paper: &Paper, f: FaceId, e: EdgeId) -> Result<CompoundFold, Compoun
     };
     search.motions[fixed as usize] = Some(DAffine2::IDENTITY);
     search.motions[f as usize] = Some(mirror[e as usize].expect("a crease"));
+    if partners[f as usize].contains(&fixed) {
+        return Err(CompoundError::Impossible);
+    }
     let cost = search.area[f as usize];
     search.run(cost);
     if search.nodes > MAX_NODES {
@@ -186,9 +215,23 @@ pub fn opens_flap(paper: &Paper, plan: &CompoundFold, f: FaceId, e: EdgeId) -> b
     flap.is_some_and(|flap| flap.iter().any(|&g| !same(plan.motions[g as usize], plan.motions[f as usize])))
 }
 
+/// Whether at least `count` of the creases the planned fold changes meet
+/// at one vertex (a rabbit ear changes four at its ear's base).
+pub fn creases_meet(paper: &Paper, plan: &CompoundFold, count: usize) -> bool {
+    let mut at = vec![0usize; paper.pos.len()];
+    for &(k, _) in &plan.changes {
+        let edge = &paper.edges[k as usize];
+        at[edge.a as usize] += 1;
+        at[edge.b as usize] += 1;
+    }
+    at.iter().any(|&n| n >= count)
+}
+
 struct Search<'a> {
     mirror: &'a [Option<DAffine2>],
     neighbours: &'a [Vec<(EdgeId, FaceId)>],
+    /// The faces each face must move with.
+    partners: &'a [Vec<FaceId>],
     area: Vec<f64>,
     motions: Vec<Option<DAffine2>>,
     /// The least moving area found, and its motions (unreached faces stay).
@@ -199,7 +242,7 @@ struct Search<'a> {
 impl Search<'_> {
     /// The motions face `h` may take given the faces around it already
     /// chosen: as each neighbour, or as it after a reflection across the
-    /// crease between them.
+    /// crease between them; and as each face it moves with.
     fn options(&self, h: FaceId) -> Vec<DAffine2> {
         let mut options: Option<Vec<DAffine2>> = None;
         for &(k, g) in &self.neighbours[h as usize] {
@@ -209,6 +252,15 @@ impl Search<'_> {
                 None => here.to_vec(),
                 Some(list) => list.into_iter().filter(|&o| here.iter().any(|&p| same(o, p))).collect(),
             });
+        }
+        // And as the faces it moves with (which may be all that is chosen next to it).
+        for &g in &self.partners[h as usize] {
+            if let Some(m) = self.motions[g as usize] {
+                options = Some(match options {
+                    None => vec![m],
+                    Some(list) => list.into_iter().filter(|&o| same(o, m)).collect(),
+                });
+            }
         }
         let mut options = options.unwrap_or_default();
         // Staying first: the cheaper branch.
@@ -229,7 +281,8 @@ impl Search<'_> {
             if same(*m, DAffine2::IDENTITY) {
                 continue;
             }
-            for &(_, h) in &self.neighbours[g] {
+            let partners = self.partners[g].iter().copied();
+            for h in self.neighbours[g].iter().map(|&(_, h)| h).chain(partners) {
                 if self.motions[h as usize].is_some() {
                     continue;
                 }

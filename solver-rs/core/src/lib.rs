@@ -13,6 +13,7 @@ pub mod layers;
 pub mod model;
 pub mod operation;
 pub mod petal_lines;
+pub mod rabbit_ear_lines;
 pub mod recording;
 pub mod settle;
 pub mod sheet;

@@ -79,12 +79,15 @@ pub enum Operation {
 /// the viewer; an open sink turns the paper that moves inside out, in
 /// between the layers it lay on; a squash fold opens a flap and presses its
 /// spine onto its hinge, on the squash lines (`crate::squash_lines`) that
-/// make the opened flap the least motion.
+/// make the opened flap the least motion; a rabbit-ear fold folds two
+/// sides of a triangle onto the third, on its lines
+/// (`crate::rabbit_ear_lines`), the ear laid to one side.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum CompoundKind {
     Petal,
     OpenSink,
     Squash,
+    RabbitEar,
 }
 
 impl CompoundKind {
@@ -93,6 +96,7 @@ impl CompoundKind {
             CompoundKind::Petal => 0,
             CompoundKind::OpenSink => 1,
             CompoundKind::Squash => 2,
+            CompoundKind::RabbitEar => 3,
         }
     }
 
@@ -101,6 +105,7 @@ impl CompoundKind {
             0 => Some(CompoundKind::Petal),
             1 => Some(CompoundKind::OpenSink),
             2 => Some(CompoundKind::Squash),
+            3 => Some(CompoundKind::RabbitEar),
             _ => None,
         }
     }

@@ -165,12 +165,19 @@ pub fn locate_compound_fold(paper: &Paper, kind: CompoundKind, face: [i64; 2], a
     let refused = |e: crate::compound_folds::CompoundError| OperationError::new(e.reason(), e.to_string());
     let f = paper.face_at_cp(point_of(face)).ok_or_else(not_there)?;
     let e = crease_at_cp(paper, point_of(axis)).ok_or_else(not_there)?;
-    let plan = crate::compound_folds::plan(paper, f, e).map_err(refused)?;
+    let together = match kind {
+        CompoundKind::RabbitEar => crate::rabbit_ear_lines::stacked_pieces(paper, f),
+        _ => Vec::new(),
+    };
+    let plan = crate::compound_folds::plan_together(paper, f, e, &together).map_err(refused)?;
+    if kind == CompoundKind::RabbitEar && !crate::compound_folds::creases_meet(paper, &plan, 3) {
+        return Err(refused(crate::compound_folds::CompoundError::NoEar));
+    }
     if kind == CompoundKind::Squash && !crate::compound_folds::opens_flap(paper, &plan, f, e) {
         return Err(refused(crate::compound_folds::CompoundError::NotOpened));
     }
     let layering = match kind {
-        CompoundKind::Petal | CompoundKind::Squash => crate::compound_folds::Layering::Lift,
+        CompoundKind::Petal | CompoundKind::Squash | CompoundKind::RabbitEar => crate::compound_folds::Layering::Lift,
         CompoundKind::OpenSink => crate::compound_folds::Layering::Sink,
     };
     Ok((plan.fixed, crate::compound_folds::targets(paper, &plan, f, e, layering).map_err(refused)?))
@@ -786,6 +793,27 @@ impl Folding {
     /// None when the flap has them already (or no spine on the hinge).
     pub fn squash_lines(&self, face: FaceId, edge: EdgeId, press: DVec3) -> Option<Gesture> {
         crate::squash_lines::squash_lines(&self.sheet.paper, face, edge, press.truncate()).map(Gesture::CreaseAlong)
+    }
+
+    /// The fold lines a rabbit ear pressed on face `face` at the world point
+    /// `press` and dragged towards `towards` takes first, as one gesture:
+    /// the ear's spine on to the base, and the two lines halving the angles
+    /// at the base's ends (`crate::rabbit_ear_lines`), each through every
+    /// layer under it. None when the triangle has its lines (the fold is
+    /// made on them); refused when its sides beside the ear differ.
+    pub fn rabbit_ear_lines(&self, face: FaceId, press: DVec3, towards: DVec3) -> Result<Option<Gesture>, OperationError> {
+        use crate::rabbit_ear_lines::RabbitEarLines;
+        match crate::rabbit_ear_lines::rabbit_ear_lines(&self.sheet.paper, face, press.truncate(), towards.truncate()) {
+            Ok(lines) => {
+                let above = |p: DVec2| DVec3::new(p.x, p.y, 1.0);
+                Ok(Some(Gesture::Creases(lines.iter().map(|&[a, b]| Wedge::Orthographic { a: above(a), b: above(b), view: DVec3::NEG_Z }).collect())))
+            }
+            Err(RabbitEarLines::NoneNeeded) => Ok(None),
+            Err(RabbitEarLines::Unequal) => Err(OperationError::new(
+                "unequal-sides",
+                "a rabbit ear is made here on a triangle whose two sides beside the ear are equal (as a square's half): this one's differ",
+            )),
+        }
     }
 
     /// Plans a compound fold (`crate::compound_folds`) turning face `face`

@@ -131,7 +131,7 @@ impl PaperHandle {
         Ok(encode_operation(&self.folding.plan_reverse_fold(face, edge, outside).map_err(operation_error)?))
     }
 
-    /// Plans a compound fold (kind 0: a petal fold, 1: an open sink, 2: a squash fold) turning
+    /// Plans a compound fold (kind 0: a petal fold, 1: an open sink, 2: a squash fold, 3: a rabbit ear) turning
     /// face `face` over its crease `edge`, flat, the paper round it folding
     /// as little as it must: the operation's bytes, to preview with
     /// `collapseFrame` and commit with `commitOperation`.
@@ -162,6 +162,20 @@ impl PaperHandle {
     #[wasm_bindgen(js_name = commitSquashLines)]
     pub fn commit_squash_lines(&mut self, face: u32, edge: u32, point: &[f64]) -> Result<Commit, JsValue> {
         match self.folding.squash_lines(face, edge, vec3(point)?) {
+            Some(gesture) => self.commit(&gesture),
+            None => Ok(Commit { faces_split: 0, recorded: None }),
+        }
+    }
+
+    /// Commits, as one fold line of the log, the creases a rabbit ear
+    /// pressed on face `face` at the world point `point` and dragged towards
+    /// the world point `towards` takes first when its triangle has none (the
+    /// ear's spine on to the base and the lines halving the angles at the
+    /// base's ends, through every layer); nothing when it has; refused when
+    /// the triangle's sides beside the ear differ.
+    #[wasm_bindgen(js_name = commitRabbitEarLines)]
+    pub fn commit_rabbit_ear_lines(&mut self, face: u32, point: &[f64], towards: &[f64]) -> Result<Commit, JsValue> {
+        match self.folding.rabbit_ear_lines(face, vec3(point)?, vec3(towards)?).map_err(operation_error)? {
             Some(gesture) => self.commit(&gesture),
             None => Ok(Commit { faces_split: 0, recorded: None }),
         }

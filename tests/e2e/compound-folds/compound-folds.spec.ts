@@ -3,7 +3,11 @@
 // the Crease tool snaps) and the top triangle's line, then "Petal fold" and
 // one straight drag of the front flap's bottom corner up to where it lands.
 // The open sink: a line across the base's closed point, then "Open sink" and
-// one drag of the point down across it.
+// one drag of the point down across it. The squash fold: the square folded
+// in half twice, "Squash fold", one drag of the top flap across its hinge
+// (its lines made first), turned over and again from an orbited view: the
+// preliminary base. The rabbit ear: the square folded in half, "Rabbit-ear
+// fold", one drag of a leg towards the diagonal.
 
 import { expect, test, type Page } from '@playwright/test';
 import { openTsuru } from '../support/app';
@@ -221,5 +225,45 @@ test('squash folds by one drag each from the folded triangle, the second from an
   await page.keyboard.press('Control+z');
   await settle(page);
   expect(footprintArea(await page.evaluate(() => window.tsuru.exportFold()))).toBeCloseTo(0.375, 4);
+  expect(log.errors).toEqual([]);
+});
+
+test('a rabbit ear of the half square by one drag: its legs onto the diagonal, the ear laid flat', async ({ page }) => {
+  const log = await openTsuru(page);
+  // The square folded in half along the diagonal from (1, 0) to (0, 1): the corner (1, 1) onto the origin.
+  await drawLine(page, [1, 0], [0, 1]);
+  await page.keyboard.press('f');
+  await foldOnto(page, [0.9, 0.9], [0.1, 0.1]);
+  const folded = (await page.evaluate(() => window.tsuru.ops())).length;
+  await page.locator('#fold-kind').selectOption('rabbitEar');
+  // Pressed beside the leg along y = 0, dragged straight to where that point lands: its mirror across the
+  // line halving the angle at (1, 0), from there to the incentre (R, R).
+  const R = (2 - Math.SQRT2) / 2;
+  const press: Point2 = [0.5, 0.05];
+  const along = [R - 1, R].map((x) => x / Math.hypot(R - 1, R)) as [number, number];
+  const t = (press[0] - 1) * along[0] + press[1] * along[1];
+  const onto: Point2 = [2 * (1 + t * along[0]) - press[0], 2 * (t * along[1]) - press[1]];
+  await compoundDrag(page, press, onto, [[0, 0], [1, 0], [0, 1]]);
+  const ops = (await page.evaluate(() => window.tsuru.ops())).slice(folded);
+  // Two steps: its lines through both layers (the spine and the two halving lines, four faces each), the fold.
+  expect(ops.map((op) => op.kind)).toEqual(['crease', 'compoundFold']);
+  expect(ops[0]!.kind === 'crease' && ops[0]!.segments.length / 4).toBe(6);
+  expect(ops[1]).toMatchObject({ fold: 'rabbitEar' });
+  await expect(page.locator('#steps')).toContainText('Rabbit-ear fold');
+  // The right angle's corners (both layers) at the ear's tip, on the diagonal at 1 from (1, 0); the corner
+  // (0, 1) folded onto (1, 0); flat, the outline the triangle (1, 0), the tip, the incentre.
+  const tip = [1 - Math.SQRT1_2, Math.SQRT1_2, 0];
+  expect(distance(await whereIs(page, [0, 0]), tip)).toBeLessThan(1e-5);
+  expect(distance(await whereIs(page, [1, 1]), tip)).toBeLessThan(1e-5);
+  expect(distance(await whereIs(page, [0, 1]), [1, 0, 0])).toBeLessThan(1e-5);
+  const file = await page.evaluate(() => window.tsuru.exportFold());
+  expect(isFlat(file, 1e-5)).toBe(true);
+  expect(footprintArea(file)).toBeCloseTo(R / 2, 4);
+  // Undone: the half square again, its lines kept (a step of their own).
+  await page.keyboard.press('Control+z');
+  await settle(page);
+  expect(distance(await whereIs(page, [0, 1]), [0, 1, 0])).toBeLessThan(1e-6);
+  expect(footprintArea(await page.evaluate(() => window.tsuru.exportFold()))).toBeCloseTo(0.5, 4);
+  expect((await page.evaluate(() => window.tsuru.ops())).slice(folded).map((op) => op.kind)).toEqual(['crease']);
   expect(log.errors).toEqual([]);
 });

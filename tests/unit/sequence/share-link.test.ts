@@ -60,7 +60,7 @@ const operation: fc.Arbitrary<RecordedOperation> = fc.oneof(
   }),
   fc.record({
     kind: fc.constant('compoundFold' as const),
-    fold: fc.constantFrom('petal' as const, 'openSink' as const, 'squash' as const),
+    fold: fc.constantFrom('petal' as const, 'openSink' as const, 'squash' as const, 'rabbitEar' as const),
     face: fc.tuple(gridUnit, gridUnit),
     axis: fc.tuple(gridUnit, gridUnit),
   }),

@@ -13,6 +13,7 @@ describe('step names', () => {
     expect(stepName({ kind: 'compoundFold', fold: 'petal', face: [0.1, 0.1], axis: [0.3, 0.3] })).toBe('Petal fold');
     expect(stepName({ kind: 'compoundFold', fold: 'openSink', face: [0.1, 0.1], axis: [0.3, 0.3] })).toBe('Open sink');
     expect(stepName({ kind: 'compoundFold', fold: 'squash', face: [0.1, 0.1], axis: [0.3, 0.3] })).toBe('Squash fold');
+    expect(stepName({ kind: 'compoundFold', fold: 'rabbitEar', face: [0.1, 0.1], axis: [0.3, 0.3] })).toBe('Rabbit-ear fold');
   });
 
   it('details: layers cut, degrees turned, how flat', () => {

@@ -133,9 +133,13 @@ class RealContext implements ToolContext {
       const { recorded } = this.paper.commitOperation(operation.operation);
       return { facesSplit: 0, snapshot: this.paper.snapshot(), recorded: recorded && operationOf(recorded) };
     }
-    if (operation.kind === 'petalLines' || operation.kind === 'squashLines') {
+    if (operation.kind === 'petalLines' || operation.kind === 'squashLines' || operation.kind === 'rabbitEarLines') {
       const { facesSplit, recorded } =
-        operation.kind === 'petalLines' ? this.paper.commitPetalLines(operation.face, operation.point) : this.paper.commitSquashLines(operation.face, operation.edge, operation.point);
+        operation.kind === 'petalLines'
+          ? this.paper.commitPetalLines(operation.face, operation.point)
+          : operation.kind === 'squashLines'
+            ? this.paper.commitSquashLines(operation.face, operation.edge, operation.point)
+            : this.paper.commitRabbitEarLines(operation.face, operation.point, operation.towards);
       return { facesSplit, snapshot: this.paper.snapshot(), recorded: recorded && operationOf(recorded) };
     }
     if (operation.kind !== 'splitOrthographic') throw new Error(`not used here: ${operation.kind}`);
@@ -422,6 +426,46 @@ describe('the tools on the real solver', () => {
     expect(manager.state).toBe('fold.idle');
     expect(String(errors[0])).toMatch(/two layers or more/);
     expect(ctx.paper.positionsF64()).toEqual(before);
+    ctx.paper.free();
+  });
+
+  it('a rabbit ear dragged on the half square: one drag creases its lines through both layers and lays its legs on the diagonal, the ear flat', async () => {
+    // The square folded in half along the diagonal (1, 0)–(0, 1), the corner (1, 1) onto the origin.
+    const paper = paperOf([
+      { kind: 'crease', segments: [1, 0, 0, 1] },
+      { kind: 'hingeFold', face: [0.9, 0.9], axis: [0.5, 0.5], angle: 18000, layers: 'lifted' },
+    ]);
+    const commits: RecordedOperation[] = [];
+    const ctx = new RealContext(paper, (operation) => commits.push(operation));
+    const errors: unknown[] = [];
+    ctx.reportError = (error: unknown) => void errors.push(error);
+    const manager = new ToolManager(ctx, { initialTool: 'fold' });
+    manager.setOption('foldKind', 'rabbitEar');
+    // Pressed beside the leg along y = 0 and dragged to where that point lands: its mirror across the line
+    // halving the angle at (1, 0), from there to the incentre (R, R).
+    const R = (2 - Math.SQRT2) / 2;
+    const press: Vec3 = [0.5, 0.05, 0];
+    const along = normalize([R - 1, R, 0])!;
+    const foot = add([1, 0, 0], scale(along, dot(sub(press, [1, 0, 0]), along)));
+    const onto = sub(scale(foot, 2), press);
+    await dragInSteps(manager, ctx, press, onto);
+    expect(errors.map(String)).toEqual([]);
+    expect(commits.map((op) => op.kind)).toEqual(['crease']);
+    expect(manager.state).toBe('fold.compounding');
+    manager.pointerUp(ctx.project(onto));
+    await manager.whenIdle();
+    expect(commits.map((op) => op.kind)).toEqual(['crease', 'compoundFold']);
+    expect(commits[1]).toMatchObject({ fold: 'rabbitEar' });
+    relaxFully(ctx.paper);
+    // The right angle's corners (both layers) at the ear's tip, on the diagonal at 1 from (1, 0); the corner
+    // (0, 1) folded onto (1, 0) over the ear's spine.
+    const [cp, p] = [ctx.paper.creasePatternPositionsF64(), ctx.paper.positionsF64()];
+    const at = (c: readonly [number, number]): number[] => {
+      const v = Array.from({ length: ctx.paper.vertexCount() }, (_, k) => k).find((k) => cp[2 * k] === c[0] && cp[2 * k + 1] === c[1])!;
+      return [p[3 * v]!, p[3 * v + 1]!, p[3 * v + 2]!];
+    };
+    const tip = [1 - Math.SQRT1_2, Math.SQRT1_2, 0];
+    for (const [c, world] of [[[0, 0], tip], [[1, 1], tip], [[0, 1], [1, 0, 0]]] as const) world.forEach((x, k) => expect(at(c)[k]!).toBeCloseTo(x, 5));
     ctx.paper.free();
   });
 

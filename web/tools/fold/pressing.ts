@@ -4,8 +4,9 @@
 // the line whose flat fold sends the pressed point that way (see
 // ../hinge-choice.ts). The cursor is followed meanwhile, so that nothing of a
 // quick drag is lost; a release before any line is chosen folds nothing.
-// A petal fold or a squash fold on a flap without its lines creases them
-// first (one step), then finds the lines again on the creased paper.
+// A petal fold, a squash fold or a rabbit ear on paper without its lines
+// creases them first (one step), then finds the lines again on the
+// creased paper.
 
 import type { FoldGesture, FoldTool } from '../fold-tool';
 import { chooseByLanding, chooseHinge } from '../hinge-choice';
@@ -22,29 +23,33 @@ export class FoldPressing extends ToolState<FoldTool> {
 
   /** The collapses planned for the press (the Fold tool collapsing), until one is chosen. */
   private collapses: { operation: RecordedOperation; landing: Vec3 }[] | null = null;
-  /** A petal fold pressed: its flap's lines are made (if it has none) once the press becomes a drag. */
-  private petalLinesWaiting = false;
+  /** A petal fold or a rabbit ear pressed: its lines are made (if there are none) once the press becomes a drag. */
+  private linesWaiting = false;
   /** A squash fold: its flap's lines have been asked for (once its line is chosen). */
   private squashLinesAsked = false;
 
   override onEnter(): void {
     const g = this.tool.gesture;
     this.collapses = null;
-    this.petalLinesWaiting = false;
+    this.linesWaiting = false;
     this.squashLinesAsked = false;
     if (g && this.tool.options.foldKind === 'collapse') void this.findCollapses(g);
-    else if (g && this.tool.options.foldKind === 'petal') this.petalLinesWaiting = true; // made once the press becomes a drag
+    else if (g && (this.tool.options.foldKind === 'petal' || this.tool.options.foldKind === 'rabbitEar')) this.linesWaiting = true; // made once the press becomes a drag
     else if (g) void this.findHinges(g);
   }
 
   override onPointerMove(event: ToolPointerEvent): void {
     this.tool.updateAngle(event);
     const g = this.tool.gesture;
-    if (g && this.petalLinesWaiting) {
+    if (g && this.linesWaiting) {
       // A press that is not yet a drag leaves the paper as it is.
       if (Math.hypot(event.x - g.press.x, event.y - g.press.y) < this.tool.options.hingeChoicePx) return;
-      this.petalLinesWaiting = false;
-      void this.creaseLinesFirst(g, { kind: 'petalLines', face: g.hit.face, point: g.hit.world }).then((go) => (go ? this.findHinges(g) : undefined));
+      this.linesWaiting = false;
+      const lines: PaperOperation =
+        this.tool.options.foldKind === 'rabbitEar'
+          ? { kind: 'rabbitEarLines', face: g.hit.face, point: g.hit.world, towards: this.onPressPlane(g, event) }
+          : { kind: 'petalLines', face: g.hit.face, point: g.hit.world };
+      void this.creaseLinesFirst(g, lines).then((go) => (go ? this.findHinges(g) : undefined));
       return;
     }
     if (g) this.chooseWhenReady(g);
@@ -59,8 +64,8 @@ export class FoldPressing extends ToolState<FoldTool> {
     if (!g) return;
     this.tool.updateAngle(event);
     g.released = true; // finished once the rotation has begun
-    if (this.petalLinesWaiting) {
-      this.petalLinesWaiting = false;
+    if (this.linesWaiting) {
+      this.linesWaiting = false;
       this.tool.finish(); // pressed and let go: nothing made
       return;
     }
@@ -95,6 +100,14 @@ export class FoldPressing extends ToolState<FoldTool> {
       if (this.tool.isCurrent(g)) this.tool.fail(error);
       return false;
     }
+  }
+
+  /** Where the pointer is on the plane through the pressed point facing the table's normal (the way a rabbit ear's drag heads). */
+  private onPressPlane(g: FoldGesture, event: ToolPointerEvent): Vec3 {
+    const { origin, direction } = this.tool.ctx.ray({ x: event.x, y: event.y });
+    const z = g.hit.world[2];
+    const t = Math.abs(direction[2]) > 1e-9 ? (z - origin[2]) / direction[2] : 0;
+    return [origin[0] + t * direction[0], origin[1] + t * direction[1], z];
   }
 
   private async findHinges(g: FoldGesture): Promise<void> {
