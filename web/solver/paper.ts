@@ -360,9 +360,14 @@ export class Paper {
   beginRotation(face: number, edge: number): void {
     call(() => this.raw.beginRotation(face, edge));
   }
-  /** Radians, right-handed about the edge's first → second vertex, relative to the start. */
-  setRotation(angle: number): void {
-    call(() => this.raw.setRotation(angle));
+  /**
+   * Radians, right-handed about the edge's first → second vertex, relative
+   * to the start. True when the faces' layers changed with it (past a
+   * quarter turn the turning faces are drawn at the layers they land on, so
+   * that they never meet the stack in one plane).
+   */
+  setRotation(angle: number): boolean {
+    return call(() => this.raw.setRotation(angle));
   }
   rotationAxis(): RotationAxis | null {
     const raw = this.raw.rotationAxis();

@@ -210,7 +210,8 @@ function handle(request: SolverRequest): Payload<SolverRequestKind> {
       return {} satisfies Payload<'beginHingeRotation'>;
     }
     case 'setRotation':
-      requirePaper().setRotation(request.angleRadians);
+      // Past a quarter turn the turning faces take the layers they land on: the page is sent them.
+      if (requirePaper().setRotation(request.angleRadians)) postModel();
       startRelaxing();
       return {} satisfies Payload<'setRotation'>;
     case 'endRotation': {

@@ -668,10 +668,11 @@ impl Folding {
         Ok(fold.angle)
     }
 
-    pub fn set_rotation(&mut self, angle: f64) -> Result<(), OperationError> {
-        self.sheet.set_rotation(angle)?;
+    /// Whether the faces' layers changed (`Sheet::set_rotation`).
+    pub fn set_rotation(&mut self, angle: f64) -> Result<bool, OperationError> {
+        let layers_changed = self.sheet.set_rotation(angle)?;
         self.changed();
-        Ok(())
+        Ok(layers_changed)
     }
 
     /// Ends the rotation gesture and commits it as a recorded fold.

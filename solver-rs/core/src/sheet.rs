@@ -2,6 +2,8 @@
 //! and the operations of the paper's sections 3.2–3.4 — the axis rule,
 //! rotating a face about a crease, creasing through every layer, squash.
 
+use std::f64::consts::FRAC_PI_2;
+
 use glam::{DQuat, DVec2, DVec3};
 
 use crate::kinematics;
@@ -98,6 +100,13 @@ struct Rotation {
     /// finds an order, else the heuristics'.
     rigid: bool,
     angle: f64,
+    /// The faces that turn (every vertex of theirs turned), and every
+    /// face's layer when the rotation began.
+    moving: Vec<FaceId>,
+    layers_before: Vec<i32>,
+    /// Past a quarter turn the turning faces are drawn at the layers they
+    /// come to lie on (see `landing_layers`): whether they are now.
+    landing: bool,
 }
 
 #[derive(Clone, Debug)]
@@ -347,6 +356,13 @@ impl Sheet {
             self.inverse_mass[v] = 0.0;
         }
         self.network.order_outward_from(&pinned);
+        let mut turning = pinned.clone();
+        for &v in flap {
+            turning[v] = true;
+        }
+        let moving = (0..self.paper.faces.len() as FaceId)
+            .filter(|&g| self.paper.faces[g as usize].vertices.iter().all(|&v| turning[v as usize]))
+            .collect();
         let at = |v: &usize| (*v, self.paper.pos[*v]);
         self.rotation = Some(Rotation {
             face: f,
@@ -358,7 +374,49 @@ impl Sheet {
             angles_before: self.paper.edges.iter().map(|e| (e.fold_angle, e.sense)).collect(),
             rigid,
             angle: 0.0,
+            moving,
+            layers_before: self.paper.faces.iter().map(|g| g.layer).collect(),
+            landing: false,
         });
+    }
+
+    /// The layers the turning faces are drawn at past a quarter turn of
+    /// `angle`'s sense: over (or under, turning behind) every face that
+    /// stays, their own order reversed, as they will lie at the half turn.
+    /// A face's layer counts along its own front normal, which the turn
+    /// reverses, so no one layer could put a turning face above the stack
+    /// both where it starts and where it lands: kept, it meets the layer it
+    /// lands on in one plane at the end of every flat fold, drawn through
+    /// it (z-fighting). The layers for the end are the solver's
+    /// (`end_rotation`); these are only for the way there.
+    fn landing_layers(&self, rotation: &Rotation, angle: f64) -> Vec<(FaceId, i32)> {
+        let before = &rotation.before;
+        let facing = |g: FaceId| if self.paper.face_normal_at(g, before).z < 0.0 { -1 } else { 1 };
+        let height = |g: FaceId| rotation.layers_before[g as usize] * facing(g);
+        let mut turning = vec![false; self.paper.faces.len()];
+        for &g in &rotation.moving {
+            turning[g as usize] = true;
+        }
+        let still = (0..self.paper.faces.len() as FaceId).filter(|&g| !turning[g as usize]);
+        let (low, high) = still.fold((0, 0), |(lo, hi), g| (lo.min(height(g)), hi.max(height(g))));
+        // Which way the turning paper goes: where the pressed face's middle is a quarter turn on.
+        let quarter = DQuat::from_axis_angle(rotation.axis, FRAC_PI_2.copysign(angle));
+        let corners = &self.paper.faces[rotation.face as usize].vertices;
+        let middle = corners.iter().map(|&v| before[v as usize]).sum::<DVec3>() / corners.len() as f64;
+        let over = (quarter * (middle - rotation.origin)).z >= 0.0;
+        let mut order = rotation.moving.clone();
+        order.sort_by_key(|&g| height(g));
+        let n = order.len() as i32;
+        order
+            .iter()
+            .enumerate()
+            .map(|(rank, &g)| {
+                let rank = rank as i32;
+                // The half turn reverses the group: its lowest face comes to lie highest.
+                let landed = if over { high + n - rank } else { low - 1 - rank };
+                (g, -landed * facing(g))
+            })
+            .collect()
     }
 
     /// Turns the model over as diagrams do: half a turn about the vertical
@@ -379,17 +437,33 @@ impl Sheet {
 
     /// Sets the rotation angle (radians, right-handed about the axis from
     /// the edge's vertex a to b) relative to where the rotation began.
-    pub fn set_rotation(&mut self, angle: f64) -> Result<(), SheetError> {
+    /// Whether the faces' layers changed (past a quarter turn, the turning
+    /// faces are drawn at the layers they land on: `landing_layers`).
+    pub fn set_rotation(&mut self, angle: f64) -> Result<bool, SheetError> {
         if !angle.is_finite() {
             return Err(SheetError::NotFinite);
         }
-        let rotation = self.rotation.as_mut().ok_or(SheetError::RotationState)?;
+        let mut rotation = self.rotation.take().ok_or(SheetError::RotationState)?;
         rotation.angle = angle;
         let turn = DQuat::from_axis_angle(rotation.axis, angle);
         for &(v, p) in rotation.base.iter().chain(&rotation.flap) {
             self.paper.pos[v] = rotation.origin + turn * (p - rotation.origin);
         }
-        Ok(())
+        let landing = angle.abs() > FRAC_PI_2;
+        let changed = landing != rotation.landing;
+        if changed {
+            rotation.landing = landing;
+            for (face, &layer) in self.paper.faces.iter_mut().zip(&rotation.layers_before) {
+                face.layer = layer;
+            }
+            if landing {
+                for (g, layer) in self.landing_layers(&rotation, angle) {
+                    self.paper.faces[g as usize].layer = layer;
+                }
+            }
+        }
+        self.rotation = Some(rotation);
+        Ok(changed)
     }
 
     /// The axis of the rotation in progress: (point, unit direction, angle).
@@ -405,6 +479,10 @@ impl Sheet {
     /// faces (a face turned with the springs keeps the heuristics' layers).
     pub fn end_rotation(&mut self) -> Result<(), SheetError> {
         let rotation = self.rotation.take().ok_or(SheetError::RotationState)?;
+        // The layers as they were when it began (not as drawn on the way: `landing_layers`).
+        for (face, &layer) in self.paper.faces.iter_mut().zip(&rotation.layers_before) {
+            face.layer = layer;
+        }
         let layers_before: Vec<i32> = self.paper.faces.iter().map(|f| f.layer).collect();
         // A crease turned by exactly a half turn lies flat both ways, and its
         // dihedral reads ±π as rounding falls: its angles are read first

@@ -88,8 +88,10 @@ impl PaperHandle {
 
     /// The angle (radians, right-handed about the axis from the edge's first
     /// vertex to its second) relative to the pose at `beginRotation`.
+    /// True when the faces' layers changed with it (past a quarter turn the
+    /// turning faces are drawn at the layers they land on).
     #[wasm_bindgen(js_name = setRotation)]
-    pub fn set_rotation(&mut self, angle: f64) -> Result<(), JsValue> {
+    pub fn set_rotation(&mut self, angle: f64) -> Result<bool, JsValue> {
         self.folding.set_rotation(angle).map_err(operation_error)
     }
 
