@@ -190,8 +190,10 @@ export class PaperSession {
     await this.connection.loaded;
     await this.connection.request({ kind: 'beginHingeRotation', face, edge, layers, upward });
   }
-  async setRotation(angleRadians: number): Promise<void> {
-    await this.connection.request({ kind: 'setRotation', angleRadians });
+  /** Whether the flap stopped against paper in its way. */
+  async setRotation(angleRadians: number): Promise<{ stopped: boolean }> {
+    const { stopped } = await this.connection.request({ kind: 'setRotation', angleRadians });
+    return { stopped };
     this.markUnsettled();
   }
   async endRotation(): Promise<{ snapshot: Uint8Array; recorded: RecordedOperation }> {

@@ -102,7 +102,7 @@ export class FoldingContext implements ToolContext {
   beginRotation(face: number, edge: number, layers: FoldLayers, upward: boolean): Promise<void> {
     return this.session.beginHingeRotation(face, edge, layers, upward);
   }
-  setRotation(angleRadians: number): Promise<void> {
+  setRotation(angleRadians: number): Promise<{ stopped: boolean }> {
     return this.session.setRotation(angleRadians);
   }
   endRotation(): Promise<CommittedGesture> {

@@ -20,7 +20,7 @@ export interface PlayerSession {
   readonly history: PlayerHistory | null;
   gotoStep(n: number): Promise<void>;
   beginFold(operation: Extract<RecordedOperation, { kind: 'fold' | 'hingeFold' }>): Promise<number>;
-  setRotation(angleRadians: number): Promise<void>;
+  setRotation(angleRadians: number): Promise<unknown>;
   collapseFrame(operation: Extract<RecordedOperation, { kind: 'collapse' | 'reverseFold' | 'compoundFold' }>, t: number): Promise<void>;
 }
 
@@ -159,7 +159,7 @@ export class SequencePlayer {
     let show: (turned: number) => Promise<void>;
     if (op.kind === 'fold' || op.kind === 'hingeFold') {
       const angle = await this.session.beginFold(op);
-      show = (turned) => this.session.setRotation(angle * turned);
+      show = async (turned) => void (await this.session.setRotation(angle * turned));
     } else if (op.kind === 'collapse' || op.kind === 'reverseFold' || op.kind === 'compoundFold') {
       show = (turned) => this.session.collapseFrame(op, turned);
     } else return;

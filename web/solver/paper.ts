@@ -369,6 +369,10 @@ export class Paper {
   setRotation(angle: number): boolean {
     return call(() => this.raw.setRotation(angle));
   }
+  /** Whether the rotation in progress has stopped against paper in its way (it turns no further towards it). */
+  rotationStopped(): boolean {
+    return this.raw.rotationStopped();
+  }
   rotationAxis(): RotationAxis | null {
     const raw = this.raw.rotationAxis();
     return raw ? read(raw, (r) => ({ origin: vec3(r.origin), direction: vec3(r.direction), angle: r.angle })) : null;

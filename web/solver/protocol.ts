@@ -235,7 +235,8 @@ export interface ResponsePayloads {
     plans: { operation: Uint8Array; landing: Vec3 }[];
   };
   planFold: { /** The planned compound fold, a log of one operation's bytes. */ operation: Uint8Array };
-  setRotation: Record<string, never>;
+  /** `stopped`: the flap met paper in its way and turns no further towards it. */
+  setRotation: { stopped: boolean };
   endRotation: { snapshot: Uint8Array; /** The fold, as the operation log records it (a log of one operation's bytes). */ recorded: Uint8Array };
   cancelRotation: Record<string, never>;
   previewSplit: {

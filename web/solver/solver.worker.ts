@@ -213,7 +213,7 @@ function handle(request: SolverRequest): Payload<SolverRequestKind> {
       // Past a quarter turn the turning faces take the layers they land on: the page is sent them.
       if (requirePaper().setRotation(request.angleRadians)) postModel();
       startRelaxing();
-      return {} satisfies Payload<'setRotation'>;
+      return { stopped: requirePaper().rotationStopped() } satisfies Payload<'setRotation'>;
     case 'endRotation': {
       const p = requirePaper();
       let recorded: Uint8Array;

@@ -17,6 +17,7 @@ import type { RecordedOperation } from '../sequence/recorded-operation';
 import type { Hinge } from '../solver/paper';
 import type { PaperOperation } from '../solver/protocol';
 import { FoldCommitting } from './fold/committing';
+import { foldMessages } from './fold/messages';
 import { FoldCompounding } from './fold/compounding';
 import { FoldIdle } from './fold/idle';
 import { FoldPressing } from './fold/pressing';
@@ -74,6 +75,8 @@ export interface FoldGesture {
   /** The last angle sent with setRotation (0: the pose at beginRotation). */
   sentAngle: number;
   setInFlight: boolean;
+  /** The flap stopped against paper in its way, and the page said so. */
+  stopShown: boolean;
   /** The lines the pressed face can turn about (null until the solver answers), and the axis rule's. */
   hinges: readonly Hinge[] | null;
   preferred: number;
@@ -128,6 +131,7 @@ export class FoldTool extends Tool<FoldStateId> {
       released: false,
       sentAngle: 0,
       setInFlight: false,
+      stopShown: false,
       hinges: null,
       preferred: -1,
       hinge: null,
@@ -289,8 +293,13 @@ export class FoldTool extends Tool<FoldStateId> {
     g.setInFlight = true;
     g.sentAngle = g.angle;
     this.track(this.ctx.setRotation(g.angle)).then(
-      () => {
+      (answer) => {
         g.setInFlight = false;
+        // Stopped against paper in its way: said once a gesture (the paper turns no further that way).
+        if (answer?.stopped && !g.stopShown && this.isCurrent(g)) {
+          g.stopShown = true;
+          this.ctx.message(foldMessages.stopped);
+        }
         if (this.isCurrent(g) && this.state === 'fold.rotating') this.sendAngle();
       },
       (error: unknown) => {

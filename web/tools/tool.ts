@@ -167,7 +167,8 @@ export interface ToolContext {
   previewFold(operation: RecordedOperation, t: number): Promise<void>;
   /** The faces that would turn so (for the highlight before a press); optional. */
   movingFaces?(face: number, edge: number, layers: FoldLayers, upward: boolean): Promise<readonly number[]>;
-  setRotation(angleRadians: number): Promise<void>;
+  /** Resolves to whether the flap has stopped against paper in its way (contexts without contact: nothing). */
+  setRotation(angleRadians: number): Promise<{ stopped: boolean } | void>;
   /** Closes the rotation: the solver's state after it, and the fold as the operation log records it. */
   endRotation(): Promise<CommittedGesture>;
   cancelRotation(): Promise<void>;

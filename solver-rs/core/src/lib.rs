@@ -5,6 +5,7 @@
 
 pub mod collapses;
 pub mod compound_folds;
+pub mod contact;
 pub mod hinges;
 pub mod import;
 pub mod kinematics;

@@ -75,6 +75,11 @@ impl std::fmt::Display for SheetError {
 }
 
 /// A face being rotated about one of its creases.
+/// A live flap's turn is checked for contact at least this often (radians):
+/// a face of a few hundredths of the sheet is not passed through between
+/// two checks of a flap as long as the sheet.
+const CONTACT_STEP: f64 = 0.02;
+
 #[derive(Clone, Debug)]
 struct Rotation {
     face: FaceId,
@@ -107,6 +112,9 @@ struct Rotation {
     /// Past a quarter turn the turning faces are drawn at the layers they
     /// come to lie on (see `landing_layers`): whether they are now.
     landing: bool,
+    /// A rigid turn stopped where a turning face met a still one (the two):
+    /// `set_rotation` turns no further towards it (`crate::contact`).
+    contact: Option<(FaceId, FaceId)>,
 }
 
 #[derive(Clone, Debug)]
@@ -377,6 +385,7 @@ impl Sheet {
             moving,
             layers_before: self.paper.faces.iter().map(|g| g.layer).collect(),
             landing: false,
+            contact: None,
         });
     }
 
@@ -444,11 +453,40 @@ impl Sheet {
             return Err(SheetError::NotFinite);
         }
         let mut rotation = self.rotation.take().ok_or(SheetError::RotationState)?;
+        let previous = rotation.angle;
+        self.place(&rotation, angle);
         rotation.angle = angle;
-        let turn = DQuat::from_axis_angle(rotation.axis, angle);
-        for &(v, p) in rotation.base.iter().chain(&rotation.flap) {
-            self.paper.pos[v] = rotation.origin + turn * (p - rotation.origin);
+        // A live flap's rigid turn stops where it meets paper that stays: the last angle clear of it,
+        // looked for in steps small enough that no face is passed through between two of them (paper
+        // already crossing where the turn is, as a replayed older fold may leave it, turns on).
+        if rotation.rigid && self.refuse_blocked {
+            rotation.contact = None;
+            self.place(&rotation, previous);
+            if self.crossing(&rotation).is_none() {
+                let steps = ((angle - previous).abs() / CONTACT_STEP).ceil().max(1.0) as u32;
+                let at = |k: u32| previous + (angle - previous) * f64::from(k) / f64::from(steps);
+                let met = (1..=steps).find_map(|k| {
+                    self.place(&rotation, at(k));
+                    self.crossing(&rotation).map(|pair| (pair, k))
+                });
+                if let Some((pair, k)) = met {
+                    let (mut clear, mut crossed) = (at(k - 1), at(k));
+                    while (crossed - clear).abs() > 1e-5 {
+                        let middle = 0.5 * (clear + crossed);
+                        self.place(&rotation, middle);
+                        if self.crossing(&rotation).is_some() {
+                            crossed = middle;
+                        } else {
+                            clear = middle;
+                        }
+                    }
+                    rotation.angle = clear;
+                    rotation.contact = Some(pair);
+                }
+            }
+            self.place(&rotation, rotation.angle);
         }
+        let angle = rotation.angle;
         let landing = angle.abs() > FRAC_PI_2;
         let changed = landing != rotation.landing;
         if changed {
@@ -464,6 +502,30 @@ impl Sheet {
         }
         self.rotation = Some(rotation);
         Ok(changed)
+    }
+
+    /// The turning vertices where a turn by `angle` puts them.
+    fn place(&mut self, rotation: &Rotation, angle: f64) {
+        let turn = DQuat::from_axis_angle(rotation.axis, angle);
+        for &(v, p) in rotation.base.iter().chain(&rotation.flap) {
+            self.paper.pos[v] = rotation.origin + turn * (p - rotation.origin);
+        }
+    }
+
+    /// A turning face and a still one that cross each other now (`crate::contact`).
+    fn crossing(&self, rotation: &Rotation) -> Option<(FaceId, FaceId)> {
+        let mut turning = vec![false; self.paper.faces.len()];
+        for &g in &rotation.moving {
+            turning[g as usize] = true;
+        }
+        let still: Vec<FaceId> = (0..self.paper.faces.len() as FaceId).filter(|&g| !turning[g as usize]).collect();
+        crate::contact::crossing(&self.paper, &rotation.moving, &still, rotation.origin, rotation.axis)
+    }
+
+    /// Where the rotation in progress stopped against paper in its way: a
+    /// turning face and the still face it met (`set_rotation`).
+    pub fn rotation_contact(&self) -> Option<(FaceId, FaceId)> {
+        self.rotation.as_ref().and_then(|r| r.contact)
     }
 
     /// The axis of the rotation in progress: (point, unit direction, angle).

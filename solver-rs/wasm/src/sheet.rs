@@ -95,6 +95,13 @@ impl PaperHandle {
         self.folding.set_rotation(angle).map_err(operation_error)
     }
 
+    /// Whether the rotation in progress has stopped against paper in its
+    /// way (a flap turned by hand does not pass through what stays).
+    #[wasm_bindgen(js_name = rotationStopped)]
+    pub fn rotation_stopped(&self) -> bool {
+        self.folding.sheet.rotation_contact().is_some()
+    }
+
     /// The rotation in progress, or undefined.
     #[wasm_bindgen(js_name = rotationAxis)]
     pub fn rotation_axis(&self) -> Option<RotationAxis> {

@@ -1,0 +1,113 @@
+//! Contact while a flap turns: the faces that turn must not pass through
+//! the faces that stay. Paper has no thickness here, so two faces meet when
+//! they cross: each reaches through the other's plane where the other is.
+//! Faces lying in one plane (stacked flat, or landing on a stack) do not
+//! cross — their order is the layer solver's business — and faces that meet
+//! only along the line the flap turns about (the hinge, where layers fold
+//! round one another) do not either.
+
+use glam::DVec3;
+
+use crate::model::{FaceId, Paper};
+
+/// Distances below this (world units) count as touching, not crossing:
+/// above the springs' noise on a rigid turn (some 1e-9), far below a layer.
+const TOUCH: f64 = 1e-6;
+
+/// A pair of faces, one turning and one still, that cross each other in the
+/// paper as it lies now; none when the turning faces pass clear. Pairs that
+/// share a vertex (joined at the hinge) are not looked at, nor crossings
+/// that lie on the line through `origin` along the unit `axis`.
+pub fn crossing(paper: &Paper, turning: &[FaceId], still: &[FaceId], origin: DVec3, axis: DVec3) -> Option<(FaceId, FaceId)> {
+    let boxes = |faces: &[FaceId]| -> Vec<(DVec3, DVec3)> {
+        faces
+            .iter()
+            .map(|&f| {
+                let vertices = &paper.faces[f as usize].vertices;
+                vertices.iter().fold((DVec3::INFINITY, DVec3::NEG_INFINITY), |(lo, hi), &v| {
+                    let p = paper.pos[v as usize];
+                    (lo.min(p - TOUCH), hi.max(p + TOUCH))
+                })
+            })
+            .collect()
+    };
+    let (turning_boxes, still_boxes) = (boxes(turning), boxes(still));
+    // Still faces by their boxes' lowest x, swept for each turning face's box.
+    let mut by_x: Vec<usize> = (0..still.len()).collect();
+    by_x.sort_by(|&i, &j| still_boxes[i].0.x.total_cmp(&still_boxes[j].0.x));
+    let lowest: Vec<f64> = by_x.iter().map(|&i| still_boxes[i].0.x).collect();
+    for (k, &m) in turning.iter().enumerate() {
+        let (lo, hi) = turning_boxes[k];
+        let end = lowest.partition_point(|&x| x <= hi.x);
+        for &i in &by_x[..end] {
+            let (slo, shi) = still_boxes[i];
+            if shi.x < lo.x || shi.y < lo.y || slo.y > hi.y || shi.z < lo.z || slo.z > hi.z {
+                continue;
+            }
+            let s = still[i];
+            let shares = paper.faces[m as usize].vertices.iter().any(|v| paper.faces[s as usize].vertices.contains(v));
+            if !shares && faces_cross(paper, m, s, origin, axis) {
+                return Some((m, s));
+            }
+        }
+    }
+    None
+}
+
+/// Whether faces `f` and `g` (convex, planar) cross: the parts of the line
+/// where their planes meet that lie inside each overlap by more than
+/// `TOUCH`, away from the turning axis.
+fn faces_cross(paper: &Paper, f: FaceId, g: FaceId, origin: DVec3, axis: DVec3) -> bool {
+    let points = |h: FaceId| -> Vec<DVec3> { paper.faces[h as usize].vertices.iter().map(|&v| paper.pos[v as usize]).collect() };
+    let (p, q) = (points(f), points(g));
+    let plane = |pts: &[DVec3]| -> Option<(DVec3, f64)> {
+        let n = (1..pts.len() - 1).map(|k| (pts[k] - pts[0]).cross(pts[k + 1] - pts[0])).sum::<DVec3>().normalize_or_zero();
+        (n != DVec3::ZERO).then(|| (n, n.dot(pts[0])))
+    };
+    let (Some((nf, df)), Some((ng, dg))) = (plane(&p), plane(&q)) else { return false };
+    let direction = nf.cross(ng);
+    if direction.length() < 1e-9 {
+        return false; // parallel planes: stacked, or apart
+    }
+    let direction = direction.normalize();
+    // The part of each face's outline on the other's plane, as an interval along the planes' line.
+    let span = |pts: &[DVec3], n: DVec3, d: f64| -> Option<(f64, f64)> {
+        let side: Vec<f64> = pts.iter().map(|x| n.dot(*x) - d).collect();
+        if side.iter().all(|&s| s > -TOUCH) || side.iter().all(|&s| s < TOUCH) {
+            return None; // on one side of the plane, or touching it
+        }
+        let mut range = (f64::INFINITY, f64::NEG_INFINITY);
+        for k in 0..pts.len() {
+            let (a, b) = (pts[k], pts[(k + 1) % pts.len()]);
+            let (sa, sb) = (side[k], side[(k + 1) % pts.len()]);
+            let mut take = |x: DVec3| {
+                let t = direction.dot(x);
+                range = (range.0.min(t), range.1.max(t));
+            };
+            if sa.abs() <= TOUCH {
+                take(a);
+            }
+            if (sa > TOUCH && sb < -TOUCH) || (sa < -TOUCH && sb > TOUCH) {
+                take(a.lerp(b, sa / (sa - sb)));
+            }
+        }
+        (range.0 <= range.1).then_some(range)
+    };
+    let (Some(a), Some(b)) = (span(&p, ng, dg), span(&q, nf, df)) else { return false };
+    let (from, to) = (a.0.max(b.0), a.1.min(b.1));
+    if to - from <= TOUCH {
+        return false;
+    }
+    // Where they cross: a point of the planes' line in the overlap. On the axis, it is where the layers fold round.
+    let on_line = {
+        // A point on both planes: solve along nf × ng.
+        let (n1, n2) = (nf, ng);
+        let c = n1.dot(n2);
+        let det = 1.0 - c * c;
+        let (c1, c2) = ((df - dg * c) / det, (dg - df * c) / det);
+        c1 * n1 + c2 * n2
+    };
+    let at = |t: f64| on_line + direction * (t - direction.dot(on_line));
+    let off_axis = |x: DVec3| (x - origin).reject_from_normalized(axis).length() > 10.0 * TOUCH;
+    off_axis(at(from)) || off_axis(at(to)) || off_axis(at(0.5 * (from + to)))
+}

@@ -1,0 +1,74 @@
+//! A flap turned by hand stops where it meets paper that stays (it has no
+//! thickness, so "meets" is "would cross"), and the turn records that angle.
+
+mod common;
+
+use common::{face_at, top_line, turn_flap};
+use glam::DVec3;
+use std::f64::consts::PI;
+use tsuru_core::hinges::{towards_viewer_sign, Layers};
+use tsuru_core::operation::Operation;
+use tsuru_core::recording::{Folding, Gesture};
+
+/// The right quarter of the sheet (x > ¾) stood up square towards the viewer, and the line x = ½ creased.
+fn standing_quarter() -> Folding {
+    let mut folding = Folding::default();
+    folding.commit(&Gesture::Crease(top_line([0.75, -0.01], [0.75, 1.01]))).unwrap();
+    folding.settle_finish();
+    let press = DVec3::new(0.9, 0.5, 0.0);
+    let f = face_at(&folding.sheet, [0.9, 0.5]);
+    let edge = folding.hinges(f, press, false).0[0].edge;
+    turn_flap(&mut folding, f, edge, Layers::Lifted, press, PI / 2.0);
+    folding.commit(&Gesture::Crease(top_line([0.5, -0.01], [0.5, 1.01]))).unwrap();
+    folding.settle_finish();
+    folding
+}
+
+#[test]
+fn the_left_half_turned_over_stops_on_the_standing_quarter_and_is_recorded_there() {
+    let mut folding = standing_quarter();
+    let press = DVec3::new(0.1, 0.5, 0.0);
+    let f = face_at(&folding.sheet, [0.1, 0.5]);
+    let (hinges, _) = folding.hinges(f, press, false);
+    let edge = hinges.iter().find(|h| (h.line.point.x - 0.5).abs() < 1e-9).expect("the line x = ½").edge;
+    folding.begin_hinge_rotation(f, edge, Layers::Lifted, true).unwrap();
+    let sign = towards_viewer_sign(&folding.sheet.paper, edge, press);
+    // Up to a right angle and on: clear of the quarter until the half's far edge reaches its top, at 135°.
+    for degrees in (10..=170).step_by(10) {
+        folding.set_rotation(sign * f64::from(degrees).to_radians()).unwrap();
+    }
+    let (_, _, angle) = folding.sheet.rotation_axis().unwrap();
+    assert!((angle.abs().to_degrees() - 135.0).abs() < 0.01, "stopped at {}°", angle.abs().to_degrees());
+    assert!(folding.sheet.rotation_contact().is_some());
+    // The far edge rests on the quarter's top edge: (¾, ·, ¼).
+    let edge_point = folding.sheet.paper.pos.iter().copied().filter(|p| (p.x - 0.75).abs() < 1e-3).map(|p| p.z).fold(0.0f64, f64::max);
+    assert!((edge_point - 0.25).abs() < 1e-3, "{edge_point}");
+    // Back away from it, it turns freely again.
+    folding.set_rotation(sign * 100f64.to_radians()).unwrap();
+    assert!(folding.sheet.rotation_contact().is_none());
+    // Asked in one step for the half turn, where it would lie flat across the quarter's foot: the turn there
+    // goes through the quarter, and stops on it as before.
+    folding.set_rotation(sign * PI).unwrap();
+    assert!((folding.sheet.rotation_axis().unwrap().2.abs().to_degrees() - 135.0).abs() < 0.01);
+    // Released: recorded at the angle it stopped at.
+    let recorded = folding.end_rotation().unwrap();
+    let Operation::HingeFold { angle, .. } = recorded else { panic!("{recorded:?}") };
+    assert!((angle.abs() as f64 / 100.0 - 135.0).abs() < 0.02, "recorded {angle}");
+}
+
+#[test]
+fn a_flap_turned_over_flat_onto_the_sheet_is_not_stopped() {
+    let mut folding = Folding::default();
+    folding.commit(&Gesture::Crease(top_line([0.5, -0.01], [0.5, 1.01]))).unwrap();
+    folding.settle_finish();
+    let press = DVec3::new(0.9, 0.5, 0.0);
+    let f = face_at(&folding.sheet, [0.9, 0.5]);
+    let edge = folding.hinges(f, press, false).0[0].edge;
+    folding.begin_hinge_rotation(f, edge, Layers::Lifted, true).unwrap();
+    let sign = towards_viewer_sign(&folding.sheet.paper, edge, press);
+    for degrees in (5..=180).step_by(5) {
+        folding.set_rotation(sign * f64::from(degrees).to_radians()).unwrap();
+        assert!(folding.sheet.rotation_contact().is_none(), "{degrees}°");
+    }
+    assert!((folding.sheet.rotation_axis().unwrap().2.abs() - PI).abs() < 1e-12);
+}
