@@ -178,6 +178,25 @@ test('an inside reverse fold of a point, by one drag from the toolbar, lands its
   expect(log.errors).toEqual([]);
 });
 
+test('an outside reverse fold of a point, by one drag, wraps its tip round the layers', async ({ page }) => {
+  const log = await openTsuru(page);
+  await drawLine(page, [0, 0], [1, 1]);
+  expect(Math.abs((await foldOnto(page, [0.85, 0.15], [0.15, 0.85]))!)).toBe(180);
+  await page.keyboard.press('c');
+  await drawLine(page, [0.75, 0.75], [0.5, 1], [2, 2]);
+  await page.locator('#fold-kind').selectOption('outsideReverse');
+  // The same drag as for the inside reverse fold: the tip to its mirror image across the line.
+  expect(Math.abs((await foldOnto(page, [0.97, 0.95], [0.53, 0.55]))!)).toBe(180);
+  expect((await page.evaluate(() => window.tsuru.ops())).at(-1)).toMatchObject({ kind: 'reverseFold', side: 'outside' });
+  await expect(page.locator('#steps')).toContainText('Outside reverse fold');
+  expect(distance(await whereIs(page, [1, 1]), [0.5, 0.5, 0])).toBeLessThan(1e-3);
+  const file = await page.evaluate(() => window.tsuru.exportFold());
+  expect(isFlat(file, 1e-6)).toBe(true);
+  // Four layers where the tip lies over the point, as for the inside fold; the order is the layer solver's.
+  expect(layersAt(file, [0.6, 0.62])).toBe(4);
+  expect(log.errors).toEqual([]);
+});
+
 test('the crane\'s first steps by mouse: precreases, turning over, and the preliminary base in one drag', async ({ page }) => {
   const log = await openTsuru(page);
   // 1. Valley-fold both diagonals and unfold (the white side up).
