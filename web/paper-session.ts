@@ -363,6 +363,8 @@ export class PaperSession {
         if (this.model) {
           this.model.positions = event.positions;
           this.model.faceNormals = event.faceNormals;
+          // A preview's frame says which layers to draw the faces at (the model object the scene draws).
+          if (event.faceLayers && event.faceLayers.length === this.model.faceLayers.length) this.model.faceLayers = event.faceLayers;
         }
         this.setStatus(event.status);
         this.listener.onPositions?.({ positions: event.positions, faceNormals: event.faceNormals });

@@ -124,6 +124,24 @@ describe('PaperSession', () => {
     expect(session.status.settled).toBe(true);
   });
 
+  it("a preview's frame draws the faces at the layers it says; a frame without says nothing of them", async () => {
+    const { session, workers } = sessionWithFakes();
+    await session.ready();
+    const model = session.model!;
+    const status = { maxSpringError: 0, settled: true, iterations: 0 };
+    const pose = { positions: model.positions.slice(), faceNormals: model.faceNormals.slice(), status };
+    workers[0]!.emit({ kind: 'positions', ...pose, faceLayers: Int32Array.of(7) });
+    await Promise.resolve();
+    expect(Array.from(session.model!.faceLayers)).toEqual([7]);
+    workers[0]!.emit({ kind: 'positions', ...pose });
+    await Promise.resolve();
+    expect(Array.from(session.model!.faceLayers)).toEqual([7]);
+    // Layers for another topology are not taken.
+    workers[0]!.emit({ kind: 'positions', ...pose, faceLayers: Int32Array.of(1, 2) });
+    await Promise.resolve();
+    expect(Array.from(session.model!.faceLayers)).toEqual([7]);
+  });
+
   it('logs applied operations and commits their snapshot', async () => {
     const { session } = sessionWithFakes();
     await session.ready();

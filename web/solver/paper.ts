@@ -532,6 +532,10 @@ export class Paper {
     return call(() => this.raw.beginFold(operation));
   }
   /** Positions (stride 3) `t` of the way through a recorded collapse, without making it. */
+  /** Every face's layer once the planned reverse or compound fold (its bytes) is made; null when it cannot be. */
+  previewLayers(operation: Uint8Array): Int32Array | null {
+    return call(() => this.raw.previewLayers(operation)) ?? null;
+  }
   collapseFrame(operation: Uint8Array, t: number): Float32Array {
     return call(() => this.raw.collapseFrame(operation, t));
   }

@@ -277,7 +277,15 @@ export interface SolverErrorResponse {
 
 export type SolverEvent =
   | { kind: 'model'; model: ModelBuffers; status: RelaxStatus }
-  | { kind: 'positions'; /** With `faceNormals`: a `PaperPose`. */ positions: Float32Array; faceNormals: Float32Array; status: RelaxStatus }
+  | {
+      kind: 'positions';
+      /** With `faceNormals`: a `PaperPose`. */
+      positions: Float32Array;
+      faceNormals: Float32Array;
+      status: RelaxStatus;
+      /** A preview's frame: the layers to draw the faces at (past half of a planned fold's way, those it makes). */
+      faceLayers?: Int32Array;
+    }
   | {
       kind: 'settled';
       status: RelaxStatus;

@@ -249,7 +249,9 @@ function handle(request: SolverRequest): Payload<SolverRequestKind> {
       finishRelaxing();
       const p = requirePaper();
       const positions = p.collapseFrame(request.operation, request.t);
-      post({ kind: 'positions', positions, faceNormals: p.faceNormalsOf(positions), status: { ...status } });
+      // Past half of its way a planned fold is drawn at the layers it makes (its faces come down onto the stack).
+      const faceLayers = (request.t > 0.5 ? p.previewLayers(request.operation) : null) ?? p.faceLayers();
+      post({ kind: 'positions', positions, faceNormals: p.faceNormalsOf(positions), status: { ...status }, faceLayers });
       return {} satisfies Payload<'collapseFrame'>;
     }
     case 'beginFold': {

@@ -459,6 +459,8 @@ struct PreviewPlan {
     pos: Vec<DVec3>,
     fixed: FaceId,
     targets: Vec<(EdgeId, f64)>,
+    /// Every face's layer once the fold is made (`preview_layers`), when asked for.
+    layers: Option<Vec<i32>>,
 }
 
 impl Default for Folding {
@@ -732,13 +734,37 @@ impl Folding {
                         _ => unreachable!("matched above"),
                     };
                     let pos = self.sheet.paper.pos.clone();
-                    self.preview = Some(PreviewPlan { op: op.clone(), pos, fixed, targets: targets.clone() });
+                    self.preview = Some(PreviewPlan { op: op.clone(), pos, fixed, targets: targets.clone(), layers: None });
                     (fixed, targets)
                 }
             },
             _ => return Err(OperationError::new("not-a-collapse", "the operation is not a collapse")),
         };
         Ok(self.sheet.collapse_frame(f, &targets, t)?)
+    }
+
+    /// Every face's layer once the planned fold `op` (a reverse or compound
+    /// fold being previewed) is made: past half of its way, its preview is
+    /// drawn at them, so that its faces coming down onto the stack never lie
+    /// in one plane with the layer beneath at one height. Worked out once per
+    /// paper (the fold made on a copy); None when it cannot be made or is
+    /// not a planned fold.
+    pub fn preview_layers(&mut self, op: &Operation) -> Option<Vec<i32>> {
+        if !matches!(op, Operation::ReverseFold { .. } | Operation::CompoundFold { .. }) {
+            return None;
+        }
+        if let Some(plan) = self.preview.as_ref().filter(|p| p.op == *op && p.pos == self.sheet.paper.pos) {
+            if let Some(layers) = &plan.layers {
+                return Some(layers.clone());
+            }
+        }
+        let mut made = self.sheet.clone();
+        apply(&mut made, op).ok()?;
+        let layers: Vec<i32> = made.paper.faces.iter().map(|f| f.layer).collect();
+        if let Some(plan) = self.preview.as_mut().filter(|p| p.op == *op && p.pos == self.sheet.paper.pos) {
+            plan.layers = Some(layers.clone());
+        }
+        Some(layers)
     }
 
     /// Plans the collapses of the sheet's precreases that move the point

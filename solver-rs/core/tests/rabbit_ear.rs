@@ -123,3 +123,28 @@ fn a_triangle_whose_sides_beside_the_ear_differ_is_refused_and_one_layer_of_a_fl
     let refused = folding.plan_compound_fold(CompoundKind::RabbitEar, f, hinge).unwrap_err();
     assert_eq!(refused.reason(), "cannot-fold", "{refused:?}");
 }
+
+#[test]
+fn a_rabbit_ear_s_preview_ends_where_the_fold_does() {
+    let (mut folding, _) = half_square();
+    let press = DVec2::new(0.5, 0.05);
+    let f = top_face_at(&folding.sheet.paper, press);
+    let lines = folding.rabbit_ear_lines(f, press.extend(0.0), DVec3::new(0.45, 0.3, 0.0)).unwrap().unwrap();
+    folding.commit(&lines).unwrap();
+    folding.settle_finish();
+    let paper = &folding.sheet.paper;
+    let f = top_face_at(paper, press);
+    let halving = |p: DVec3| ((p - DVec3::new(1.0, 0.0, 0.0)).truncate().perp_dot((DVec2::new(R, R) - DVec2::new(1.0, 0.0)).normalize())).abs() < 1e-4;
+    let hinge = own_crease(paper, f, halving);
+    let op = folding.plan_compound_fold(CompoundKind::RabbitEar, f, hinge).unwrap();
+    for t in [0.25, 0.5, 0.75, 1.0] {
+        let frame = folding.collapse_frame(&op, t).unwrap();
+        let moved = frame.iter().zip(&folding.sheet.paper.pos).map(|(p, q)| p.distance(*q)).fold(0.0, f64::max);
+        eprintln!("t {t}: moved up to {moved}");
+    }
+    let last = folding.collapse_frame(&op, 1.0).unwrap();
+    folding.commit(&Gesture::Recorded(op)).unwrap();
+    folding.settle_finish();
+    let worst = last.iter().zip(&folding.sheet.paper.pos).map(|(p, q)| p.distance(*q)).fold(0.0, f64::max);
+    assert!(worst < 1e-4, "the preview's last frame is {worst} from the fold");
+}

@@ -213,3 +213,20 @@ fn squash_lines_made(folding: &mut Folding, press: DVec2) {
     folding.commit(&lines).unwrap();
     folding.settle_finish();
 }
+
+#[test]
+fn a_squash_fold_s_preview_is_drawn_past_half_way_at_the_layers_the_fold_makes() {
+    let mut folding = triangle_folded_twice();
+    squash_lines_made(&mut folding, DVec2::new(0.1, 0.3));
+    let (pressed, hinge) = petal_press(&folding.sheet.paper, DVec2::new(0.1, 0.3), |p: DVec3| (p.x - p.y).abs() < 1e-4);
+    let op = folding.plan_compound_fold(CompoundKind::Squash, pressed, hinge).unwrap();
+    let before: Vec<i32> = folding.sheet.paper.faces.iter().map(|f| f.layer).collect();
+    folding.collapse_frame(&op, 0.7).unwrap();
+    let previewed = folding.preview_layers(&op).expect("the squash can be made");
+    // The paper itself untouched by the preview; asked again, the same.
+    assert_eq!(folding.sheet.paper.faces.iter().map(|f| f.layer).collect::<Vec<_>>(), before);
+    assert_eq!(folding.preview_layers(&op), Some(previewed.clone()));
+    assert_ne!(previewed, before, "the fold restacks the layers");
+    folding.commit(&Gesture::Recorded(op)).unwrap();
+    assert_eq!(folding.sheet.paper.faces.iter().map(|f| f.layer).collect::<Vec<_>>(), previewed);
+}

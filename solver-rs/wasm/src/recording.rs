@@ -225,6 +225,14 @@ impl PaperHandle {
         Ok(crate::positions_f32(&self.folding.collapse_frame(&operation_of(operation)?, t).map_err(operation_error)?))
     }
 
+    /// Every face's layer once the planned reverse or compound fold (its
+    /// bytes) is made, to draw its preview at past half of its way; undefined
+    /// when it cannot be made.
+    #[wasm_bindgen(js_name = previewLayers)]
+    pub fn preview_layers(&mut self, operation: &[u8]) -> Result<Option<Vec<i32>>, JsValue> {
+        Ok(self.folding.preview_layers(&operation_of(operation)?))
+    }
+
     /// Applies a recorded operation (a log of one) to the live paper, not
     /// settled afterwards; returns the faces split (a fold line), the faces
     /// (a crease pattern) or 0.
