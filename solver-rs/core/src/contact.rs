@@ -4,7 +4,9 @@
 //! Faces lying in one plane (stacked flat, or landing on a stack) do not
 //! cross — their order is the layer solver's business — and faces that meet
 //! only along the line the flap turns about (the hinge, where layers fold
-//! round one another) do not either.
+//! round one another) do not either. (A face lying flat on a turning face
+//! where the turn starts, on the side it turns to, is met at once: the
+//! layers say so, not this geometry; see `Sheet::set_rotation`.)
 
 use glam::DVec3;
 

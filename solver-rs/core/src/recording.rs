@@ -645,6 +645,7 @@ impl Folding {
         let moving = self.moving_faces(face, edge, layers, upward)?;
         let before = snapshot::encode(&self.sheet.paper);
         self.sheet.begin_flap_rotation(face, edge, &moving)?;
+        self.sheet.stop_at_contact();
         self.rotation = Some(OpenRotation { before, face, edge, hinge: Some(layers) });
         Ok(())
     }

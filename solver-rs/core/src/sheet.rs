@@ -115,6 +115,9 @@ struct Rotation {
     /// A rigid turn stopped where a turning face met a still one (the two):
     /// `set_rotation` turns no further towards it (`crate::contact`).
     contact: Option<(FaceId, FaceId)>,
+    /// Whether it stops at contact: a turn by hand (`stop_at_contact`),
+    /// not a recorded fold made again (its angle was reached clear once).
+    stops: bool,
 }
 
 #[derive(Clone, Debug)]
@@ -386,6 +389,7 @@ impl Sheet {
             layers_before: self.paper.faces.iter().map(|g| g.layer).collect(),
             landing: false,
             contact: None,
+            stops: false,
         });
     }
 
@@ -459,10 +463,14 @@ impl Sheet {
         // A live flap's rigid turn stops where it meets paper that stays: the last angle clear of it,
         // looked for in steps small enough that no face is passed through between two of them (paper
         // already crossing where the turn is, as a replayed older fold may leave it, turns on).
-        if rotation.rigid && self.refuse_blocked {
+        if rotation.rigid && rotation.stops {
             rotation.contact = None;
             self.place(&rotation, previous);
-            if self.crossing(&rotation).is_none() {
+            if let Some(pair) = (previous == 0.0).then(|| self.stacked_in_the_way(&rotation, angle)).flatten() {
+                // Lying flat on the turning face where it starts, a still face is met at once.
+                rotation.angle = 0.0;
+                rotation.contact = Some(pair);
+            } else if self.crossing(&rotation).is_none() {
                 let steps = ((angle - previous).abs() / CONTACT_STEP).ceil().max(1.0) as u32;
                 let at = |k: u32| previous + (angle - previous) * f64::from(k) / f64::from(steps);
                 let met = (1..=steps).find_map(|k| {
@@ -512,6 +520,36 @@ impl Sheet {
         }
     }
 
+    /// A still face stacked on a turning one, where the turn starts, on the
+    /// side a turn by `angle` takes it (over it towards the viewer, under
+    /// it behind): paper has no thickness, so the turn would pass through it
+    /// at once. The faces stacked flat are one plane, where no crossing
+    /// shows (`crate::contact`); their layers say which side each is on.
+    fn stacked_in_the_way(&self, rotation: &Rotation, angle: f64) -> Option<(FaceId, FaceId)> {
+        let before = &rotation.before;
+        let height = |g: FaceId| rotation.layers_before[g as usize] * if self.paper.face_normal_at(g, before).z < 0.0 { -1 } else { 1 };
+        let quarter = DQuat::from_axis_angle(rotation.axis, FRAC_PI_2.copysign(angle));
+        let corners = &self.paper.faces[rotation.face as usize].vertices;
+        let middle = corners.iter().map(|&v| before[v as usize]).sum::<DVec3>() / corners.len() as f64;
+        let over = (quarter * (middle - rotation.origin)).z >= 0.0;
+        let mut turning = vec![false; self.paper.faces.len()];
+        for &g in &rotation.moving {
+            turning[g as usize] = true;
+        }
+        let boxes = layers::face_boxes(&self.paper, 1e-3);
+        let near = |a: FaceId, b: FaceId| {
+            let (a, b) = (&boxes[a as usize], &boxes[b as usize]);
+            a.0.cmple(b.1).all() && b.0.cmple(a.1).all()
+        };
+        rotation.moving.iter().find_map(|&m| {
+            (0..self.paper.faces.len() as FaceId)
+                .filter(|&s| !turning[s as usize] && near(m, s))
+                .filter(|&s| if over { height(s) > height(m) } else { height(s) < height(m) })
+                .find(|&s| layers::stacked_within(&self.paper, m, s, crate::hinges::LINE_TOLERANCE))
+                .map(|s| (m, s))
+        })
+    }
+
     /// A turning face and a still one that cross each other now (`crate::contact`).
     fn crossing(&self, rotation: &Rotation) -> Option<(FaceId, FaceId)> {
         let mut turning = vec![false; self.paper.faces.len()];
@@ -520,6 +558,14 @@ impl Sheet {
         }
         let still: Vec<FaceId> = (0..self.paper.faces.len() as FaceId).filter(|&g| !turning[g as usize]).collect();
         crate::contact::crossing(&self.paper, &rotation.moving, &still, rotation.origin, rotation.axis)
+    }
+
+    /// The rotation in progress, a rigid turn by hand, stops where it meets
+    /// paper that stays (`set_rotation`).
+    pub fn stop_at_contact(&mut self) {
+        if let Some(rotation) = self.rotation.as_mut() {
+            rotation.stops = rotation.rigid;
+        }
     }
 
     /// Where the rotation in progress stopped against paper in its way: a
@@ -544,6 +590,14 @@ impl Sheet {
         // The layers as they were when it began (not as drawn on the way: `landing_layers`).
         for (face, &layer) in self.paper.faces.iter_mut().zip(&rotation.layers_before) {
             face.layer = layer;
+        }
+        // Met where it starts (a face stacked on it, on the side it turns to): nothing turned, and the
+        // fold is refused naming the two, as a flat end no order allows is.
+        if let (Some(faces), true) = (rotation.contact, rotation.angle == 0.0) {
+            self.paper.pos.clone_from(&rotation.before);
+            self.inverse_mass.iter_mut().for_each(|w| *w = 1.0);
+            self.network.order_canonically();
+            return Err(SheetError::Blocked { faces });
         }
         let layers_before: Vec<i32> = self.paper.faces.iter().map(|f| f.layer).collect();
         // A crease turned by exactly a half turn lies flat both ways, and its

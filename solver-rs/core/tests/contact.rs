@@ -72,3 +72,32 @@ fn a_flap_turned_over_flat_onto_the_sheet_is_not_stopped() {
     }
     assert!((folding.sheet.rotation_axis().unwrap().2.abs() - PI).abs() < 1e-12);
 }
+
+#[test]
+fn a_corner_turned_alone_towards_a_layer_lying_on_it_is_met_at_once_and_refused_naming_the_two() {
+    // The book fold (the right half over the left), creased across the corner at the origin through both layers.
+    let mut folding = common::book_fold();
+    folding.commit(&Gesture::Crease(top_line([-0.01, 0.26], [0.26, -0.01]))).unwrap();
+    folding.settle_finish();
+    let before = tsuru_core::snapshot::encode(&folding.sheet.paper);
+    // The top layer's corner alone, turned behind: the bottom layer lies under it, on across the line.
+    let press = DVec3::new(0.05, 0.05, 0.0);
+    let f = common::top_face_at(&folding.sheet.paper, press.truncate());
+    let (hinges, _) = folding.hinges(f, press, false);
+    let edge = hinges.iter().find(|h| (h.line.direction.x + h.line.direction.y).abs() < 1e-6).expect("the corner's line").edge;
+    folding.begin_hinge_rotation(f, edge, Layers::Flap, false).unwrap();
+    let sign = -towards_viewer_sign(&folding.sheet.paper, edge, press);
+    folding.set_rotation(sign * PI / 2.0).unwrap();
+    assert_eq!(folding.sheet.rotation_axis().unwrap().2, 0.0, "met where it starts");
+    let (m, s) = folding.sheet.rotation_contact().expect("met");
+    assert_ne!(m, s);
+    let error = folding.end_rotation().unwrap_err();
+    assert_eq!(error.reason(), "blocked");
+    assert!(error.message.contains("would have to pass through each other"), "{error}");
+    assert_eq!(tsuru_core::snapshot::encode(&folding.sheet.paper), before, "the paper as it was");
+    // With the layer under it (all layers), it turns freely.
+    folding.begin_hinge_rotation(f, edge, Layers::All, false).unwrap();
+    folding.set_rotation(sign * PI / 2.0).unwrap();
+    assert!(folding.sheet.rotation_contact().is_none());
+    assert!((folding.sheet.rotation_axis().unwrap().2.abs() - PI / 2.0).abs() < 1e-12);
+}

@@ -1,11 +1,13 @@
 // A flap turned by hand does not pass through paper that stays: with the
 // sheet's right quarter stood up square, the left half folded over stops
 // where it comes to rest on the quarter's top edge (135°), says so, and is
-// recorded there.
+// recorded there. A corner of the book fold's top layer folded behind alone
+// meets the layer lying under it at once: refused, naming the two layers,
+// and the paper stays.
 
 import { expect, test } from '@playwright/test';
 import { openTsuru } from '../support/app';
-import { drawLine, foldUntil, screenOf, settle, whereIs } from '../support/folding';
+import { drawLine, foldOnto, foldUntil, screenOf, settle, whereIs } from '../support/folding';
 
 test('the left half folded over stops on the standing quarter, says so, and is recorded where it stopped', async ({ page }) => {
   const log = await openTsuru(page);
@@ -33,5 +35,28 @@ test('the left half folded over stops on the standing quarter, says so, and is r
   const far = await whereIs(page, [0, 1]);
   expect(far[0]).toBeCloseTo(0.5 + 0.5 * Math.SQRT1_2, 3);
   expect(far[2]).toBeCloseTo(0.5 * Math.SQRT1_2, 3);
+  expect(log.errors).toEqual([]);
+});
+
+test('a corner of the top layer folded behind alone, through the layer under it, is refused with its message and the paper stays', async ({ page }) => {
+  const log = await openTsuru(page);
+  // The book fold: the right half over onto the left (its corner (1, 0) onto (0, 0)).
+  await drawLine(page, [0.5, 0], [0.5, 1]);
+  await page.keyboard.press('f');
+  await foldOnto(page, [0.95, 0.5], [0.05, 0.5]);
+  // A line across the corner at the origin, through both layers.
+  await page.keyboard.press('c');
+  await drawLine(page, [0, 0.25], [0.25, 0]);
+  const ops = (await page.evaluate(() => window.tsuru.ops())).length;
+  const before = await page.evaluate(() => window.tsuru.positions());
+  // The top layer's corner alone, folded behind: it would have to pass through the bottom layer, which goes on
+  // across the line under it.
+  await page.locator('#fold-layers').selectOption('flap');
+  await page.keyboard.press('f');
+  await foldOnto(page, [0.95, 0.05], [0.85, 0.15], { shift: true }).catch(() => null);
+  await expect(page.locator('#notice')).toContainText('pass through each other');
+  await settle(page);
+  expect((await page.evaluate(() => window.tsuru.ops())).length).toBe(ops);
+  expect(await page.evaluate(() => window.tsuru.positions())).toEqual(before);
   expect(log.errors).toEqual([]);
 });
