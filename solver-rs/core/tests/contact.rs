@@ -3,7 +3,7 @@
 
 mod common;
 
-use common::{face_at, top_line, turn_flap};
+use common::{crease_and_turn, face_at, top_line};
 use glam::DVec3;
 use std::f64::consts::PI;
 use tsuru_core::hinges::{towards_viewer_sign, Layers};
@@ -13,12 +13,7 @@ use tsuru_core::recording::{Folding, Gesture};
 /// The right quarter of the sheet (x > ¾) stood up square towards the viewer, and the line x = ½ creased.
 fn standing_quarter() -> Folding {
     let mut folding = Folding::default();
-    folding.commit(&Gesture::Crease(top_line([0.75, -0.01], [0.75, 1.01]))).unwrap();
-    folding.settle_finish();
-    let press = DVec3::new(0.9, 0.5, 0.0);
-    let f = face_at(&folding.sheet, [0.9, 0.5]);
-    let edge = folding.hinges(f, press, false).0[0].edge;
-    turn_flap(&mut folding, f, edge, Layers::Lifted, press, PI / 2.0);
+    crease_and_turn(&mut folding, [0.75, -0.01], [0.75, 1.01], [0.9, 0.5], PI / 2.0);
     folding.commit(&Gesture::Crease(top_line([0.5, -0.01], [0.5, 1.01]))).unwrap();
     folding.settle_finish();
     folding

@@ -6,9 +6,8 @@
 
 mod common;
 
-use common::{face_at, layers_valid, top_face_at, top_line, turn_flap};
+use common::{crease_and_turn, layers_valid, top_face_at, top_line};
 use glam::{DVec2, DVec3};
-use tsuru_core::hinges::Layers;
 use tsuru_core::model::{FaceId, Paper};
 use tsuru_core::operation::{decode_log, encode_log, CompoundKind, Operation};
 use tsuru_core::recording::{Folding, Gesture};
@@ -20,12 +19,7 @@ const R: f64 = 0.292_893_218_813_452_5;
 /// a triangle of two layers, its right angle at the origin, its folded edge the diagonal; and the log.
 fn half_square() -> (Folding, Vec<Operation>) {
     let mut folding = Folding::default();
-    let mut log = vec![folding.commit(&Gesture::Crease(top_line([1.0, 0.0], [0.0, 1.0]))).unwrap().recorded.unwrap()];
-    folding.settle_finish();
-    let press = DVec3::new(0.9, 0.9, 0.0);
-    let f = face_at(&folding.sheet, [0.9, 0.9]);
-    let edge = folding.hinges(f, press, false).0[0].edge;
-    log.push(turn_flap(&mut folding, f, edge, Layers::Lifted, press, std::f64::consts::PI));
+    let log = crease_and_turn(&mut folding, [1.0, 0.0], [0.0, 1.0], [0.9, 0.9], std::f64::consts::PI);
     (folding, log)
 }
 

@@ -5,9 +5,9 @@
 
 mod common;
 
-use common::{face_at, layers_valid, petal_press, top_face_at, top_line, turn_flap};
+use common::{crease_and_turn, layers_valid, petal_press, top_face_at};
 use glam::{DVec2, DVec3};
-use tsuru_core::hinges::Layers;
+use std::f64::consts::PI;
 use tsuru_core::model::Paper;
 use tsuru_core::operation::{decode_log, encode_log, CompoundKind, Operation};
 use tsuru_core::recording::{Folding, Gesture};
@@ -22,19 +22,8 @@ fn triangle_folded_twice() -> Folding {
 /// [`triangle_folded_twice`], and the operations it recorded.
 fn triangle_folded_twice_logged() -> (Folding, Vec<Operation>) {
     let mut folding = Folding::default();
-    let mut log = vec![folding.commit(&Gesture::Crease(top_line([1.0, 0.0], [0.0, 1.0]))).unwrap().recorded.unwrap()];
-    folding.settle_finish();
-    let press = DVec3::new(0.9, 0.9, 0.0);
-    let f = face_at(&folding.sheet, [0.9, 0.9]);
-    let edge = folding.hinges(f, press, false).0[0].edge;
-    log.push(turn_flap(&mut folding, f, edge, Layers::Lifted, press, std::f64::consts::PI));
-    log.push(folding.commit(&Gesture::Crease(top_line([-0.01, -0.01], [0.6, 0.6]))).unwrap().recorded.unwrap());
-    folding.settle_finish();
-    let press = DVec3::new(0.6, 0.2, 0.0);
-    let f = top_face_at(&folding.sheet.paper, press.truncate());
-    let (hinges, _) = folding.hinges(f, press, false);
-    let edge = hinges.iter().find(|h| (h.line.direction.x - h.line.direction.y).abs() < 1e-9).expect("the diagonal is a hinge").edge;
-    log.push(turn_flap(&mut folding, f, edge, Layers::Lifted, press, std::f64::consts::PI));
+    let mut log = crease_and_turn(&mut folding, [1.0, 0.0], [0.0, 1.0], [0.9, 0.9], PI);
+    log.extend(crease_and_turn(&mut folding, [-0.01, -0.01], [0.6, 0.6], [0.6, 0.2], PI));
     (folding, log)
 }
 
@@ -142,21 +131,10 @@ fn squashing_both_flaps_of_the_folded_triangle_makes_the_preliminary_base() {
 #[test]
 fn a_squash_fold_makes_the_roof_of_the_house_and_creases_nothing_under_the_flap() {
     let mut folding = Folding::default();
-    folding.commit(&Gesture::Crease(top_line([0.0, 0.5], [1.0, 0.5]))).unwrap();
-    folding.settle_finish();
-    let press = DVec3::new(0.5, 0.9, 0.0);
-    let f = face_at(&folding.sheet, [0.5, 0.9]);
-    let edge = folding.hinges(f, press, false).0[0].edge;
-    turn_flap(&mut folding, f, edge, Layers::Lifted, press, std::f64::consts::PI);
+    crease_and_turn(&mut folding, [0.0, 0.5], [1.0, 0.5], [0.5, 0.9], PI);
     // Folded: y from 0 to ½, the spine along y = ½. The sides: creases at x = ¼ and ¾, folded in to the middle.
     for x in [0.25, 0.75] {
-        folding.commit(&Gesture::Crease(top_line([x, -0.01], [x, 0.51]))).unwrap();
-        folding.settle_finish();
-        let press = DVec3::new(if x < 0.5 { 0.1 } else { 0.9 }, 0.25, 0.0);
-        let f = top_face_at(&folding.sheet.paper, press.truncate());
-        let (hinges, _) = folding.hinges(f, press, false);
-        let edge = hinges.iter().find(|h| h.line.direction.y.abs() > 0.999 && (h.line.point.x - x).abs() < 1e-6).expect("the side's line").edge;
-        turn_flap(&mut folding, f, edge, Layers::Lifted, press, std::f64::consts::PI);
+        crease_and_turn(&mut folding, [x, -0.01], [x, 0.51], [if x < 0.5 { 0.1 } else { 0.9 }, 0.25], PI);
     }
     let creases_before = folding.sheet.paper.edges.iter().filter(|e| e.is_crease()).count();
     // The right side's flap lies on x from ½ to ¾; its hinge is x = ¾, its spine the top edge.

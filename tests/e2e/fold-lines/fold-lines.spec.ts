@@ -156,15 +156,18 @@ test('for touch, the toolbar turns folds behind and takes all layers without mod
   expect(distance(await whereIs(page, [1, 0]), await whereIs(page, [1, 1]))).toBeLessThan(1e-6);
 });
 
-test('an inside reverse fold of a point, by one drag from the toolbar, lands its tip between the layers', async ({ page }) => {
-  const log = await openTsuru(page);
-  // A point of two layers: the square folded along its diagonal.
+/** A point of two layers (the square folded along its diagonal) with a line across it at (1, 1), through both layers: from the spine's quarter point to the top edge's. */
+async function pointWithLine(page: Page): Promise<void> {
   await drawLine(page, [0, 0], [1, 1]);
   expect(Math.abs((await foldOnto(page, [0.85, 0.15], [0.15, 0.85]))!)).toBe(180);
-  // A line across the point at (1, 1), through both layers: from the spine's quarter point to the top edge's.
   await page.keyboard.press('c');
   await drawLine(page, [0.75, 0.75], [0.5, 1], [2, 2]);
   expect((await page.evaluate(() => window.tsuru.state())).faces).toBe(4);
+}
+
+test('an inside reverse fold of a point, by one drag from the toolbar, lands its tip between the layers', async ({ page }) => {
+  const log = await openTsuru(page);
+  await pointWithLine(page);
   await page.locator('#fold-kind').selectOption('insideReverse');
   // Pressed at the tip, dragged straight to where it goes: its mirror image across the line.
   expect(Math.abs((await foldOnto(page, [0.97, 0.95], [0.53, 0.55]))!)).toBe(180);
@@ -180,10 +183,7 @@ test('an inside reverse fold of a point, by one drag from the toolbar, lands its
 
 test('an outside reverse fold of a point, by one drag, wraps its tip round the layers', async ({ page }) => {
   const log = await openTsuru(page);
-  await drawLine(page, [0, 0], [1, 1]);
-  expect(Math.abs((await foldOnto(page, [0.85, 0.15], [0.15, 0.85]))!)).toBe(180);
-  await page.keyboard.press('c');
-  await drawLine(page, [0.75, 0.75], [0.5, 1], [2, 2]);
+  await pointWithLine(page);
   await page.locator('#fold-kind').selectOption('outsideReverse');
   // The same drag as for the inside reverse fold: the tip to its mirror image across the line.
   expect(Math.abs((await foldOnto(page, [0.97, 0.95], [0.53, 0.55]))!)).toBe(180);

@@ -173,6 +173,16 @@ function paperOf(ops: RecordedOperation[]): Paper {
   return paper;
 }
 
+/** The Fold tool on `paper` where nothing may be committed: its context, the errors it reports, its manager. */
+function refusing(paper: Paper): { ctx: RealContext; errors: unknown[]; manager: ToolManager } {
+  const ctx = new RealContext(paper, () => {
+    throw new Error('nothing should be committed');
+  });
+  const errors: unknown[] = [];
+  ctx.reportError = (error: unknown) => void errors.push(error);
+  return { ctx, errors, manager: new ToolManager(ctx, { initialTool: 'fold' }) };
+}
+
 /** Presses the world point `press` and drags in eight straight steps to `onto`, the solver answering each. */
 async function dragInSteps(manager: ToolManager, ctx: RealContext, press: Vec3, onto: Vec3): Promise<void> {
   manager.pointerDown(ctx.project(press));
@@ -412,12 +422,7 @@ describe('the tools on the real solver', () => {
     paper.apply(operationBytes({ kind: 'crease', segments: [0, 0.5, 1, 0.5] }));
     paper.settleFully();
     const before = paper.positionsF64().slice();
-    const ctx = new RealContext(paper, () => {
-      throw new Error('nothing should be committed');
-    });
-    const errors: unknown[] = [];
-    ctx.reportError = (error: unknown) => void errors.push(error);
-    const manager = new ToolManager(ctx, { initialTool: 'fold' });
+    const { ctx, errors, manager } = refusing(paper);
     manager.setOption('foldKind', 'outsideReverse');
     manager.pointerDown(ctx.project([0.5, 0.9, 0]));
     await manager.whenIdle();
@@ -476,12 +481,7 @@ describe('the tools on the real solver', () => {
       { kind: 'hingeFold', face: [0.9, 0.5], axis: [0.5, 0.5], angle: 18000, layers: 'lifted' },
     ]);
     const before = paper.positionsF64().slice();
-    const ctx = new RealContext(paper, () => {
-      throw new Error('nothing should be committed');
-    });
-    const errors: unknown[] = [];
-    ctx.reportError = (error: unknown) => void errors.push(error);
-    const manager = new ToolManager(ctx, { initialTool: 'fold' });
+    const { ctx, errors, manager } = refusing(paper);
     manager.setOption('foldKind', 'squash');
     await dragInSteps(manager, ctx, [0.3, 0.5, 0], [0.7, 0.5, 0]);
     expect(manager.state).toBe('fold.idle');

@@ -188,6 +188,26 @@ pub fn turn_flap(
     recorded
 }
 
+/// A fold line creased from above between `a` and `b` (through every layer
+/// under it), then the flap pressed at `press` turned about that line by
+/// `angle` as the viewer sees it (positive: towards the viewer), the
+/// layers lifted with it, as a hand does; committed and settled. The
+/// operations recorded.
+pub fn crease_and_turn(folding: &mut Folding, a: [f64; 2], b: [f64; 2], press: [f64; 2], angle: f64) -> Vec<tsuru_core::operation::Operation> {
+    let crease = folding.commit(&Gesture::Crease(top_line(a, b))).unwrap().recorded.unwrap();
+    folding.settle_finish();
+    let at = DVec3::new(press[0], press[1], 0.0);
+    let f = top_face_at(&folding.sheet.paper, at.truncate());
+    let (a, b) = (DVec3::new(a[0], a[1], 0.0), DVec3::new(b[0], b[1], 0.0));
+    let (hinges, _) = folding.hinges(f, at, false);
+    let hinge = hinges
+        .iter()
+        .find(|h| h.line.direction.cross((b - a).normalize()).length() < 1e-6 && h.line.distance(a) < 1e-4)
+        .expect("the pressed flap turns about the line");
+    let fold = turn_flap(folding, f, hinge.edge, tsuru_core::hinges::Layers::Lifted, at, angle);
+    vec![crease, fold]
+}
+
 /// Whether the layers as drawn are a valid order of the flat paper: every two
 /// overlapping faces at different heights, and the exact solver accepting
 /// the order as drawn (no crease's sense, no face through a fold, contradicted).
