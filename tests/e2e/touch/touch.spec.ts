@@ -4,7 +4,7 @@
 
 import { expect, test, type CDPSession } from '@playwright/test';
 import { openTsuru } from '../support/app';
-import { screenOf, settle } from '../support/folding';
+import { affineFit, screenOf, settle } from '../support/folding';
 
 test.use({ hasTouch: true });
 
@@ -136,5 +136,60 @@ test.describe('on a phone-sized screen', () => {
     await page.keyboard.press('Escape');
     await settle(page);
     expect(await layout()).toEqual(start);
+  });
+
+  /** One finger from the table point `from` straight to `to` (world xy), seen through the fit of three vertices whose places are known. */
+  async function swipeTable(cdp: CDPSession, page: import('@playwright/test').Page, fit: (p: readonly number[]) => [number, number], from: readonly [number, number], to: readonly [number, number]) {
+    const [a, b] = [fit(from), fit(to)];
+    await touch(cdp, 'touchStart', [{ x: a[0], y: a[1], id: 1 }]);
+    for (let k = 1; k <= 12; k++) await touch(cdp, 'touchMove', [{ id: 1, x: a[0] + ((b[0] - a[0]) * k) / 12, y: a[1] + ((b[1] - a[1]) * k) / 12 }]);
+    await touch(cdp, 'touchEnd', []);
+    await settle(page);
+  }
+
+  test('the rabbit-ear fold by one finger', async ({ page }) => {
+    await openTsuru(page);
+    const cdp = await page.context().newCDPSession(page);
+    const kinds = async () => (await page.evaluate(() => window.tsuru.ops())).map((op) => (op.kind === 'compoundFold' ? op.fold : op.kind));
+    // The square folded in half along a diagonal (the corner (1, 1) onto the origin).
+    await swipe(cdp, page, [1, 0], [0, 1]);
+    await swipe(cdp, page, [0.9, 0.9], [0.1, 0.1]);
+    expect(await kinds()).toEqual(['crease', 'hingeFold']);
+    // A rabbit ear: a leg dragged towards the diagonal, to where its point lands.
+    await page.locator('#fold-kind').selectOption('rabbitEar');
+    const table = async (): Promise<(p: readonly number[]) => [number, number]> =>
+      affineFit([[0, 0], [1, 0], [0, 1]], [await screenOf(page, [0, 0]), await screenOf(page, [1, 0]), await screenOf(page, [0, 1])]);
+    const R = (2 - Math.SQRT2) / 2;
+    const along = [R - 1, R].map((x) => x / Math.hypot(R - 1, R)) as [number, number];
+    const t = (0.5 - 1) * along[0] + 0.05 * along[1];
+    await swipeTable(cdp, page, await table(), [0.5, 0.05], [2 * (1 + t * along[0]) - 0.5, 2 * (t * along[1]) - 0.05]);
+    expect((await kinds()).slice(-2)).toEqual(['crease', 'rabbitEar']);
+    const tip = await page.evaluate(() => window.tsuru.exportFold()).then((file) => {
+      const v = file.vertices_coords!.findIndex((c) => c[0] === 0 && c[1] === 0);
+      return file.file_frames[0]!.vertices_coords![v]!;
+    });
+    expect(Math.hypot(tip[0]! - (1 - Math.SQRT1_2), tip[1]! - Math.SQRT1_2)).toBeLessThan(1e-4);
+  });
+
+  test('the squash fold by one finger', async ({ page }) => {
+    await openTsuru(page);
+    const cdp = await page.context().newCDPSession(page);
+    const kinds = async () => (await page.evaluate(() => window.tsuru.ops())).map((op) => (op.kind === 'compoundFold' ? op.fold : op.kind));
+    // The square folded in half twice: the corner (1, 1) onto the origin, then (1, 0) onto (0, 1).
+    await swipe(cdp, page, [1, 0], [0, 1]);
+    await swipe(cdp, page, [0.9, 0.9], [0.1, 0.1]);
+    await tap(page, '#tool-crease', pressed(page, '#tool-crease', true));
+    await swipe(cdp, page, [0, 0], [0.5, 0.5]);
+    await swipe(cdp, page, [0.7, 0.1], [0.1, 0.7]);
+    expect(await kinds()).toEqual(['crease', 'hingeFold', 'crease', 'hingeFold']);
+    await page.locator('#fold-kind').selectOption('squash');
+    const folded = affineFit([[0, 0], [0, 1], [0.5, 0.5]], [await screenOf(page, [0, 0]), await screenOf(page, [1, 0]), await screenOf(page, [0.5, 0.5])]);
+    await swipeTable(cdp, page, folded, [0.1, 0.3], [0.3, 0.1]);
+    expect((await kinds()).slice(-2)).toEqual(['crease', 'squash']);
+    const opened = await page.evaluate(() => window.tsuru.exportFold()).then((file) => {
+      const v = file.vertices_coords!.findIndex((c) => c[0] === 1 && c[1] === 0);
+      return file.file_frames[0]!.vertices_coords![v]!;
+    });
+    expect(Math.hypot(opened[0]!, opened[1]!)).toBeLessThan(1e-4);
   });
 });
