@@ -49,7 +49,7 @@ export class FoldPressing extends ToolState<FoldTool> {
         this.tool.options.foldKind === 'rabbitEar'
           ? { kind: 'rabbitEarLines', face: g.hit.face, point: g.hit.world, towards: this.onPressPlane(g, event) }
           : { kind: 'petalLines', face: g.hit.face, point: g.hit.world };
-      void this.creaseLinesFirst(g, lines).then((go) => (go ? this.findHinges(g) : undefined));
+      void this.creaseLinesFirst(g, lines).then((made) => (made ? this.findHinges(g) : undefined));
       return;
     }
     if (g) this.chooseWhenReady(g);
@@ -78,14 +78,15 @@ export class FoldPressing extends ToolState<FoldTool> {
 
   /**
    * A petal fold dragged from a flap with no creases of its own but its
-   * centre line, or a squash fold of a flap without its squash lines: the
-   * lines the fold takes are creased first (one step of the log, as the
-   * diagram's folds and unfolds leave them), and the press is on the face
-   * under it now. True to go on; `made` says whether anything was creased.
-   * (Let go before the fold is made, the lines stay: creases, as paper
-   * keeps them.)
+   * centre line, a squash fold of a flap without its squash lines, a rabbit
+   * ear of a triangle without its lines: the lines the fold takes are
+   * creased first (one step of the log, as the diagram's folds and unfolds
+   * leave them), and the press is on the face under it now. Whether they
+   * were ('creased'; 'unchanged' when there were none to make), or null when
+   * the gesture is over. (Let go before the fold is made, the lines stay:
+   * creases, as paper keeps them.)
    */
-  private async creaseLinesFirst(g: FoldGesture, lines: PaperOperation, made?: { creased: boolean }): Promise<boolean> {
+  private async creaseLinesFirst(g: FoldGesture, lines: PaperOperation): Promise<'creased' | 'unchanged' | null> {
     const { ctx } = this.tool;
     try {
       const { snapshot, recorded } = await this.tool.track(ctx.apply(lines));
@@ -93,12 +94,12 @@ export class FoldPressing extends ToolState<FoldTool> {
         ctx.commit(recorded, snapshot);
         const hit = ctx.pick({ x: g.press.x, y: g.press.y });
         if (hit) g.hit = hit;
-        if (made) made.creased = true;
       }
-      return this.tool.isCurrent(g);
+      if (!this.tool.isCurrent(g)) return null;
+      return recorded ? 'creased' : 'unchanged';
     } catch (error) {
       if (this.tool.isCurrent(g)) this.tool.fail(error);
-      return false;
+      return null;
     }
   }
 
@@ -180,9 +181,9 @@ export class FoldPressing extends ToolState<FoldTool> {
     if (options.foldKind === 'squash' && !this.squashLinesAsked) {
       // The flap's squash lines first, if it has none; then the line is found again on the creased paper.
       this.squashLinesAsked = true;
-      const made = { creased: false };
-      if (!(await this.creaseLinesFirst(g, { kind: 'squashLines', face: g.hit.face, edge: hinge.edge, point: g.hit.world }, made))) return;
-      if (made.creased) {
+      const made = await this.creaseLinesFirst(g, { kind: 'squashLines', face: g.hit.face, edge: hinge.edge, point: g.hit.world });
+      if (made === null) return;
+      if (made === 'creased') {
         Object.assign(g, { hinge: null, hinges: null });
         void this.findHinges(g);
         return;
