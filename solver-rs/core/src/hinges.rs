@@ -164,6 +164,31 @@ fn neighbours(cell: &[i64; 6]) -> impl Iterator<Item = [i64; 6]> + '_ {
     })
 }
 
+/// The faces joined to face `f` across unfolded creases (one piece of paper
+/// lying open, however it is creased), `f` first, in breadth-first order.
+pub fn flat_region(paper: &Paper, f: FaceId) -> Vec<FaceId> {
+    let mut reached = vec![false; paper.faces.len()];
+    reached[f as usize] = true;
+    let mut region = vec![f];
+    let mut k = 0;
+    while k < region.len() {
+        let g = region[k];
+        k += 1;
+        for &e in &paper.faces[g as usize].edges {
+            let edge = &paper.edges[e as usize];
+            if !edge.is_crease() || edge.fold_angle.abs() >= crate::model::FLAT_ANGLE {
+                continue;
+            }
+            let h = if edge.faces[0] == g { edge.faces[1] } else { edge.faces[0] };
+            if !reached[h as usize] {
+                reached[h as usize] = true;
+                region.push(h);
+            }
+        }
+    }
+    region
+}
+
 /// The flap that turns with face `f` about `line`: every face reached from
 /// `f` across creases that are not on the line. None when the flap is joined
 /// to itself across the line (some crease of the line has the flap on both

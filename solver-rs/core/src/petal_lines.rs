@@ -16,7 +16,7 @@
 
 use glam::DVec2;
 
-use crate::model::{FaceId, Paper, FLAT_ANGLE};
+use crate::model::{FaceId, Paper};
 
 /// Vertices this close to the table's plane (world units) count as on it.
 const FLAT: f64 = 1e-6;
@@ -40,20 +40,8 @@ pub fn petal_lines(paper: &Paper, f: FaceId, press: DVec2) -> Option<[[DVec2; 2]
     let at = |v: u32| paper.pos[v as usize].truncate();
     // The flap: faces joined to `f` across flat creases.
     let mut inside = vec![false; paper.faces.len()];
-    let mut stack = vec![f];
-    inside[f as usize] = true;
-    while let Some(g) = stack.pop() {
-        for &k in &paper.faces[g as usize].edges {
-            let edge = &paper.edges[k as usize];
-            if !edge.is_crease() || edge.fold_angle.abs() >= FLAT_ANGLE {
-                continue;
-            }
-            let h = if edge.faces[0] == g { edge.faces[1] } else { edge.faces[0] };
-            if !inside[h as usize] {
-                inside[h as usize] = true;
-                stack.push(h);
-            }
-        }
+    for g in crate::hinges::flat_region(paper, f) {
+        inside[g as usize] = true;
     }
     // Its outline (edges with the flap on one side only), and the creases inside it.
     let mut outline: Vec<(u32, u32)> = Vec::new();

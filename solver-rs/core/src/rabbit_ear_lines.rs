@@ -117,21 +117,7 @@ pub fn stacked_pieces(paper: &Paper, f: FaceId) -> Vec<Vec<FaceId>> {
     }
     let outline = |g: usize| -> Vec<DVec2> { paper.faces[g].vertices.iter().map(|&v| paper.pos[v as usize].truncate()).collect() };
     let same_outline = |p: &[DVec2], q: &[DVec2]| p.len() == q.len() && p.iter().all(|a| q.iter().any(|b| a.distance(*b) < ON_LINE));
-    let mut pieces = vec![f];
-    let mut k = 0;
-    while k < pieces.len() {
-        let g = pieces[k];
-        k += 1;
-        for &e in &paper.faces[g as usize].edges {
-            let edge = &paper.edges[e as usize];
-            if edge.is_crease() && edge.fold_angle.abs() < FLAT_ANGLE {
-                let h = if edge.faces[0] == g { edge.faces[1] } else { edge.faces[0] };
-                if !pieces.contains(&h) {
-                    pieces.push(h);
-                }
-            }
-        }
-    }
+    let pieces = crate::hinges::flat_region(paper, f);
     pieces
         .iter()
         .map(|&g| {

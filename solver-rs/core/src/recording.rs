@@ -809,9 +809,7 @@ impl Folding {
     /// layer under it; None when the flap has creases of its own already
     /// (or no point to lift).
     pub fn petal_lines(&self, face: FaceId, press: DVec3) -> Option<Gesture> {
-        let lines = crate::petal_lines::petal_lines(&self.sheet.paper, face, press.truncate())?;
-        let above = |p: DVec2| DVec3::new(p.x, p.y, 1.0);
-        Some(Gesture::Creases(lines.iter().map(|&[a, b]| Wedge::Orthographic { a: above(a), b: above(b), view: DVec3::NEG_Z }).collect()))
+        crate::petal_lines::petal_lines(&self.sheet.paper, face, press.truncate()).map(|lines| lines_from_above(&lines))
     }
 
     /// The creases a squash fold of face `face`'s flap over the line of its
@@ -832,10 +830,7 @@ impl Folding {
     pub fn rabbit_ear_lines(&self, face: FaceId, press: DVec3, towards: DVec3) -> Result<Option<Gesture>, OperationError> {
         use crate::rabbit_ear_lines::RabbitEarLines;
         match crate::rabbit_ear_lines::rabbit_ear_lines(&self.sheet.paper, face, press.truncate(), towards.truncate()) {
-            Ok(lines) => {
-                let above = |p: DVec2| DVec3::new(p.x, p.y, 1.0);
-                Ok(Some(Gesture::Creases(lines.iter().map(|&[a, b]| Wedge::Orthographic { a: above(a), b: above(b), view: DVec3::NEG_Z }).collect())))
-            }
+            Ok(lines) => Ok(Some(lines_from_above(&lines))),
             Err(RabbitEarLines::NoneNeeded) => Ok(None),
             Err(RabbitEarLines::Unequal) => Err(OperationError::new(
                 "unequal-sides",
@@ -860,6 +855,13 @@ impl Folding {
         locate_compound_fold(&self.sheet.paper, kind, grid_point(inside), grid_point(axis))?;
         Ok(Operation::CompoundFold { kind, face: grid_point(inside), axis: grid_point(axis) })
     }
+}
+
+/// Fold lines between world points of the table, each drawn from above
+/// (through every layer under it), made as one step.
+fn lines_from_above(lines: &[[DVec2; 2]]) -> Gesture {
+    let above = |p: DVec2| DVec3::new(p.x, p.y, 1.0);
+    Gesture::Creases(lines.iter().map(|&[a, b]| Wedge::Orthographic { a: above(a), b: above(b), view: DVec3::NEG_Z }).collect())
 }
 
 pub fn decode_snapshot(bytes: &[u8]) -> Result<Paper, OperationError> {

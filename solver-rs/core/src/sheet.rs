@@ -74,12 +74,12 @@ impl std::fmt::Display for SheetError {
     }
 }
 
-/// A face being rotated about one of its creases.
 /// A live flap's turn is checked for contact at least this often (radians):
 /// a face of a few hundredths of the sheet is not passed through between
 /// two checks of a flap as long as the sheet.
 const CONTACT_STEP: f64 = 0.02;
 
+/// A face being rotated about one of its creases.
 #[derive(Clone, Debug)]
 struct Rotation {
     face: FaceId,
@@ -105,9 +105,10 @@ struct Rotation {
     /// finds an order, else the heuristics'.
     rigid: bool,
     angle: f64,
-    /// The faces that turn (every vertex of theirs turned), and every
-    /// face's layer when the rotation began.
+    /// The faces that turn (every vertex of theirs turned), those that do
+    /// not, and every face's layer when the rotation began.
     moving: Vec<FaceId>,
+    still: Vec<FaceId>,
     layers_before: Vec<i32>,
     /// Past a quarter turn the turning faces are drawn at the layers they
     /// come to lie on (see `landing_layers`): whether they are now.
@@ -371,9 +372,8 @@ impl Sheet {
         for &v in flap {
             turning[v] = true;
         }
-        let moving = (0..self.paper.faces.len() as FaceId)
-            .filter(|&g| self.paper.faces[g as usize].vertices.iter().all(|&v| turning[v as usize]))
-            .collect();
+        let (moving, still) = (0..self.paper.faces.len() as FaceId)
+            .partition(|&g| self.paper.faces[g as usize].vertices.iter().all(|&v| turning[v as usize]));
         let at = |v: &usize| (*v, self.paper.pos[*v]);
         self.rotation = Some(Rotation {
             face: f,
@@ -386,6 +386,7 @@ impl Sheet {
             rigid,
             angle: 0.0,
             moving,
+            still,
             layers_before: self.paper.faces.iter().map(|g| g.layer).collect(),
             landing: false,
             contact: None,
@@ -403,20 +404,10 @@ impl Sheet {
     /// it (z-fighting). The layers for the end are the solver's
     /// (`end_rotation`); these are only for the way there.
     fn landing_layers(&self, rotation: &Rotation, angle: f64) -> Vec<(FaceId, i32)> {
-        let before = &rotation.before;
-        let facing = |g: FaceId| if self.paper.face_normal_at(g, before).z < 0.0 { -1 } else { 1 };
-        let height = |g: FaceId| rotation.layers_before[g as usize] * facing(g);
-        let mut turning = vec![false; self.paper.faces.len()];
-        for &g in &rotation.moving {
-            turning[g as usize] = true;
-        }
-        let still = (0..self.paper.faces.len() as FaceId).filter(|&g| !turning[g as usize]);
-        let (low, high) = still.fold((0, 0), |(lo, hi), g| (lo.min(height(g)), hi.max(height(g))));
-        // Which way the turning paper goes: where the pressed face's middle is a quarter turn on.
-        let quarter = DQuat::from_axis_angle(rotation.axis, FRAC_PI_2.copysign(angle));
-        let corners = &self.paper.faces[rotation.face as usize].vertices;
-        let middle = corners.iter().map(|&v| before[v as usize]).sum::<DVec3>() / corners.len() as f64;
-        let over = (quarter * (middle - rotation.origin)).z >= 0.0;
+        let facing = |g: FaceId| self.facing_before(rotation, g);
+        let height = |g: FaceId| self.height_before(rotation, g);
+        let (low, high) = rotation.still.iter().fold((0, 0), |(lo, hi), &g| (lo.min(height(g)), hi.max(height(g))));
+        let over = self.turns_over(rotation, angle);
         let mut order = rotation.moving.clone();
         order.sort_by_key(|&g| height(g));
         let n = order.len() as i32;
@@ -499,9 +490,7 @@ impl Sheet {
         let changed = landing != rotation.landing;
         if changed {
             rotation.landing = landing;
-            for (face, &layer) in self.paper.faces.iter_mut().zip(&rotation.layers_before) {
-                face.layer = layer;
-            }
+            self.set_layers(&rotation.layers_before);
             if landing {
                 for (g, layer) in self.landing_layers(&rotation, angle) {
                     self.paper.faces[g as usize].layer = layer;
@@ -510,6 +499,36 @@ impl Sheet {
         }
         self.rotation = Some(rotation);
         Ok(changed)
+    }
+
+    /// Every face's layer, in handle order.
+    fn set_layers(&mut self, layers: &[i32]) {
+        for (face, &layer) in self.paper.faces.iter_mut().zip(layers) {
+            face.layer = layer;
+        }
+    }
+
+    /// +1 when face `g` faced the viewer (+z) where the rotation began, −1 when turned away.
+    fn facing_before(&self, rotation: &Rotation, g: FaceId) -> i32 {
+        if self.paper.face_normal_at(g, &rotation.before).z < 0.0 {
+            -1
+        } else {
+            1
+        }
+    }
+
+    /// How high face `g` lay in its stack, counted towards the viewer, where the rotation began.
+    fn height_before(&self, rotation: &Rotation, g: FaceId) -> i32 {
+        rotation.layers_before[g as usize] * self.facing_before(rotation, g)
+    }
+
+    /// Whether a turn by `angle`'s sense takes the turning paper up, towards
+    /// the viewer: where the pressed face's middle is a quarter turn on.
+    fn turns_over(&self, rotation: &Rotation, angle: f64) -> bool {
+        let quarter = DQuat::from_axis_angle(rotation.axis, FRAC_PI_2.copysign(angle));
+        let corners = &self.paper.faces[rotation.face as usize].vertices;
+        let middle = corners.iter().map(|&v| rotation.before[v as usize]).sum::<DVec3>() / corners.len() as f64;
+        (quarter * (middle - rotation.origin)).z >= 0.0
     }
 
     /// The turning vertices where a turn by `angle` puts them.
@@ -526,24 +545,19 @@ impl Sheet {
     /// at once. The faces stacked flat are one plane, where no crossing
     /// shows (`crate::contact`); their layers say which side each is on.
     fn stacked_in_the_way(&self, rotation: &Rotation, angle: f64) -> Option<(FaceId, FaceId)> {
-        let before = &rotation.before;
-        let height = |g: FaceId| rotation.layers_before[g as usize] * if self.paper.face_normal_at(g, before).z < 0.0 { -1 } else { 1 };
-        let quarter = DQuat::from_axis_angle(rotation.axis, FRAC_PI_2.copysign(angle));
-        let corners = &self.paper.faces[rotation.face as usize].vertices;
-        let middle = corners.iter().map(|&v| before[v as usize]).sum::<DVec3>() / corners.len() as f64;
-        let over = (quarter * (middle - rotation.origin)).z >= 0.0;
-        let mut turning = vec![false; self.paper.faces.len()];
-        for &g in &rotation.moving {
-            turning[g as usize] = true;
-        }
+        let height = |g: FaceId| self.height_before(rotation, g);
+        let over = self.turns_over(rotation, angle);
         let boxes = layers::face_boxes(&self.paper, 1e-3);
         let near = |a: FaceId, b: FaceId| {
             let (a, b) = (&boxes[a as usize], &boxes[b as usize]);
             a.0.cmple(b.1).all() && b.0.cmple(a.1).all()
         };
         rotation.moving.iter().find_map(|&m| {
-            (0..self.paper.faces.len() as FaceId)
-                .filter(|&s| !turning[s as usize] && near(m, s))
+            rotation
+                .still
+                .iter()
+                .copied()
+                .filter(|&s| near(m, s))
                 .filter(|&s| if over { height(s) > height(m) } else { height(s) < height(m) })
                 .find(|&s| layers::stacked_within(&self.paper, m, s, crate::hinges::LINE_TOLERANCE))
                 .map(|s| (m, s))
@@ -552,12 +566,7 @@ impl Sheet {
 
     /// A turning face and a still one that cross each other now (`crate::contact`).
     fn crossing(&self, rotation: &Rotation) -> Option<(FaceId, FaceId)> {
-        let mut turning = vec![false; self.paper.faces.len()];
-        for &g in &rotation.moving {
-            turning[g as usize] = true;
-        }
-        let still: Vec<FaceId> = (0..self.paper.faces.len() as FaceId).filter(|&g| !turning[g as usize]).collect();
-        crate::contact::crossing(&self.paper, &rotation.moving, &still, rotation.origin, rotation.axis)
+        crate::contact::crossing(&self.paper, &rotation.moving, &rotation.still, rotation.origin, rotation.axis)
     }
 
     /// The rotation in progress, a rigid turn by hand, stops where it meets
@@ -588,9 +597,7 @@ impl Sheet {
     pub fn end_rotation(&mut self) -> Result<(), SheetError> {
         let rotation = self.rotation.take().ok_or(SheetError::RotationState)?;
         // The layers as they were when it began (not as drawn on the way: `landing_layers`).
-        for (face, &layer) in self.paper.faces.iter_mut().zip(&rotation.layers_before) {
-            face.layer = layer;
-        }
+        self.set_layers(&rotation.layers_before);
         // Met where it starts (a face stacked on it, on the side it turns to): nothing turned, and the
         // fold is refused naming the two, as a flat end no order allows is.
         if let (Some(faces), true) = (rotation.contact, rotation.angle == 0.0) {
@@ -599,7 +606,6 @@ impl Sheet {
             self.network.order_canonically();
             return Err(SheetError::Blocked { faces });
         }
-        let layers_before: Vec<i32> = self.paper.faces.iter().map(|f| f.layer).collect();
         // A crease turned by exactly a half turn lies flat both ways, and its
         // dihedral reads ±π as rounding falls: its angles are read first
         // just short of the end, where the side it turns to still shows,
@@ -626,9 +632,7 @@ impl Sheet {
                 edge.fold_angle = angle;
                 edge.sense = sense;
             }
-            for (face, layer) in self.paper.faces.iter_mut().zip(layers_before) {
-                face.layer = layer;
-            }
+            self.set_layers(&rotation.layers_before);
             return Err(error);
         }
         Ok(())

@@ -94,27 +94,9 @@ pub fn squash_press(paper: &Paper, f: FaceId, e: EdgeId) -> Option<(FaceId, Edge
         return None;
     }
     let line = line_of(paper, e)?;
-    let mut reached = vec![false; paper.faces.len()];
-    let mut queue = std::collections::VecDeque::from([f]);
-    reached[f as usize] = true;
-    while let Some(g) = queue.pop_front() {
-        let face = &paper.faces[g as usize];
-        if let Some(&k) = face.edges.iter().find(|k| line.creases.contains(k)) {
-            return Some((g, k));
-        }
-        for &k in &face.edges {
-            let edge = &paper.edges[k as usize];
-            if !edge.is_crease() || edge.fold_angle.abs() >= FLAT_ANGLE {
-                continue;
-            }
-            let h = if edge.faces[0] == g { edge.faces[1] } else { edge.faces[0] };
-            if !reached[h as usize] {
-                reached[h as usize] = true;
-                queue.push_back(h);
-            }
-        }
-    }
-    None
+    crate::hinges::flat_region(paper, f)
+        .into_iter()
+        .find_map(|g| paper.faces[g as usize].edges.iter().find(|k| line.creases.contains(k)).map(|&k| (g, k)))
 }
 
 /// The part of the ray from `from` along `d` (unit) inside the convex `outline`.

@@ -138,6 +138,10 @@ test.describe('on a phone-sized screen', () => {
     expect(await layout()).toEqual(start);
   });
 
+  /** The kinds of the steps made so far, a compound fold's by what it is. */
+  const stepKinds = async (page: import('@playwright/test').Page) =>
+    (await page.evaluate(() => window.tsuru.ops())).map((op) => (op.kind === 'compoundFold' ? op.fold : op.kind));
+
   /** One finger from the table point `from` straight to `to` (world xy), seen through the fit of three vertices whose places are known. */
   async function swipeTable(cdp: CDPSession, page: import('@playwright/test').Page, fit: (p: readonly number[]) => [number, number], from: readonly [number, number], to: readonly [number, number]) {
     const [a, b] = [fit(from), fit(to)];
@@ -150,7 +154,7 @@ test.describe('on a phone-sized screen', () => {
   test('the rabbit-ear fold by one finger', async ({ page }) => {
     await openTsuru(page);
     const cdp = await page.context().newCDPSession(page);
-    const kinds = async () => (await page.evaluate(() => window.tsuru.ops())).map((op) => (op.kind === 'compoundFold' ? op.fold : op.kind));
+    const kinds = () => stepKinds(page);
     // The square folded in half along a diagonal (the corner (1, 1) onto the origin).
     await swipe(cdp, page, [1, 0], [0, 1]);
     await swipe(cdp, page, [0.9, 0.9], [0.1, 0.1]);
@@ -174,7 +178,7 @@ test.describe('on a phone-sized screen', () => {
   test('the squash fold by one finger', async ({ page }) => {
     await openTsuru(page);
     const cdp = await page.context().newCDPSession(page);
-    const kinds = async () => (await page.evaluate(() => window.tsuru.ops())).map((op) => (op.kind === 'compoundFold' ? op.fold : op.kind));
+    const kinds = () => stepKinds(page);
     // The square folded in half twice: the corner (1, 1) onto the origin, then (1, 0) onto (0, 1).
     await swipe(cdp, page, [1, 0], [0, 1]);
     await swipe(cdp, page, [0.9, 0.9], [0.1, 0.1]);
