@@ -5,6 +5,10 @@
 // layer_times.rs, release build). Logs: the gallery's crane (folded by
 // mouse), and a 22 × 22 grid of creases (484 faces) folded in half once.
 //
+// Each row also counts, over its flat states, the pairs of faces whose
+// order was carried over from the state before (neither face moved) and
+// those decided anew.
+//
 // Goals (issue 11): the crane's states ≤ 3 ms each; a re-solve after one
 // fold on a model of about 500 faces ≤ 16 ms. The commit's springs,
 // snapshots and posting are not in these numbers (see fold-drag for a

@@ -8,7 +8,7 @@
 //!
 //! `cargo run --release -p tsuru-core --example layer_times LOG.bin…`
 //! prints one JSON object per log: {log, faces, states, cold_ms, warm_ms,
-//! worst_warm_ms, last_warm_ms} (totals over its flat states; the median
+//! worst_warm_ms, last_warm_ms, pairs_carried, pairs_decided} (totals over its flat states; the median
 //! of 5 runs of each solve). `TSURU_EACH=1` prints each state's times on stderr.
 
 use std::time::Instant;
@@ -34,6 +34,7 @@ fn main() {
         let ops = decode_log(&std::fs::read(&path).expect("a log file")).expect("a log");
         let mut folding = Folding::default();
         let (mut states, mut cold_total, mut warm_total, mut worst, mut last) = (0, 0.0, 0.0, 0.0f64, 0.0);
+        let (mut carried, mut decided) = (0usize, 0usize);
         for op in ops {
             let before = folding.sheet.layer_cache().clone();
             folding.commit(&Gesture::Recorded(op)).expect("the log replays");
@@ -49,8 +50,17 @@ fn main() {
             let warm = median_ms(|| {
                 let _ = solved_layers_cached(paper, &mut before.clone());
             });
+            let mut after = before.clone();
+            let _ = solved_layers_cached(paper, &mut after);
+            carried += after.carried;
+            decided += after.decided;
             if std::env::var("TSURU_EACH").is_ok() {
-                eprintln!("state {states}: {} faces, cold {cold:.3} ms, warm {warm:.3} ms", paper.faces.len());
+                eprintln!(
+                    "state {states}: {} faces, cold {cold:.3} ms, warm {warm:.3} ms, pairs carried {} decided {}",
+                    paper.faces.len(),
+                    after.carried,
+                    after.decided
+                );
             }
             cold_total += cold;
             warm_total += warm;
@@ -58,7 +68,7 @@ fn main() {
             last = warm;
         }
         println!(
-            "{{\"log\":{:?},\"faces\":{},\"states\":{states},\"cold_ms\":{cold_total:.3},\"warm_ms\":{warm_total:.3},\"worst_warm_ms\":{worst:.3},\"last_warm_ms\":{last:.3}}}",
+            "{{\"log\":{:?},\"faces\":{},\"states\":{states},\"cold_ms\":{cold_total:.3},\"warm_ms\":{warm_total:.3},\"worst_warm_ms\":{worst:.3},\"last_warm_ms\":{last:.3},\"pairs_carried\":{carried},\"pairs_decided\":{decided}}}",
             std::path::Path::new(&path).file_name().unwrap().to_string_lossy(),
             folding.sheet.paper.faces.len()
         );

@@ -720,9 +720,25 @@ pub struct LayerCache {
     /// Per pair of faces, every third face checked against their common
     /// regions and whether it meets them, sorted by the third's key.
     meets: MixMap<(u64, u64), Vec<(u64, bool)>>,
+    /// The order of the last flat paper solved ([`solved_layers_cached`]),
+    /// per pair of faces by their identities ([`face_identities`]: the
+    /// piece of paper, where it lies, which way up; the smaller first):
+    /// whether the first is above. A pair of faces neither of which has
+    /// moved since keeps it: paper that does not move does not pass through
+    /// itself.
+    order: MixMap<(u64, u64), bool>,
+    /// Faces made by creases since that solve (a crease cuts a face in two:
+    /// each half keeps its place in the order), by identity: the identity
+    /// of the face they were cut from, at the solve.
+    cut_from: MixMap<u64, u64>,
     /// Look-ups answered from the memo and worked out, in the latest build.
     pub hits: u64,
     pub misses: u64,
+    /// In the latest [`solved_layers_cached`]: pairs whose order was carried
+    /// over from the paper solved before (neither face moved), and pairs
+    /// decided anew (a face moved, or was made by a crease).
+    pub carried: usize,
+    pub decided: usize,
 }
 
 impl std::fmt::Debug for LayerCache {
@@ -730,8 +746,12 @@ impl std::fmt::Debug for LayerCache {
         f.debug_struct("LayerCache")
             .field("overlaps", &self.overlaps.len())
             .field("meets", &self.meets.len())
+            .field("order", &self.order.len())
+            .field("cut_from", &self.cut_from.len())
             .field("hits", &self.hits)
             .field("misses", &self.misses)
+            .field("carried", &self.carried)
+            .field("decided", &self.decided)
             .finish()
     }
 }
@@ -1575,14 +1595,134 @@ pub fn solved_layers(paper: &Paper) -> Option<Result<Vec<i32>, LayerError>> {
     solved_layers_cached(paper, &mut LayerCache::default())
 }
 
-/// [`solved_layers`], reusing (and updating) what `cache` knows of the
-/// faces' geometry: after a fold only the pairs and triples of faces with
-/// one that moved are worked out again.
+/// [`solved_layers`], incremental: reusing (and updating) what `cache`
+/// knows of the faces' geometry — after a fold only the pairs and triples
+/// of faces with one that moved are worked out again — and of the order it
+/// solved last: a pair of faces neither of which has moved since keeps its
+/// order, so that only pairs with a face that moved are decided anew. Every
+/// constraint is still checked: the order is valid whatever the memo holds.
+///
+/// The orders tried, in turn: the carried order, and the layers as they
+/// are for the other pairs (the motion's, kept where valid: then nothing is
+/// searched); the carried order alone, the rest searched (the motion's
+/// layers cannot all hold, as after a collapse); no order known (the
+/// carried one cannot hold either: paper moved and came back to where it
+/// lay).
 pub fn solved_layers_cached(paper: &Paper, cache: &mut LayerCache) -> Option<Result<Vec<i32>, LayerError>> {
     let state = flat_state_of(paper)?;
+    // (Taken before the geometry's memo is rebuilt, which replaces the cache.)
+    let before = std::mem::take(&mut cache.order);
+    let cut_from = std::mem::take(&mut cache.cut_from);
     let mut problem = LayerProblem::new_cached(&state, &LayerDef::default(), cache);
-    let known = drawn_order(paper, &state, &problem);
-    let order = problem.solve(&known).or_else(|_| problem.solve(&[]));
+    let ids = face_identities(paper);
+    let key = |f: usize, g: usize| if ids[f] <= ids[g] { (ids[f], ids[g]) } else { (ids[g], ids[f]) };
+    // Where a face was at the solve before: itself, or the face it was cut from.
+    let was: Vec<u64> = ids.iter().map(|id| cut_from.get(id).copied().unwrap_or(*id)).collect();
+    let carried: Vec<(usize, usize)> = problem
+        .pairs
+        .iter()
+        .filter_map(|&(f, g)| {
+            let (f, g) = (f as usize, g as usize);
+            let (first, second) = if was[f] <= was[g] { (f, g) } else { (g, f) };
+            let first_above = *before.get(&(was[first], was[second]))?;
+            Some(if first_above { (first, second) } else { (second, first) })
+        })
+        .collect();
+    // The carried pairs, then the motion's layers for the others.
+    let mut is_carried = vec![false; problem.pairs.len()];
+    for &(f, g) in &carried {
+        is_carried[problem.variable(f, g).expect("a pair of the problem")] = true;
+    }
+    let drawn = drawn_order(paper, &state, &problem);
+    let known: Vec<(usize, usize)> = carried
+        .iter()
+        .copied()
+        .chain(drawn.into_iter().filter(|&(u, l)| !problem.variable(u, l).is_some_and(|v| is_carried[v])))
+        .collect();
+    let order = problem
+        .solve(&known)
+        .or_else(|_| if carried.is_empty() { problem.solve(&[]) } else { problem.solve(&carried) })
+        .or_else(|_| problem.solve(&[]));
+    cache.carried = carried.len();
+    cache.decided = problem.pairs.len() - carried.len();
+    cache.order = match &order {
+        Ok(order) => order.above.iter().map(|&(upper, lower)| (key(upper, lower), ids[upper] <= ids[lower])).collect(),
+        Err(_) => {
+            cache.cut_from = cut_from;
+            before
+        }
+    };
     Some(order.map(|order| order.layers(&state)))
+}
+
+/// Each face's identity for [`LayerCache`]'s carried order: a hash of the
+/// piece of paper it is (its crease-pattern loop: no two faces share one)
+/// and of where it lies and which way up (its vertices' positions, to
+/// 2⁻²⁸ ≈ 4·10⁻⁹: a vertex on a turning flap's hinge turns with it and comes
+/// back a few ulps off). A face that moved, or was made by a crease, has a
+/// new one.
+const IDENTITY_GRID: f64 = (1u64 << 28) as f64;
+
+pub fn face_identities(paper: &Paper) -> Vec<u64> {
+    use std::hash::{Hash, Hasher};
+    paper
+        .faces
+        .iter()
+        .map(|face| {
+            let mut hasher = std::collections::hash_map::DefaultHasher::new();
+            face.vertices.len().hash(&mut hasher);
+            for &v in &face.vertices {
+                let (c, p) = (paper.cp[v as usize], paper.pos[v as usize]);
+                for x in [c.x, c.y, p.x, p.y, p.z] {
+                    ((x * IDENTITY_GRID).round() as i64).hash(&mut hasher);
+                }
+            }
+            hasher.finish()
+        })
+        .collect()
+}
+
+impl LayerCache {
+    /// Whether there is an order to carry over.
+    pub fn has_order(&self) -> bool {
+        !self.order.is_empty()
+    }
+
+    /// After a crease: each face of `paper` cut from one whose identity was
+    /// `before[f]` (a face keeps its handle for one half of a cut and the
+    /// other half is appended; `creases` are the cuts' chords, each joining
+    /// two halves of one face) is noted as cut from it, so that the halves
+    /// keep the order the face had.
+    pub fn note_cuts(&mut self, paper: &Paper, before: &[u64], creases: &[u32]) {
+        if self.order.is_empty() {
+            return;
+        }
+        // Union-find over the chords: each class holds one face that was there
+        // before, its smallest handle.
+        let mut root: Vec<usize> = (0..paper.faces.len()).collect();
+        fn find(root: &mut [usize], mut x: usize) -> usize {
+            while root[x] != x {
+                root[x] = root[root[x]];
+                x = root[x];
+            }
+            x
+        }
+        for &e in creases {
+            let [a, b] = paper.edges[e as usize].faces;
+            if b == crate::model::NO_FACE {
+                continue;
+            }
+            let (ra, rb) = (find(&mut root, a as usize), find(&mut root, b as usize));
+            root[ra.max(rb)] = ra.min(rb);
+        }
+        for (f, id) in face_identities(paper).into_iter().enumerate() {
+            let r = find(&mut root, f);
+            let Some(&old) = before.get(r) else { continue };
+            if id != old {
+                let at_solve = self.cut_from.get(&old).copied().unwrap_or(old);
+                self.cut_from.insert(id, at_solve);
+            }
+        }
+    }
 }
 

@@ -496,6 +496,8 @@ impl Folding {
     /// Goes back to snapshot bytes (taken by this paper: they decode).
     fn restore(&mut self, before: &[u8]) -> Result<(), OperationError> {
         let def = self.sheet.def;
+        // What the layer solver knows carries over: the paper goes back to the
+        // state before a gesture, to apply its record (or to refuse it).
         let cache = self.sheet.take_layer_cache();
         self.sheet = Sheet::new(decode_snapshot(before)?);
         self.sheet.def = def;

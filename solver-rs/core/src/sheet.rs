@@ -207,11 +207,19 @@ impl Sheet {
         if self.rotation.is_some() {
             return Err(SheetError::RotationState);
         }
-        let creases = split_faces_by_wedge(&mut self.paper, wedge);
+        Ok(self.cut(|paper| split_faces_by_wedge(paper, wedge)))
+    }
+
+    /// Makes the creases `split` cuts, the layer solver told which face
+    /// each half was cut from; the new creases.
+    fn cut(&mut self, split: impl FnOnce(&mut Paper) -> Vec<EdgeId>) -> Vec<EdgeId> {
+        let before = if self.layer_cache.has_order() { crate::layer_order::face_identities(&self.paper) } else { Vec::new() };
+        let creases = split(&mut self.paper);
         if !creases.is_empty() {
+            self.layer_cache.note_cuts(&self.paper, &before, &creases);
             self.rebuild_springs();
         }
-        Ok(creases)
+        creases
     }
 
     /// Creases along crease-pattern segments (a recorded fold line's replay).
@@ -219,11 +227,7 @@ impl Sheet {
         if self.rotation.is_some() {
             return Err(SheetError::RotationState);
         }
-        let creases = crate::split::split_faces_along_segments(&mut self.paper, segments);
-        if !creases.is_empty() {
-            self.rebuild_springs();
-        }
-        Ok(creases)
+        Ok(self.cut(|paper| crate::split::split_faces_along_segments(paper, segments)))
     }
 
     /// The axis rule of the paper's section 3.2: for a press at `point` on

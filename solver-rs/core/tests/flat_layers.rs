@@ -187,3 +187,83 @@ fn a_flap_turned_up_through_the_layer_above_it_is_refused_and_the_paper_stays() 
     layers_valid(&lifted.sheet.paper).unwrap();
 }
 
+
+/// The left edge folded over at x = 0.3 and the right edge at x = 0.7 (the
+/// left last, or the right): in the middle band 0.4 < x < 0.6 both flaps lie
+/// over the base, the one folded last on top, and no crease decides between
+/// the two.
+fn two_overlapping_flaps(left_last: bool) -> Folding {
+    let mut folding = Folding::default();
+    let (left, right) = (([0.3, 0.0], [0.3, 1.0], [0.1, 0.5]), ([0.7, 0.0], [0.7, 1.0], [0.9, 0.5]));
+    let (first, second) = if left_last { (right, left) } else { (left, right) };
+    for (a, b, press) in [first, second] {
+        common::crease_and_turn(&mut folding, a, b, press, PI);
+    }
+    folding
+}
+
+#[test]
+fn faces_that_did_not_move_keep_their_order_when_the_layers_no_longer_tell_it() {
+    let folding = two_overlapping_flaps(true);
+    let paper = &folding.sheet.paper;
+    layers_valid(paper).unwrap();
+    let middle = glam::DVec2::new(0.5, 0.5);
+    let stack = common::stack_at(paper, middle);
+    assert_eq!(stack.len(), 3, "two flaps over the base");
+    assert!(paper.face_cp_centroid(stack[0]).x < 0.3 && paper.face_cp_centroid(stack[1]).x > 0.7, "the left flap on top");
+    // The motion's layers lost (every face at 0): solved cold, the search's
+    // first choice puts the right flap on top — a valid order, not the one folded.
+    let mut lost = paper.clone();
+    for face in &mut lost.faces {
+        face.layer = 0;
+    }
+    let mut cold = lost.clone();
+    for (face, layer) in cold.faces.iter_mut().zip(tsuru_core::layer_order::solved_layers(&lost).unwrap().unwrap()) {
+        face.layer = layer;
+    }
+    assert_eq!(common::stack_at(&cold, middle)[0], stack[1], "cold, the free pair goes the search's way");
+    // The sheet's solver knows the order it solved last: nothing moved, so
+    // every pair keeps it.
+    let mut sheet = folding.sheet.clone();
+    sheet.paper = lost;
+    sheet.solve_layers().unwrap();
+    assert_eq!(common::stack_at(&sheet.paper, middle), stack);
+    let memo = sheet.layer_cache();
+    assert!(memo.carried > 0 && memo.decided == 0, "{memo:?}");
+    layers_valid(&sheet.paper).unwrap();
+}
+
+#[test]
+fn after_a_fold_only_the_pairs_with_a_face_that_moved_are_decided_anew() {
+    // The two flaps, then the bottom strip y < 0.2 folded up through every
+    // layer: the faces above y = 0.2 stay, their pairs carried.
+    let mut folding = two_overlapping_flaps(false);
+    // Each layer of a stack by the band of the sheet it is (a crease cuts faces, so handles change).
+    let bands = |paper: &tsuru_core::model::Paper| -> Vec<i32> {
+        common::stack_at(paper, glam::DVec2::new(0.5, 0.5)).into_iter().map(|f| (paper.face_cp_centroid(f).x * 3.0) as i32).collect()
+    };
+    let before = bands(&folding.sheet.paper);
+    let crease = folding.commit(&Gesture::Crease(top_line([-0.05, 0.2], [1.05, 0.2]))).unwrap();
+    assert!(crease.recorded.is_some());
+    folding.settle_finish();
+    let press = DVec3::new(0.5, 0.1, 0.0);
+    let f = common::top_face_at(&folding.sheet.paper, press.truncate());
+    let (hinges, _) = folding.hinges(f, press, false);
+    let edge = hinges.iter().find(|h| h.line.direction.y.abs() < 1e-9).expect("the line y = 0.2").edge;
+    // Turned on the sheet alone (a commit would make the fold again from its
+    // record, with every pair known from this first time).
+    let moving = folding.moving_faces(f, edge, Layers::All, true).unwrap();
+    let sign = tsuru_core::hinges::towards_viewer_sign(&folding.sheet.paper, edge, press);
+    let sheet = &mut folding.sheet;
+    sheet.begin_flap_rotation(f, edge, &moving).unwrap();
+    sheet.set_rotation(sign * PI).unwrap();
+    sheet.end_rotation().unwrap();
+    let paper = &sheet.paper;
+    layers_valid(paper).unwrap();
+    let memo = sheet.layer_cache();
+    // Above the strip: each flap over the base, and over each other, 3
+    // pairs; the strip's three faces moved, each now over or under the rest.
+    assert_eq!(memo.carried, 3, "{memo:?}");
+    assert!(memo.decided > 0, "{memo:?}");
+    assert_eq!(bands(paper), before, "the middle band's stack unchanged");
+}
