@@ -702,8 +702,17 @@ impl Folding {
             .ok_or_else(|| OperationError::new("no-gesture", "no rotation to end"))?;
         let recorded = match open.hinge {
             // Which way is towards the viewer is read from the paper before the turn.
-            Some(layers) => record_hinge_fold(&decode_snapshot(&open.before)?, open.face, open.edge, angle, layers)?,
-            None => record_fold(&self.sheet.paper, open.face, open.edge, angle)?,
+            Some(layers) => decode_snapshot(&open.before).and_then(|before| record_hinge_fold(&before, open.face, open.edge, angle, layers)),
+            None => record_fold(&self.sheet.paper, open.face, open.edge, angle),
+        };
+        // A turn that cannot be recorded is not kept: the log is the paper's whole story.
+        let recorded = match recorded {
+            Ok(recorded) => recorded,
+            Err(error) => {
+                self.restore(&open.before)?;
+                self.changed();
+                return Err(error);
+            }
         };
         self.commit_recorded(&open.before, &recorded)?;
         Ok(recorded)

@@ -132,3 +132,38 @@ fn settling_counts_calls_from_the_last_change_and_stops_at_rest() {
     assert_eq!(folding.settle_report().iterations, 0);
     assert!(!folding.settle_report().at_rest());
 }
+
+#[test]
+fn a_turn_that_cannot_be_recorded_leaves_the_paper_as_it_was() {
+    // The square creased at x = ½ and x = ¾, the second crease then moved to
+    // 5·10⁻⁷ from the first (as a decoded state may have it): the sliver
+    // between them turns, but no point of the recording grid lies inside it.
+    let (mut folding, _, _) = creased();
+    folding.commit(&Gesture::Crease(Wedge::Orthographic { a: DVec3::new(0.75, -1.0, 5.0), b: DVec3::new(0.75, 2.0, 5.0), view: DVec3::NEG_Z })).unwrap();
+    folding.settle_finish();
+    let mut paper = folding.sheet.paper.clone();
+    let moved: Vec<u32> = (0..paper.cp.len() as u32).filter(|&v| (paper.cp[v as usize].x - 0.75).abs() < 1e-9).collect();
+    assert_eq!(moved.len(), 2);
+    for v in moved {
+        paper.cp[v as usize].x = 0.5 + 5e-7;
+        paper.pos[v as usize].x = 0.5 + 5e-7;
+    }
+    let mut folding = Folding::from_snapshot(&snapshot::encode(&paper)).unwrap();
+    let paper = &folding.sheet.paper;
+    let sliver = (0..paper.faces.len() as u32).find(|&f| (paper.face_cp_centroid(f).x - 0.5).abs() < 1e-6).expect("the sliver");
+    let edge = paper.faces[sliver as usize]
+        .edges
+        .iter()
+        .copied()
+        .find(|&e| paper.edges[e as usize].is_crease() && paper.cp[paper.edges[e as usize].a as usize].x > 0.5)
+        .expect("the sliver's right crease");
+    assert!(record_fold(paper, sliver, edge, 1.0).is_err(), "the turn cannot be recorded");
+    let before = snapshot::encode(paper);
+    folding.begin_rotation(sliver, edge).unwrap();
+    folding.set_rotation(1.0).unwrap();
+    let error = folding.end_rotation().unwrap_err();
+    assert_eq!(error.reason, "too-thin");
+    assert!(!folding.gesture_open());
+    folding.settle_finish();
+    assert_eq!(snapshot::encode(&folding.sheet.paper), before, "no fold kept that the log does not have");
+}
