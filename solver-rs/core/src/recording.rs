@@ -506,6 +506,24 @@ impl Folding {
         Ok(())
     }
 
+    /// Whether the paper an operation left is exact: every spring within
+    /// the settling tolerance, once settled within the settling's budget
+    /// (`SETTLE`: a rigid fold is exact at once, a fold the springs carry
+    /// settles in a few calls). Paper that stays stretched (creases given
+    /// angles that do not fit together, a face turned against the creases
+    /// that hold it) is refused, never committed.
+    fn exact(&mut self) -> Result<(), OperationError> {
+        if self.sheet.max_spring_error() <= SETTLE.tolerance {
+            return Ok(());
+        }
+        self.changed();
+        if self.settle_finish().settled {
+            Ok(())
+        } else {
+            Err(SheetError::Stretches.into())
+        }
+    }
+
     // ---------------------------------------------------------- settling
 
     /// One call into the solver (none when at rest).
@@ -599,7 +617,7 @@ impl Folding {
     /// (the paper left as `before`) when it cannot be applied.
     fn commit_recorded(&mut self, before: &[u8], recorded: &Operation) -> Result<u32, OperationError> {
         self.restore(before)?;
-        let applied = self.apply(recorded);
+        let applied = self.apply(recorded).and_then(|applied| self.exact().map(|()| applied));
         if applied.is_err() {
             self.restore(before)?;
         }

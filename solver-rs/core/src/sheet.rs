@@ -26,6 +26,11 @@ pub enum SheetError {
     /// The fold leaves the paper flat, but no order of its layers exists:
     /// these two faces would have to pass through each other.
     Blocked { faces: (FaceId, FaceId) },
+    /// One crease given two different angles at once.
+    Contradictory { edge: EdgeId },
+    /// The springs could not follow the fold within its budget: the paper
+    /// would have to stretch (a face turned against the creases that hold it).
+    Stretches,
 }
 
 impl SheetError {
@@ -37,6 +42,8 @@ impl SheetError {
             SheetError::RotationState => "rotation-state",
             SheetError::NotFinite => "not-finite",
             SheetError::Blocked { .. } => "blocked",
+            SheetError::Contradictory { .. } => "contradictory",
+            SheetError::Stretches => "stretches",
         }
     }
 }
@@ -63,6 +70,8 @@ impl std::fmt::Display for SheetError {
             SheetError::NotAnAxis => "the edge is not a crease of that face",
             SheetError::RotationState => "a rotation must be begun before it is set, and ended before anything else",
             SheetError::NotFinite => "an argument is not a finite number",
+            SheetError::Stretches => "the paper cannot follow that fold without stretching",
+            SheetError::Contradictory { edge } => return write!(f, "crease {edge} is given two different angles"),
             SheetError::Blocked { faces } => {
                 return write!(
                     f,
@@ -73,6 +82,13 @@ impl std::fmt::Display for SheetError {
         })
     }
 }
+
+/// The most solver iterations one increment of [`Sheet::rotate_face`] may
+/// take: a fold the springs can follow settles an increment in a few (the
+/// flap moves rigidly; Gauss–Newton converges in a handful), while one that
+/// would stretch the paper used the whole 10,000 of `SolverDef`'s budget at
+/// every increment (1.3 s on 8 faces, 18.8 s seen on 7).
+const ROTATE_STEP_ITERATIONS: u32 = 1000;
 
 /// A live flap's turn is checked for contact at least this often (radians):
 /// a face of a few hundredths of the sheet is not passed through between
@@ -669,6 +685,7 @@ impl Sheet {
         if !angle.is_finite() || !max_step.is_finite() || max_step <= 0.0 {
             return Err(SheetError::NotFinite);
         }
+        let before = self.paper.clone();
         self.begin_rotation(f, e)?;
         let steps = ((angle.abs() / max_step).ceil() as u32).max(1);
         let mut report = SolveReport {
@@ -676,12 +693,20 @@ impl Sheet {
             max_error: 0.0,
             settled: true,
         };
+        // Each increment has a budget; paper that cannot follow within it
+        // (a face turned against creases that hold it) is not stretched further.
+        let budget = self.def.max_iterations.min(ROTATE_STEP_ITERATIONS);
         for k in 1..=steps {
             self.set_rotation(angle * f64::from(k) / f64::from(steps))?;
-            let step = self.relax(self.def.max_iterations, self.def.tolerance);
+            let step = self.relax(budget, self.def.tolerance);
             report.iterations += step.iterations;
             report.max_error = step.max_error;
             report.settled = step.settled;
+            if !step.settled {
+                self.rotation = None;
+                self.paper = before;
+                return Err(SheetError::Stretches);
+            }
         }
         self.end_rotation()?;
         Ok(report)
@@ -782,6 +807,7 @@ impl Sheet {
         let pi = std::f64::consts::PI;
         let start: Vec<f64> = self.paper.edges.iter().map(|e| kinematics::snapped(e.fold_angle)).collect();
         let mut end = start.clone();
+        let mut given = vec![false; end.len()];
         for &(e, angle) in targets {
             let edge = self.paper.edges.get(e as usize).ok_or(SheetError::NoSuchEdge)?;
             if !edge.is_crease() {
@@ -790,7 +816,11 @@ impl Sheet {
             if !angle.is_finite() || angle.abs() > pi + 1e-9 {
                 return Err(SheetError::NotFinite);
             }
-            end[e as usize] = angle.clamp(-pi, pi);
+            let angle = angle.clamp(-pi, pi);
+            if std::mem::replace(&mut given[e as usize], true) && end[e as usize] != angle {
+                return Err(SheetError::Contradictory { edge: e });
+            }
+            end[e as usize] = angle;
         }
         Ok((start, end))
     }

@@ -167,3 +167,41 @@ fn a_turn_that_cannot_be_recorded_leaves_the_paper_as_it_was() {
     folding.settle_finish();
     assert_eq!(snapshot::encode(&folding.sheet.paper), before, "no fold kept that the log does not have");
 }
+
+fn line_from_above(a: [f64; 2], b: [f64; 2]) -> Gesture {
+    Gesture::Crease(Wedge::Orthographic { a: DVec3::new(a[0], a[1], 5.0), b: DVec3::new(b[0], b[1], 5.0), view: DVec3::NEG_Z })
+}
+
+#[test]
+fn a_fold_the_springs_cannot_follow_is_refused_and_the_paper_stays_as_it_was() {
+    // Found by the sequence fuzzer (examples/fuzz_sequences.rs): two crossing
+    // fold lines, one flap folded over, then a face turned over about a
+    // crease that the folded flap holds. Before, the springs stretched the
+    // paper for 10,000 iterations at each of the fold's increments and the
+    // stretched state was committed.
+    let mut folding = Folding::default();
+    folding.commit(&line_from_above([0.9042153707615284, -0.013248387441799542], [-0.10043380479199364, 0.8622145475905849])).unwrap();
+    folding.commit(&line_from_above([0.5926395293866642, 0.55777813137013], [0.6814800519147706, -0.17577206996988684])).unwrap();
+    folding.commit(&Gesture::Rotate { face: 0, edge: 6, angle: PI }).unwrap();
+    folding.settle_finish();
+    assert!(folding.sheet.max_spring_error() <= SETTLE.tolerance);
+    let before = snapshot::encode(&folding.sheet.paper);
+    let error = folding.commit(&Gesture::Rotate { face: 1, edge: 9, angle: PI }).unwrap_err();
+    assert_eq!(error.reason, "stretches", "{error:?}");
+    assert!(error.message.contains("stretch"));
+    folding.settle_finish();
+    assert_eq!(snapshot::encode(&folding.sheet.paper), before);
+}
+
+#[test]
+fn a_crease_given_two_angles_at_once_is_refused() {
+    let (folding, face, edge) = creased();
+    let mut sheet = folding.sheet.clone();
+    let before = snapshot::encode(&sheet.paper);
+    let error = sheet.fold_creases(face, &[(edge, 0.74), (edge, PI / 2.0), (edge, -1.91)]).unwrap_err();
+    assert_eq!(error, tsuru_core::sheet::SheetError::Contradictory { edge });
+    assert_eq!(snapshot::encode(&sheet.paper), before, "nothing changed");
+    // The same angle twice says one thing.
+    sheet.fold_creases(face, &[(edge, PI / 2.0), (edge, PI / 2.0)]).unwrap();
+    assert!((sheet.paper.edges[edge as usize].fold_angle - PI / 2.0).abs() < 1e-9);
+}
