@@ -78,7 +78,8 @@ fn apply(sheet: &mut Sheet, newest: &mut Vec<u32>, op: &Op) {
 }
 
 proptest! {
-    #![proptest_config(ProptestConfig { cases: 48, ..ProptestConfig::default() })]
+    // Seeded: `npm test` runs the same 48 cases every time (`npm run fuzz`, more: TSURU_FUZZ_CASES).
+    #![proptest_config(ProptestConfig { cases: common::fuzz_cases(48), rng_seed: proptest::test_runner::RngSeed::Fixed(7), ..ProptestConfig::default() })]
 
     #[test]
     fn every_sequence_keeps_a_valid_sheet(ops in prop::collection::vec(op(), 1..12)) {

@@ -331,3 +331,10 @@ pub fn petal_fold_back(folding: &mut Folding) {
     folding.commit(&Gesture::Recorded(op)).unwrap();
     folding.settle_finish();
 }
+
+/// How many cases a property test runs: `default` in `npm test`, or
+/// `TSURU_FUZZ_CASES` (the longer run of `npm run fuzz`).
+#[allow(dead_code)]
+pub fn fuzz_cases(default: u32) -> u32 {
+    std::env::var("TSURU_FUZZ_CASES").ok().and_then(|n| n.parse().ok()).unwrap_or(default)
+}
