@@ -90,6 +90,13 @@ impl std::fmt::Display for SheetError {
 /// every increment (1.3 s on 8 faces, 18.8 s seen on 7).
 const ROTATE_STEP_ITERATIONS: u32 = 1000;
 
+/// A collapse whose creases' angles leave some spring stretched by more than
+/// this (relative) is refused at once: angles that fit together leave only
+/// the grid's rounding (the gallery crane's collapses: below 10⁻⁵), angles
+/// that do not tear faces apart by far more; settling such paper for its
+/// whole budget took 130 ms on 4 faces before it was refused all the same.
+const TORN: f64 = 1e-2;
+
 /// A live flap's turn is checked for contact at least this often (radians):
 /// a face of a few hundredths of the sheet is not passed through between
 /// two checks of a flap as long as the sheet.
@@ -774,6 +781,12 @@ impl Sheet {
             |g, h| 0.5 * (thickness[g as usize] + thickness[h as usize]),
         );
         self.paper.pos = kinematics::moved_positions(&self.paper, &motions);
+        // Angles that do not fit together tear the faces apart where two
+        // walks of the kinematics meet: no settling makes that paper.
+        if self.network.max_relative_error(&self.paper.pos) > TORN {
+            self.paper = before;
+            return Err(SheetError::Stretches);
+        }
         for (edge, &angle) in self.paper.edges.iter_mut().zip(&end) {
             if edge.is_crease() {
                 edge.fold_angle = angle;

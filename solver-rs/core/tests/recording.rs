@@ -205,3 +205,25 @@ fn a_crease_given_two_angles_at_once_is_refused() {
     sheet.fold_creases(face, &[(edge, PI / 2.0), (edge, PI / 2.0)]).unwrap();
     assert!((sheet.paper.edges[edge as usize].fold_angle - PI / 2.0).abs() < 1e-9);
 }
+
+#[test]
+fn a_collapse_whose_angles_do_not_fit_together_is_refused_at_once() {
+    // Both diagonals: four creases meet at the centre. The bottom triangle's
+    // two creases turned a quarter each cannot be (each diagonal would fold
+    // alone): the faces tear apart where the kinematics' walks meet.
+    let mut folding = Folding::default();
+    folding.commit(&line_from_above([0.0, 0.0], [1.0, 1.0])).unwrap();
+    folding.commit(&line_from_above([1.0, 0.0], [0.0, 1.0])).unwrap();
+    folding.settle_finish();
+    let mut sheet = folding.sheet.clone();
+    let paper = &sheet.paper;
+    let fixed = paper.face_at_cp(DVec2::new(0.5, 0.1)).unwrap();
+    let both: Vec<(u32, f64)> = paper.faces[fixed as usize].edges.iter().copied().filter(|&e| paper.edges[e as usize].is_crease()).map(|e| (e, PI / 2.0)).collect();
+    assert_eq!(both.len(), 2);
+    let before = snapshot::encode(paper);
+    assert_eq!(sheet.fold_creases(fixed, &both).unwrap_err(), tsuru_core::sheet::SheetError::Stretches);
+    assert_eq!(snapshot::encode(&sheet.paper), before, "nothing changed");
+    // One of them alone folds the sheet along its diagonal: that fits.
+    sheet.fold_creases(fixed, &both[..1]).unwrap();
+    assert!(sheet.max_spring_error() < 1e-9);
+}
