@@ -165,10 +165,12 @@ fn a_collapse_replays_bit_identically_and_from_a_snapshot() {
 }
 
 #[test]
-fn angles_that_do_not_close_up_are_left_to_the_springs() {
+fn angles_that_do_not_close_up_are_refused_and_change_nothing() {
     // Two creases at the centre folded and the other six flat: no rigid
-    // state has that (a vertex needs at least three creases folded).
+    // state has that (a vertex needs at least three creases folded). Left
+    // to the springs, it stayed stretched (issue 12: never committed).
     let mut sheet = waterbomb_creases();
+    let before = sheet.paper.clone();
     let targets = targets(
         &sheet,
         &[
@@ -177,16 +179,9 @@ fn angles_that_do_not_close_up_are_left_to_the_springs() {
         ],
     );
     assert_eq!(targets.len(), 2);
-    sheet
-        .fold_creases(face_at(&sheet, [0.35, 0.15]), &targets)
-        .unwrap();
-    assert!(
-        sheet.max_spring_error() > 1e-3,
-        "error {} {:?}",
-        sheet.max_spring_error(),
-        sheet.paper.pos
-    );
-    assert!(sheet.paper.pos.iter().all(|p| p.is_finite()));
+    let error = sheet.fold_creases(face_at(&sheet, [0.35, 0.15]), &targets).unwrap_err();
+    assert_eq!(error, tsuru_core::sheet::SheetError::Stretches);
+    assert_eq!(sheet.paper, before);
 }
 
 #[test]
