@@ -14,8 +14,8 @@
 // them reads exactly as it always did.
 //
 // Decoding trusts nothing: a strict pattern and a length cap on the text, a
-// cap on the inflated size, bounds on every count, then every field checked
-// by a valibot schema. Whatever the input, the result is a log or a
+// cap on the inflated size, one deflate stream with nothing after it, bounds
+// on every count, then every field checked by a valibot schema. Whatever the input, the result is a log or a
 // `ShareLinkError` with a message for the user — never a throw of another
 // kind, and never a hang (every loop is bounded by the input's length).
 
@@ -388,16 +388,39 @@ export function decodeShareFragment(linkOrFragment: string): RecordedOperation[]
   if (!match) throw new ShareLinkError('not-a-link');
   const version = Number(match[1]);
   if (version > SHARE_FORMAT_VERSION) throw new ShareLinkError('unknown-version');
+  // Format 1 is the only one so far; a later format dispatches on `version` here.
+  return decodeLog(inflateWhole(fromBase64Url(match[2]!)));
+}
+
+/** The bytes of a raw deflate stream, at most `MAX_INFLATED_BYTES` of them. */
+function inflateCapped(deflated: Uint8Array): Uint8Array {
+  // One byte more than allowed: a log that fills it is too large. (With a
+  // buffer of its own, fflate stops once the buffer is full.)
+  return inflateSync(deflated, { out: new Uint8Array(MAX_INFLATED_BYTES + 1) });
+}
+
+/**
+ * The log's bytes from the link's: one whole deflate stream and nothing
+ * after it. fflate stops at the stream's last block and ignores what follows
+ * (it does not say how much it read: fflate#221), so a link pasted twice
+ * would open as one. A deflate stream is a prefix code, so the stream ends
+ * before the last byte exactly when the input without that byte still
+ * inflates (inflateSync throws "unexpected EOF" on a stream cut short).
+ */
+function inflateWhole(deflated: Uint8Array): Uint8Array {
   let inflated: Uint8Array;
   try {
-    // One byte more than allowed: a log that fills it is too large.
-    const out = new Uint8Array(MAX_INFLATED_BYTES + 1);
-    inflated = inflateSync(fromBase64Url(match[2]!), { out });
-  } catch (error) {
-    if (error instanceof ShareLinkError) throw error;
+    inflated = inflateCapped(deflated);
+  } catch {
     throw new ShareLinkError('corrupt', 'cannot inflate');
   }
   if (inflated.length > MAX_INFLATED_BYTES) throw new ShareLinkError('too-large');
-  // Format 1 is the only one so far; a later format dispatches on `version` here.
-  return decodeLog(inflated);
+  let endsEarly = true;
+  try {
+    inflateCapped(deflated.subarray(0, -1));
+  } catch {
+    endsEarly = false;
+  }
+  if (endsEarly) throw new ShareLinkError('corrupt', 'bytes after the end');
+  return inflated;
 }
