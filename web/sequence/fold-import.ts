@@ -7,8 +7,12 @@
 //   ready to fold by hand: its mountain, valley, flat and unassigned edges
 //   become creases; boundary edges are the sheet's outline.
 //
-// Files are untrusted: the parts used are checked by a valibot schema, sizes
-// are capped, and every refusal is a `FoldFileError` with a message.
+// Files are untrusted. Before the JSON is parsed, its text is measured: a
+// file nested too deep, with a list (or object) of too many entries, or too
+// many lists and objects in all, is refused before anything is made of its
+// entries. Then the parts used are checked by a valibot schema (stopping at
+// the first problem: no list of a million issues), and every refusal is a
+// `FoldFileError` with a message.
 
 import * as v from 'valibot';
 import type { RecordedOperation } from './recorded-operation';
@@ -18,6 +22,16 @@ import { MAX_SEGMENTS as MAX_LINK_SEGMENTS, ShareLinkError, validateLog } from '
 export const MAX_FOLD_FILE_LENGTH = 8 << 20;
 /** Most crease edges a crease pattern may have (the solver's import cap). */
 export const MAX_PATTERN_EDGES = 4_000;
+/**
+ * Most entries one list (or object) of a file may have. Tsuru's own longest
+ * list is a crease pattern's segments in its log (4 × 20,000 numbers); the
+ * crane's export has none longer than 1,052.
+ */
+export const MAX_FOLD_LIST_ENTRIES = 100_000;
+/** Deepest nesting of lists and objects (Tsuru writes 5: a frame's face's vertices). */
+export const MAX_FOLD_NESTING = 16;
+/** Most lists and objects in all (the crane's export has 16,000 in 220 kB: an 8 MB file of its kind, 600,000). */
+export const MAX_FOLD_CONTAINERS = 1 << 20;
 /** Where Tsuru writes the operation log. */
 export const OPS_KEY = 'tsuru:ops';
 /** Where Tsuru wrote it before; still read. */
@@ -49,9 +63,39 @@ const foldSchema = v.looseObject({
   frame_classes: v.optional(v.array(v.string())),
 });
 
+const [QUOTE, BACKSLASH, COMMA] = ['"', '\\', ','].map((c) => c.charCodeAt(0));
+const OPENERS = new Set(['[', '{'].map((c) => c.charCodeAt(0)));
+const CLOSERS = new Set([']', '}'].map((c) => c.charCodeAt(0)));
+
+/**
+ * Refuses, from the text alone, JSON too deep, with a list or object of too
+ * many entries, or with too many of them: JSON.parse would make a value of
+ * every entry first. One pass, with a count per open level (at most
+ * `MAX_FOLD_NESTING`). Text that is not JSON gets through: JSON.parse
+ * refuses it next.
+ */
+function checkJsonShape(text: string): void {
+  const commas: number[] = []; // per open list or object, the commas met so far
+  let containers = 0;
+  for (let i = 0; i < text.length; i++) {
+    const c = text.charCodeAt(i);
+    if (c === QUOTE) {
+      for (i++; i < text.length && text.charCodeAt(i) !== QUOTE; i++) if (text.charCodeAt(i) === BACKSLASH) i++;
+    } else if (OPENERS.has(c)) {
+      if (++containers > MAX_FOLD_CONTAINERS) throw new FoldFileError('This file has more lists than a fold Tsuru opens.');
+      if (commas.push(0) > MAX_FOLD_NESTING) throw new FoldFileError('This file is nested deeper than a FOLD file is.');
+    } else if (CLOSERS.has(c)) {
+      commas.pop();
+    } else if (c === COMMA && commas.length > 0 && ++commas[commas.length - 1]! >= MAX_FOLD_LIST_ENTRIES) {
+      throw new FoldFileError(`This file has a list of more than ${MAX_FOLD_LIST_ENTRIES.toLocaleString('en')} entries, more than a fold Tsuru opens has.`);
+    }
+  }
+}
+
 /** Opens the text of a .fold file. Throws only FoldFileError. */
 export function openFoldFile(text: string): OpenedFold {
   if (text.length > MAX_FOLD_FILE_LENGTH) throw new FoldFileError('This file is too large to be a fold Tsuru can open.');
+  checkJsonShape(text);
   let json: unknown;
   try {
     json = JSON.parse(text);
@@ -62,7 +106,7 @@ export function openFoldFile(text: string): OpenedFold {
     throw new FoldFileError('This file is not a FOLD file.');
   }
   const record = json as Record<string, unknown>;
-  const parsed = v.safeParse(foldSchema, json);
+  const parsed = v.safeParse(foldSchema, json, { abortEarly: true });
   if (!parsed.success) throw new FoldFileError(`This FOLD file is damaged (${parsed.issues[0]?.message ?? 'bad field'}).`);
   const fold = parsed.output;
   // A frame's title names the model only in a file of one frame; in one of

@@ -71,8 +71,10 @@ const finite = v.pipe(v.number(), v.finite(), v.minValue(-1e3), v.maxValue(1e3))
 const point2 = v.tuple([unit, unit]);
 const point3 = v.tuple([finite, finite, finite]);
 
-/** x0, y0, x1, y1 per segment, on the sheet; at least one. */
+/** x0, y0, x1, y1 per segment, on the sheet; at least one. (Every list is measured before its entries are checked.) */
 const segments = v.pipe(
+  v.array(v.unknown()),
+  v.maxLength(4 * MAX_SEGMENTS, 'too many creases'),
   v.array(unit),
   v.check((s) => s.length > 0 && s.length % 4 === 0, 'segments come in fours'),
 );
@@ -105,7 +107,7 @@ const operationSchema = v.variant('kind', [
       kind: v.literal('collapse'),
       face: point2,
       segments,
-      angles: v.array(angle),
+      angles: v.pipe(v.array(v.unknown()), v.maxLength(MAX_SEGMENTS, 'too many creases'), v.array(angle)),
     }),
     v.check((op) => op.angles.length * 4 === op.segments.length, 'one angle per segment'),
   ),
@@ -123,8 +125,9 @@ const operationSchema = v.variant('kind', [
 ]);
 
 const logSchema = v.pipe(
+  v.array(v.unknown()),
+  v.maxLength(MAX_OPERATIONS, 'too many steps'),
   v.array(operationSchema),
-  v.maxLength(MAX_OPERATIONS),
   v.check(
     (ops) => ops.reduce((n, op) => n + ('segments' in op ? op.segments.length / 4 : 0), 0) <= MAX_SEGMENTS,
     'too many creases',
@@ -134,7 +137,8 @@ const logSchema = v.pipe(
 
 /** Checks a decoded (or any other untrusted) log. */
 export function validateLog(value: unknown): RecordedOperation[] {
-  const result = v.safeParse(logSchema, value);
+  // The first problem is enough (a log of a million bad entries would make a million issues).
+  const result = v.safeParse(logSchema, value, { abortEarly: true });
   if (!result.success) throw new ShareLinkError('invalid', result.issues[0]?.message);
   return result.output as RecordedOperation[];
 }
