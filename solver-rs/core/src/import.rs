@@ -28,7 +28,7 @@ pub enum ImportError {
     NotConvex,
     /// A crease ends in the middle of a face.
     LooseEnd,
-    /// More segments than Tsuru opens.
+    /// More segments, or more crossings, than Tsuru opens.
     TooLarge,
 }
 
@@ -37,7 +37,7 @@ impl std::fmt::Display for ImportError {
         f.write_str(match self {
             ImportError::OutsideSheet => "the crease pattern reaches outside the square sheet",
             ImportError::NotConvex => "the crease pattern has a face that is not convex, which Tsuru cannot fold",
-            ImportError::TooLarge => "the crease pattern has more creases than Tsuru opens",
+            ImportError::TooLarge => "the crease pattern has more creases, or more crossings, than Tsuru opens",
             ImportError::LooseEnd => "a crease of the pattern ends in the middle of a face, which Tsuru cannot fold",
         })
     }
@@ -45,6 +45,17 @@ impl std::fmt::Display for ImportError {
 
 /// Most segments a pattern may have (the crossing search is quadratic).
 pub const MAX_SEGMENTS: usize = 4_000;
+
+/// Most cuts (a point where a segment meets another, counted on each
+/// segment it lies on) a pattern may have. A crossing is two cuts and, at a
+/// point of its own, adds one vertex and two edges: one face (F = E − V + 1).
+/// So a pattern with more cuts has more faces than the model takes
+/// (`MAX_FACES`), by half this bound less its crossings that share a point
+/// (a grid's lines meet four at a point, hence the room); and everything after
+/// the crossing search works on the cuts. Counted as they are found: random
+/// long segments (3,000 of them cross a million times) are refused at the
+/// crossing search, not after tracing a million faces.
+pub const MAX_CUTS: usize = 4 * crate::settle::MAX_FACES;
 
 /// Merges points within `MERGE` of each other, on a hashed grid.
 struct PointSet {
@@ -91,7 +102,11 @@ pub fn paper_from_crease_pattern(segments: &[[DVec2; 2]]) -> Result<Paper, Impor
 
     // 1. Every segment is cut at every point of another that it passes through.
     let mut cuts: Vec<Vec<f64>> = vec![vec![0.0, 1.0]; all.len()];
+    let mut cut_count = 0;
     for i in 0..all.len() {
+        if cut_count > MAX_CUTS {
+            return Err(ImportError::TooLarge);
+        }
         let [p, q] = all[i];
         let d = q - p;
         let length2 = d.length_squared();
@@ -105,6 +120,7 @@ pub fn paper_from_crease_pattern(segments: &[[DVec2; 2]]) -> Result<Paper, Impor
                 let t = (end - p).dot(d) / length2;
                 if t > 0.0 && t < 1.0 && (p + d * t).distance(end) <= MERGE {
                     cuts[i].push(t);
+                    cut_count += 1;
                 }
             }
             // A proper crossing.
@@ -114,6 +130,7 @@ pub fn paper_from_crease_pattern(segments: &[[DVec2; 2]]) -> Result<Paper, Impor
                 let u = (r - p).perp_dot(d) / denominator;
                 if t > 0.0 && t < 1.0 && u > 0.0 && u < 1.0 {
                     cuts[i].push(t);
+                    cut_count += 1;
                 }
             }
         }
