@@ -89,11 +89,24 @@ export function parseKioskOptions(search: string): ParsedOptions {
   return { options, warnings };
 }
 
+/** Most entries of a comma-separated option read (an address typed by hand has a few; the rest are left out, with one warning). */
+export const MAX_OPTION_ENTRIES = 32;
+
+/** The non-empty entries of a comma-separated option, at most MAX_OPTION_ENTRIES of them. */
+function entriesOf(name: string, raw: string, warnings: string[]): string[] {
+  const pieces = raw.split(',', MAX_OPTION_ENTRIES + 1);
+  if (pieces.length > MAX_OPTION_ENTRIES) {
+    warnings.push(`${name}: more than ${MAX_OPTION_ENTRIES} entries; only the first ${MAX_OPTION_ENTRIES} are read.`);
+    pieces.length = MAX_OPTION_ENTRIES;
+  }
+  return pieces.map((e) => e.trim()).filter((e) => e !== '');
+}
+
 function parseModels(raw: string | null, warnings: string[]): GalleryModel[] {
   const all = [...galleryModels];
   if (raw === null) return all;
   const models: GalleryModel[] = [];
-  for (const name of raw.split(',').map((n) => n.trim().toLowerCase()).filter((n) => n !== '')) {
+  for (const name of entriesOf('models', raw, warnings).map((n) => n.toLowerCase())) {
     if ((galleryModels as readonly string[]).includes(name)) {
       if (!models.includes(name as GalleryModel)) models.push(name as GalleryModel);
     } else {
@@ -124,7 +137,7 @@ export function parseKeys(raw: string | null, warnings: string[] = []): KeyMap {
   if (raw === null) return { ...defaultKeys };
   const explicit = new Map<KioskCommand, KeyName>();
   const taken = new Set<KeyName>();
-  for (const entry of raw.split(',').map((e) => e.trim()).filter((e) => e !== '')) {
+  for (const entry of entriesOf('keys', raw, warnings)) {
     const match = /^([a-z]+):(.+)$/i.exec(entry);
     const command = match?.[1]?.toLowerCase();
     const key = match?.[2] === ' ' ? 'space' : match?.[2]?.trim().toLowerCase();

@@ -6,8 +6,11 @@
 import * as v from 'valibot';
 import type { SyncKeyValueStore } from '../sequence/autosave';
 import type { RecordedOperation } from '../sequence/recorded-operation';
+import { validateLog } from '../sequence/share-link';
 
 export const VISITOR_FOLDS_KEY = 'visitor-folds';
+/** Where entries of the list that do not read are kept (for the operator), instead of being saved over. */
+export const UNREADABLE_FOLDS_KEY = 'visitor-folds-unreadable';
 
 export interface VisitorFold {
   id: string;
@@ -16,9 +19,18 @@ export interface VisitorFold {
   operations: RecordedOperation[];
 }
 
-const listSchema = v.array(
-  v.object({ id: v.string(), startedAt: v.number(), savedAt: v.number(), operations: v.array(v.unknown()) }),
-);
+const foldSchema = v.object({ id: v.pipe(v.string(), v.maxLength(64)), startedAt: v.number(), savedAt: v.number(), operations: v.unknown() });
+
+/** One fold of the stored list, checked as a link's log is; null when it does not read. */
+function readFold(entry: unknown): VisitorFold | null {
+  const parsed = v.safeParse(foldSchema, entry, { abortEarly: true });
+  if (!parsed.success) return null;
+  try {
+    return { ...parsed.output, operations: validateLog(parsed.output.operations) };
+  } catch {
+    return null;
+  }
+}
 
 export class VisitorFolds {
   constructor(
@@ -27,22 +39,48 @@ export class VisitorFolds {
     private readonly now: () => number = Date.now,
   ) {}
 
-  /** The folds kept, oldest first; an unreadable list reads as empty (and is replaced on the next save). */
+  /** The folds kept, oldest first; those that do not read are left out (and kept aside on the next save). */
   list(): VisitorFold[] {
-    try {
-      const parsed = v.safeParse(listSchema, this.store.get(VISITOR_FOLDS_KEY));
-      return parsed.success ? (parsed.output as VisitorFold[]) : [];
-    } catch {
-      return [];
-    }
+    return this.read().folds;
   }
 
-  /** Saves a session's fold (replacing its earlier save); an empty fold is not kept. */
+  /** The stored list: the entries that read, and the rest (the whole value when it is not a list). */
+  private read(): { folds: VisitorFold[]; unreadable: unknown[] } {
+    let raw: unknown;
+    try {
+      raw = this.store.get(VISITOR_FOLDS_KEY);
+    } catch {
+      return { folds: [], unreadable: [] };
+    }
+    if (raw === undefined || raw === null) return { folds: [], unreadable: [] };
+    // The list is never longer than `keep`: a longer one is not ours, and is kept whole.
+    if (!Array.isArray(raw) || raw.length > this.keep) return { folds: [], unreadable: [raw] };
+    const folds: VisitorFold[] = [];
+    const unreadable: unknown[] = [];
+    for (const entry of raw) {
+      const fold = readFold(entry);
+      if (fold) folds.push(fold);
+      else unreadable.push(entry);
+    }
+    return { folds, unreadable };
+  }
+
+  /**
+   * Saves a session's fold (replacing its earlier save); an empty fold is not
+   * kept. Entries of the list that do not read are moved under
+   * UNREADABLE_FOLDS_KEY first; when they cannot be, nothing is written.
+   */
   save(id: string, startedAt: number, operations: readonly RecordedOperation[]): void {
-    const others = this.list().filter((fold) => fold.id !== id);
+    const { folds: stored, unreadable } = this.read();
+    const others = stored.filter((fold) => fold.id !== id);
     const folds =
       operations.length > 0 ? [...others, { id, startedAt, savedAt: this.now(), operations: [...operations] }] : others;
     try {
+      if (unreadable.length > 0) {
+        const aside = this.store.get(UNREADABLE_FOLDS_KEY);
+        this.store.set(UNREADABLE_FOLDS_KEY, [...(Array.isArray(aside) ? aside : aside === undefined ? [] : [aside]), ...unreadable].slice(-this.keep));
+        console.warn(`${unreadable.length} stored visitor fold(s) could not be read; kept under ${UNREADABLE_FOLDS_KEY}`);
+      }
       this.store.set(VISITOR_FOLDS_KEY, folds.slice(-this.keep));
     } catch (error) {
       console.warn('the visitor fold could not be saved', error);

@@ -5,8 +5,10 @@
 // entries past `position` are the redo steps): the state is a deterministic
 // function of the log, so a replay restores it bit for bit, and the record
 // stays small. Writes are debounced and flushed when the page is hidden or
-// closed. A record that does not validate is never thrown away: it is kept
-// under a backup key and the app starts on a fresh sheet with a message.
+// closed. A record that does not validate, or does not replay, is never
+// thrown away: it is kept under a backup key and the app starts on a fresh
+// sheet with a message; when it cannot be kept there, nothing is saved over
+// it (the message says so).
 
 import * as v from 'valibot';
 import type { RecordedOperation } from './recorded-operation';
@@ -54,6 +56,8 @@ export class Autosave {
   private pending: SavedSession | null = null;
   private timer: ReturnType<typeof setTimeout> | null = null;
   private writing: Promise<void> = Promise.resolve();
+  /** An unreadable record that could not be backed up is still under SESSION_KEY: no save may write over it. */
+  private guardingUnreadable = false;
 
   constructor(
     private readonly store: KeyValueStore,
@@ -65,6 +69,7 @@ export class Autosave {
 
   /** Schedules a save of this session (the latest one wins). */
   save(session: SavedSession): void {
+    if (this.guardingUnreadable) return;
     this.pending = { operations: [...session.operations], position: session.position };
     if (this.timer !== null) clearTimeout(this.timer);
     this.timer = setTimeout(() => void this.flush(), this.debounceMs);
@@ -113,9 +118,27 @@ export class Autosave {
       if (record.position > operations.length) throw new Error('position past the end of the log');
       return { kind: 'restored', session: { operations, position: record.position } };
     } catch (error) {
-      await this.store.set(BROKEN_KEY, raw);
       const detail = error instanceof Error ? error.message : String(error);
-      return { kind: 'unreadable', message: `The fold saved on this device could not be read, so a fresh sheet was started; the saved data is kept (${detail}).` };
+      return { kind: 'unreadable', message: `The fold saved on this device could not be read, so a fresh sheet was started; ${await this.keepAside(raw)} (${detail}).` };
+    }
+  }
+
+  /**
+   * Keeps the saved record under the backup key: one that reads but does not
+   * replay (the caller found out). Resolves to what became of it, for the
+   * message.
+   */
+  async setAside(): Promise<string> {
+    return this.keepAside(newer(await this.store.get(SESSION_KEY), this.readLastWords()));
+  }
+
+  private async keepAside(raw: unknown): Promise<string> {
+    try {
+      await this.store.set(BROKEN_KEY, raw);
+      return 'the saved data is kept';
+    } catch {
+      this.guardingUnreadable = true;
+      return 'the saved data could not be copied aside, so this page saves nothing over it (reload to try again)';
     }
   }
 }

@@ -308,7 +308,8 @@ export class Sequences {
       try {
         await this.d.session.loadSequence(operations, position);
       } catch (error) {
-        this.d.view.notify(`The fold saved on this device could not be replayed (${error instanceof Error ? error.message : String(error)}); a fresh sheet was started.`, { tone: 'error' });
+        const kept = await this.d.autosave.setAside().catch(() => 'the saved data is still there');
+        this.d.view.notify(`The fold saved on this device could not be replayed (${error instanceof Error ? error.message : String(error)}); a fresh sheet was started, and ${kept}.`, { tone: 'error' });
       }
     }
   }

@@ -71,11 +71,17 @@ const finite = v.pipe(v.number(), v.finite(), v.minValue(-1e3), v.maxValue(1e3))
 const point2 = v.tuple([unit, unit]);
 const point3 = v.tuple([finite, finite, finite]);
 
-/** x0, y0, x1, y1 per segment, on the sheet; at least one. (Every list is measured before its entries are checked.) */
+/**
+ * A list of at most `max` entries: measured before any entry is read or
+ * copied (a stored log of ten million entries is refused by its length).
+ */
+export function listOf<const T extends v.GenericSchema>(item: T, max: number, tooMany: string) {
+  return v.pipe(v.custom<unknown[]>(Array.isArray, 'not a list'), v.maxLength(max, tooMany), v.array(item));
+}
+
+/** x0, y0, x1, y1 per segment, on the sheet; at least one. */
 const segments = v.pipe(
-  v.array(v.unknown()),
-  v.maxLength(4 * MAX_SEGMENTS, 'too many creases'),
-  v.array(unit),
+  listOf(unit, 4 * MAX_SEGMENTS, 'too many creases'),
   v.check((s) => s.length > 0 && s.length % 4 === 0, 'segments come in fours'),
 );
 
@@ -107,7 +113,7 @@ const operationSchema = v.variant('kind', [
       kind: v.literal('collapse'),
       face: point2,
       segments,
-      angles: v.pipe(v.array(v.unknown()), v.maxLength(MAX_SEGMENTS, 'too many creases'), v.array(angle)),
+      angles: listOf(angle, MAX_SEGMENTS, 'too many creases'),
     }),
     v.check((op) => op.angles.length * 4 === op.segments.length, 'one angle per segment'),
   ),
@@ -125,9 +131,7 @@ const operationSchema = v.variant('kind', [
 ]);
 
 const logSchema = v.pipe(
-  v.array(v.unknown()),
-  v.maxLength(MAX_OPERATIONS, 'too many steps'),
-  v.array(operationSchema),
+  listOf(operationSchema, MAX_OPERATIONS, 'too many steps'),
   v.check(
     (ops) => ops.reduce((n, op) => n + ('segments' in op ? op.segments.length / 4 : 0), 0) <= MAX_SEGMENTS,
     'too many creases',

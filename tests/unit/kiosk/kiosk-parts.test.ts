@@ -3,7 +3,7 @@
 import { describe, expect, it } from 'vitest';
 import { qrPath } from '../../../web/kiosk/qr';
 import { chooseLanguage, galleryText, kioskStrings, languages } from '../../../web/kiosk/strings';
-import { VisitorFolds, VISITOR_FOLDS_KEY } from '../../../web/kiosk/visitor-folds';
+import { UNREADABLE_FOLDS_KEY, VisitorFolds, VISITOR_FOLDS_KEY } from '../../../web/kiosk/visitor-folds';
 import { keepScreenAwake } from '../../../web/kiosk/wake-lock';
 import { galleryModels, parseGallerySequence } from '../../../web/sequence/gallery';
 import type { RecordedOperation } from '../../../web/sequence/recorded-operation';
@@ -58,13 +58,26 @@ describe("the visitors' folds", () => {
     expect(folds.list().map((f) => f.id)).toEqual(['b', 'd']);
   });
 
-  it('an unreadable list reads as empty and is replaced', () => {
+  it('an unreadable list reads as empty, and is kept aside, not saved over', () => {
     const { map, store } = memory();
     map.set(VISITOR_FOLDS_KEY, 'not a list');
     const folds = new VisitorFolds(store);
     expect(folds.list()).toEqual([]);
     folds.save('a', 0, [crease]);
     expect(folds.list()).toHaveLength(1);
+    expect(map.get(UNREADABLE_FOLDS_KEY)).toEqual(['not a list']);
+  });
+
+  it('an entry that does not read leaves the others readable, and is kept aside on the next save', () => {
+    const { map, store } = memory();
+    const good = { id: 'a', startedAt: 0, savedAt: 1, operations: [crease] };
+    const bad = { id: 'b', startedAt: 0, savedAt: 2, operations: [{ kind: 'crease', segments: [9, 9, 9, 9] }] };
+    map.set(VISITOR_FOLDS_KEY, [good, bad, 'garbage']);
+    const folds = new VisitorFolds(store);
+    expect(folds.list()).toEqual([good]);
+    folds.save('c', 0, [crease]);
+    expect(folds.list().map((f) => f.id)).toEqual(['a', 'c']);
+    expect(map.get(UNREADABLE_FOLDS_KEY)).toEqual([bad, 'garbage']);
   });
 });
 

@@ -1,5 +1,6 @@
+import fc from 'fast-check';
 import { describe, expect, it } from 'vitest';
-import { commandForKey, defaultKeys, keyName, parseKeys, parseKioskOptions } from '../../../web/kiosk/options';
+import { commandForKey, defaultKeys, keyName, kioskCommands, MAX_OPTION_ENTRIES, parseKeys, parseKioskOptions } from '../../../web/kiosk/options';
 import { isKioskUrl } from '../../../web/kiosk/kiosk-url';
 import { galleryModels } from '../../../web/sequence/gallery';
 
@@ -84,6 +85,30 @@ describe('the key map', () => {
     const keys = parseKeys('fly:f,undo:ctrl+z,restart:a,tool:a,next:b,next:c,garbage', warnings);
     expect(keys).toEqual({ ...defaultKeys, restart: 'a', next: 'b' });
     expect(warnings).toHaveLength(5);
+  });
+
+  it('reads at most MAX_OPTION_ENTRIES entries of a list, with one warning for the rest', () => {
+    const { options, warnings } = parseKioskOptions(`?models=${'nope,'.repeat(100_000)}crane`);
+    expect(options.models).toEqual([...galleryModels]);
+    expect(warnings).toHaveLength(MAX_OPTION_ENTRIES + 2);
+    expect(warnings[0]).toMatch(/more than 32 entries/);
+  });
+
+  it('any address gives options and a bounded list of warnings, never a throw', () => {
+    const option = fc.constantFrom('kiosk', 'idle', 'countdown', 'models', 'lang', 'keys', 'share', 'x');
+    const value = fc.string({ unit: fc.constantFrom(...'crane,cup:z:space-1e9 %&=?#é'), maxLength: 400 });
+    fc.assert(
+      fc.property(fc.array(fc.tuple(option, value), { maxLength: 10 }), fc.string({ maxLength: 100 }), (pairs, noise) => {
+        const search = `?${pairs.map(([k, v]) => `${k}=${v}`).join('&')}${noise}`;
+        const { options, warnings } = parseKioskOptions(search);
+        expect(options.models.length).toBeGreaterThan(0);
+        expect(Object.keys(options.keys)).toEqual([...kioskCommands]);
+        // Each option warns once per entry read, and lists read at most MAX_OPTION_ENTRIES: bounded work.
+        expect(warnings.length).toBeLessThanOrEqual(pairs.length * (MAX_OPTION_ENTRIES + 2) + kioskCommands.length);
+        expect(typeof isKioskUrl(search)).toBe('boolean');
+      }),
+      { seed: 12, numRuns: 300 },
+    );
   });
 
   it('maps key events to commands', () => {

@@ -60,6 +60,42 @@ describe('autosave', () => {
     store.map.set(SESSION_KEY, { format: 1, savedAt: 1, position: 0, operations: [{ kind: 'crease', segments: [9, 9, 9, 9] }] });
     expect((await new Autosave(store).load()).kind).toBe('unreadable');
   });
+
+  it('refuses a stored log by its length, before reading its entries', async () => {
+    const store = new MapStore();
+    // A billion holes: reading them one by one would not end in a test's time.
+    store.map.set(SESSION_KEY, { format: 1, savedAt: 1, position: 0, operations: new Array(1e9) });
+    const result = await new Autosave(store).load();
+    expect(result).toMatchObject({ kind: 'unreadable', message: expect.stringMatching(/too many steps/) });
+  });
+
+  it('sets a record that reads but does not replay aside, so the next save does not lose it', async () => {
+    const store = new MapStore();
+    const saved = { format: 1, savedAt: 1, position: 1, operations: [fold] };
+    store.map.set(SESSION_KEY, saved);
+    const autosave = new Autosave(store, 0);
+    expect((await autosave.load()).kind).toBe('restored');
+    expect(await autosave.setAside()).toBe('the saved data is kept');
+    autosave.save({ operations: [crease], position: 1 });
+    await autosave.flush();
+    expect(store.map.get(BROKEN_KEY)).toEqual(saved);
+    expect(store.map.get(SESSION_KEY)).toMatchObject({ operations: [crease] });
+  });
+
+  it('saves nothing over an unreadable record it could not back up, and says so', async () => {
+    const store = new MapStore();
+    store.set = async (key, value) => {
+      if (key === BROKEN_KEY) throw new Error('quota');
+      store.map.set(key, structuredClone(value));
+    };
+    const broken = { format: 1, savedAt: 1, position: 9, operations: [crease] };
+    store.map.set(SESSION_KEY, broken);
+    const autosave = new Autosave(store, 0);
+    expect(await autosave.load()).toMatchObject({ kind: 'unreadable', message: expect.stringMatching(/could not be copied aside/) });
+    autosave.save({ operations: [crease], position: 1 });
+    await autosave.flush();
+    expect(store.map.get(SESSION_KEY)).toEqual(broken);
+  });
 });
 
 describe('autosave when the page closes', () => {
