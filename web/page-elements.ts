@@ -45,6 +45,7 @@ export function stepListElements(): StepListElements {
     scrubber: element('step-scrubber'),
     position: element('step-position'),
     progress: element('replay-progress'),
+    cancelReplay: element('replay-cancel'),
   };
 }
 

@@ -12,7 +12,7 @@
 import { encodeLog, operationBytes, operationOf } from './sequence/share-link';
 import { History } from './history/history';
 import type { RecordedOperation } from './sequence/recorded-operation';
-import type { HistoryState } from './sequence/sequences';
+import { ReplayCancelledError, type HistoryState } from './sequence/sequences';
 import { noOpenGesture, uncommittedGesture, type OpenGesture } from './session/open-gesture';
 import { SolverConnection, type SpawnSolver } from './session/solver-connection';
 import { SolverCrashedError, type SolverCrash } from './solver/client';
@@ -64,6 +64,8 @@ export class PaperSession {
   private restoring = 0;
   private readonly settledWaiters: (() => void)[] = [];
   private gesture: OpenGesture = noOpenGesture;
+  /** The replays in flight, and whether `cancelReplay` stopped them. */
+  private replays = { running: 0, cancelled: false };
 
   constructor(
     spawn: SpawnSolver,
@@ -223,7 +225,16 @@ export class PaperSession {
     await this.connection.loaded;
     const previous = this.historyState();
     // The solver's replay stops a hostile link before it builds more faces than a replay allows.
-    const response = await this.connection.request({ kind: 'replay', log: encodeLog(operations) });
+    this.replays.running++;
+    let response;
+    try {
+      response = await this.connection.request({ kind: 'replay', log: encodeLog(operations) });
+    } catch (error) {
+      if (this.replays.cancelled) throw new ReplayCancelledError();
+      throw error;
+    } finally {
+      if (--this.replays.running === 0) this.replays.cancelled = false;
+    }
     // The replay ran on a temporary paper: on failure nothing has changed.
     if (response.failed) throw new SequenceError(response.failed.message, response.failed.step);
     const steps = operations.map((operation, i) => ({ operation: structuredClone(operation), after: response.snapshots[i]! }));
@@ -231,6 +242,18 @@ export class PaperSession {
     history.replaceWith(response.initial, steps, position);
     await this.restore(history.current);
     return previous;
+  }
+
+  /**
+   * Stops the replay under way (`loadSequence` then rejects with
+   * ReplayCancelledError and the paper is as it was): the worker is replaced
+   * by one holding the last committed state. False when none is under way.
+   */
+  cancelReplay(): boolean {
+    if (this.replays.running === 0) return false;
+    this.replays.cancelled = true;
+    this.connection.restart();
+    return true;
   }
 
   /** A new sheet: the history starts again (the old one is returned, to bring back with `restoreHistory`). */

@@ -1,8 +1,9 @@
 // The session keeps the last committed snapshot on the page's side and, when
 // the worker dies, spawns a new one and loads that snapshot into it.
 
-import { describe, expect, it } from 'vitest';
+import { describe, expect, it, vi } from 'vitest';
 import { PaperSession } from '../../web/paper-session';
+import { ReplayCancelledError } from '../../web/sequence/sequences';
 import { SolverClient, type SolverClientCallbacks } from '../../web/solver/client';
 import type { ModelBuffers, SolverRequest } from '../../web/solver/protocol';
 import { operationBytes, readLog } from '../../web/sequence/share-link';
@@ -57,6 +58,7 @@ function scriptedSolver(worker: FakeWorker, log: SolverRequest[]) {
         case 'replay': {
           // The log is "replayable" up to its first squash; step i's state is [0, 1, …, i + 1].
           const operations = readLog(request.log);
+          if (operations.some((op) => op.kind === 'turnOver')) break; // a replay that runs until it is stopped
           const bad = operations.findIndex((op) => op.kind === 'squash');
           const made = bad >= 0 ? operations.slice(0, bad) : operations;
           const snapshots = made.map((_, i) => Uint8Array.from({ length: i + 2 }, (_, k) => k));
@@ -245,6 +247,28 @@ describe('PaperSession', () => {
     expect(session.operations).toEqual([recorded]);
     expect(Array.from(session.lastCommittedSnapshot!)).toEqual(committed);
     expect(log.slice(requests).map((r) => r.kind)).toEqual(['replay']);
+  });
+
+  it('a replay under way can be stopped: another worker takes the last committed state, nothing changes, no crash is counted', async () => {
+    const { session, workers, log, crashes } = sessionWithFakes();
+    await session.ready();
+    await session.apply(split);
+    await session.ready();
+    const committed = Array.from(session.lastCommittedSnapshot!);
+    expect(session.cancelReplay()).toBe(false);
+    const loading = session.loadSequence([recorded, { kind: 'turnOver' }]);
+    await vi.waitFor(() => expect(log.at(-1)!.kind).toBe('replay'));
+    expect(session.cancelReplay()).toBe(true);
+    await expect(loading).rejects.toBeInstanceOf(ReplayCancelledError);
+    expect(workers.map((w) => w.terminated)).toEqual([true, false]);
+    await session.ready();
+    const load = log.at(-1)!;
+    expect(load.kind === 'load' && Array.from(load.snapshot!)).toEqual(committed);
+    expect(session.operations).toEqual([recorded]);
+    expect([crashes, session.crashCount]).toEqual([[], 0]);
+    expect(session.cancelReplay()).toBe(false);
+    await session.loadSequence([recorded, recorded]);
+    expect(session.operations).toEqual([recorded, recorded]);
   });
 
   it('reads the state after every entry in one request, with copies of the snapshots', async () => {

@@ -23,6 +23,14 @@ export interface HistoryState {
   position: number;
 }
 
+/** A replay stopped by `cancelReplay`: nothing changed. */
+export class ReplayCancelledError extends Error {
+  constructor() {
+    super('the replay was stopped');
+    this.name = 'ReplayCancelledError';
+  }
+}
+
 /** The part of the PaperSession that Sequences drives. */
 export interface SequencesSession {
   /** The operations of the current state, oldest first. */
@@ -32,6 +40,8 @@ export interface SequencesSession {
   loadSequence(operations: readonly RecordedOperation[], position?: number): Promise<HistoryState>;
   newSheet(): Promise<HistoryState>;
   restoreHistory(state: HistoryState): Promise<void>;
+  /** Stops the replay under way (its `loadSequence` rejects with ReplayCancelledError); false when there is none. */
+  cancelReplay(): boolean;
 }
 
 /** What the page's address asks for at start: a share link's fragment (`#v1.…`) or a gallery model (`?model=`). */
@@ -220,6 +230,10 @@ export class Sequences {
         const previous = await session.loadSequence(ops, options.play === false ? ops.length : 0);
         this.setReplaced(previous.steps.length > 0 ? previous : this.replaced);
       } catch (error) {
+        if (error instanceof ReplayCancelledError && options.reportErrors !== false) {
+          view.notify('Opening stopped at your request. Your paper is as it was.');
+          return false;
+        }
         if (options.reportErrors === false) throw error;
         const message = error instanceof Error ? error.message : String(error);
         view.notify(`This sequence could not be replayed: ${message}. Your paper is as it was.`, { tone: 'error', sticky: true });
@@ -234,6 +248,11 @@ export class Sequences {
     });
     this.opening = run;
     return run;
+  }
+
+  /** Stops the open under way (its replay in the worker); false when none is replaying. */
+  cancelOpen(): boolean {
+    return this.d.session.cancelReplay();
   }
 
   /** "New sheet": asks when there is a fold, and can be undone. */

@@ -69,6 +69,19 @@ export class SolverConnection {
     this.client.terminate();
   }
 
+  /**
+   * Stops the worker in the middle of what it is doing (a long replay being
+   * cancelled: a replay does not read messages until it ends) and starts
+   * another from the last committed state, as after a crash but not counted
+   * as one. The requests in flight reject with SolverTerminatedError.
+   */
+  restart(): void {
+    this.client.terminate();
+    this.hooks.onWorkerLost();
+    this.client = this.spawnClient();
+    this.loading = this.loadNow(this.hooks.restorePoint()).catch((error: unknown) => this.loadFailed(error));
+  }
+
   private spawnClient(): SolverClient {
     return this.spawn({
       onEvent: (event) => this.hooks.onEvent(event),

@@ -59,6 +59,7 @@ export function mountSequencePanel(parts: SequencePanelParts): SequencePanel {
     copyText: (text) => navigator.clipboard.writeText(text),
     onReplacedChange: () => historyChanged(),
   });
+  parts.steps.cancelReplay.addEventListener('click', () => void sequences.cancelOpen());
   function historyChanged(): void {
     const h = session.history;
     parts.showHistory(Boolean(h?.canUndo) || sequences.canUndoReplace, Boolean(h?.canRedo));

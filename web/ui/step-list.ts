@@ -19,6 +19,8 @@ export interface StepListElements {
   scrubber: HTMLInputElement;
   position: HTMLOutputElement;
   progress: HTMLProgressElement;
+  /** Shown with the progress: stops the open (the caller listens to it). */
+  cancelReplay: HTMLButtonElement;
 }
 
 function svg<K extends keyof SVGElementTagNameMap>(tag: K, attributes: Record<string, string | number>): SVGElementTagNameMap[K] {
@@ -65,6 +67,8 @@ export class StepList {
   /** Captions of the sequence loaded (a gallery model's), by step; null where a step has none. */
   private captions: (string | null)[] = [];
   private shown = '';
+  /** The item last scrolled into view: scrolling lays out the whole list (2,000 items at a link's cap), so only when it changes. */
+  private scrolledTo: Element | null = null;
 
   constructor(
     private readonly el: StepListElements,
@@ -92,6 +96,7 @@ export class StepList {
 
   /** Captions for the steps of a loaded sequence (null: name steps by their kind). */
   setCaptions(captions: (string | null)[]): void {
+    if (JSON.stringify(captions) === JSON.stringify(this.captions)) return; // the list as it is (a rebuild of 2,000 items is not free)
     this.captions = [...captions];
     this.shown = '';
     this.update();
@@ -101,6 +106,7 @@ export class StepList {
   showReplayProgress(done: number | null, total = 0): void {
     const p = this.el.progress;
     p.hidden = done === null;
+    this.el.cancelReplay.hidden = done === null;
     if (done !== null) {
       p.max = Math.max(1, total);
       p.value = done;
@@ -124,7 +130,11 @@ export class StepList {
       else button.removeAttribute('aria-current');
       button.classList.toggle('later', Number(button.dataset['step']) > position);
     }
-    this.el.list.querySelector('[aria-current]')?.scrollIntoView?.({ block: 'nearest', inline: 'nearest' });
+    const current = this.el.list.querySelector('[aria-current]');
+    if (current !== this.scrolledTo) {
+      current?.scrollIntoView?.({ block: 'nearest', inline: 'nearest' });
+      this.scrolledTo = current;
+    }
     this.el.root.dataset['steps'] = String(length);
     this.el.scrubber.max = String(length);
     this.el.scrubber.value = String(position);

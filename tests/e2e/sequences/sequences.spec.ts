@@ -2,14 +2,17 @@
 // in a fresh page with the same geometry, bit for bit; a reload restores the
 // autosaved paper and its undo history; the step list and the player move
 // through the steps; links never silently replace a fold; hostile links are
-// refused with a message and the page still folds; every gallery model opens
-// by ?model= and plays to its end.
+// refused with a message and the page still folds; a link at the cap replays
+// with progress and can be stopped; every gallery model opens by ?model= and
+// plays to its end.
 
 import { expect, test, type Page } from '@playwright/test';
 import { openTsuru, tsuruReady } from '../support/app';
 import { drawLine, foldOnto, settle } from '../support/folding';
 import { readFileSync } from 'node:fs';
 import { galleryModels, parseGallerySequence } from '../../../web/sequence/gallery';
+import type { RecordedOperation } from '../../../web/sequence/recorded-operation';
+import { encodeShareFragment, MAX_OPERATIONS } from '../../../web/sequence/share-link';
 import { replayed } from '../../unit/support/real-wasm';
 
 /** A gallery model replayed in Node with the same WASM (where tests/unit/gallery.test.ts pins its hash). */
@@ -224,6 +227,48 @@ test('hostile and broken links get a message, and the page still folds', async (
   expect(await page.evaluate(() => window.tsuru.loadSequence('#v1.AAAA'))).toBe(false);
   await drawLine(page, [0, 0], [1, 1]);
   expect(await page.evaluate(() => window.tsuru.state().faces)).toBe(2);
+});
+
+test('a link at the cap (the crane, its last step repeated to 2,000) replays with progress, the page answering, and can be stopped', async ({ page }) => {
+  const json: unknown = JSON.parse(readFileSync(new URL('../../../public/gallery/crane.json', import.meta.url), 'utf8'));
+  const crane = parseGallerySequence(json).steps.map((s) => s.operation);
+  const link = encodeShareFragment([...crane, ...Array<RecordedOperation>(MAX_OPERATIONS - crane.length).fill(crane.at(-1)!)]);
+  const log = await openTsuru(page);
+  await drawLine(page, [0, 0.5], [1, 0.5]);
+  const mine = await positions(page);
+  // How late a 10 ms timer on the page's main thread runs while the link opens: the replay is the worker's.
+  await page.evaluate(() => {
+    const w = window as unknown as { latest: number; worstLateMs: number };
+    w.worstLateMs = 0;
+    w.latest = performance.now();
+    setInterval(() => {
+      const now = performance.now();
+      w.worstLateMs = Math.max(w.worstLateMs, now - w.latest - 10);
+      w.latest = now;
+    }, 10);
+  });
+  const started = Date.now();
+  await page.evaluate((l) => {
+    (window as unknown as { opening: Promise<boolean> }).opening = window.tsuru.loadSequence(l);
+  }, link);
+  const stop = page.getByRole('button', { name: 'Stop opening' });
+  await expect(stop).toBeVisible();
+  await expect.poll(() => page.locator('#replay-progress').evaluate((p: HTMLProgressElement) => p.value), { timeout: 60_000 }).toBeGreaterThan(50);
+  const progress = await page.locator('#replay-progress').evaluate((p: HTMLProgressElement) => [p.value, p.max]);
+  await stop.click();
+  expect(await page.evaluate(() => (window as unknown as { opening: Promise<boolean> }).opening)).toBe(false);
+  await expect(page.locator('#notice')).toContainText('Opening stopped');
+  await expect(stop).toBeHidden();
+  const worstLateMs = await page.evaluate(() => (window as unknown as { worstLateMs: number }).worstLateMs);
+  console.info(`stopped at ${progress[0]} / ${progress[1]} steps after ${Date.now() - started} ms; the main thread's timer ran at worst ${worstLateMs.toFixed(0)} ms late`);
+  await tsuruReady(page);
+  expect(await positions(page)).toEqual(mine);
+  expect((await steps(page)).length).toBe(1);
+  // The new worker folds on.
+  await page.keyboard.press('c');
+  await drawLine(page, [0.5, 0], [0.5, 1]);
+  expect(await page.evaluate(() => window.tsuru.state().faces)).toBe(4);
+  expect(log.errors).toEqual([]);
 });
 
 test('every gallery model opens by ?model= and plays to its end', async ({ page }) => {

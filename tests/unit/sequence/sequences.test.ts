@@ -1,11 +1,11 @@
 // Sequences against a scripted session and a recording view: what it asks
 // and says, what it keeps for Undo, the gallery fetched once, share links.
 
-import { describe, expect, it } from 'vitest';
+import { describe, expect, it, vi } from 'vitest';
 import { History } from '../../../web/history/history';
 import { SequencePlayer } from '../../../web/sequence/player';
 import type { RecordedOperation } from '../../../web/sequence/recorded-operation';
-import { Sequences, type HistoryState, type SequencesSession } from '../../../web/sequence/sequences';
+import { ReplayCancelledError, Sequences, type HistoryState, type SequencesSession } from '../../../web/sequence/sequences';
 import { decodeShareFragment } from '../../../web/sequence/share-link';
 
 const crease: RecordedOperation = { kind: 'crease', segments: [0, 0.5, 1, 0.5] };
@@ -20,11 +20,14 @@ const galleryFile = {
   ],
 };
 
-function scripted({ answer = true } = {}) {
+function scripted({ answer = true, hold = false } = {}) {
   const history = new History(new Uint8Array([0]));
   const said: string[] = [];
   const fetched: string[] = [];
+  /** With `hold`, a replay runs until it is stopped. */
+  let held: { reject: (error: Error) => void } | null = null;
   const load = async (operations: readonly RecordedOperation[], position = operations.length): Promise<HistoryState> => {
+    if (hold) await new Promise((_, reject) => (held = { reject }));
     const previous: HistoryState = {
       initial: history.initialState,
       steps: history.allEntries.map((e) => ({ operation: e.operation, after: e.after })),
@@ -45,6 +48,12 @@ function scripted({ answer = true } = {}) {
     beginFold: async () => 0,
     setRotation: async () => {},
     collapseFrame: async () => {},
+    cancelReplay: () => {
+      if (!held) return false;
+      held.reject(new ReplayCancelledError());
+      held = null;
+      return true;
+    },
   };
   const sequences = new Sequences({
     session,
@@ -80,6 +89,19 @@ describe('Sequences', () => {
     expect(sequences.canUndoReplace).toBe(true);
     expect(await sequences.undoReplace()).toBe(true);
     expect(history.operations).toEqual([diagonal]);
+  });
+
+  it('an open under way can be stopped: the paper stays as it was, and says so', async () => {
+    const { sequences, history, said } = scripted({ hold: true });
+    history.replaceWith(new Uint8Array([0]), [{ operation: diagonal, after: new Uint8Array([1]) }], 1);
+    expect(sequences.cancelOpen()).toBe(false);
+    const opening = sequences.openModel('cup', { play: false });
+    await vi.waitFor(() => expect(said).toContain('progress 0/2'));
+    expect(sequences.cancelOpen()).toBe(true);
+    expect(await opening).toBe(false);
+    expect(said.slice(-2)).toEqual(['Opening stopped at your request. Your paper is as it was.', 'progress done']);
+    expect(history.operations).toEqual([diagonal]);
+    expect(sequences.canUndoReplace).toBe(false);
   });
 
   it('keeps the fold when the answer is no', async () => {
