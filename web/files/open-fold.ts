@@ -8,6 +8,7 @@
 // paper stays exactly as it was.
 
 import { FoldFileError, MAX_FOLD_FILE_LENGTH, openFoldFile } from '../sequence/fold-import';
+import { ReplayCancelledError } from '../sequence/sequences';
 import { SolverRequestError } from '../solver/client';
 import type { Question } from '../ui/confirm-dialog';
 import type { SequenceOpener } from './sequence-opener';
@@ -64,6 +65,10 @@ export async function openFoldText(text: string, fileName: string, deps: OpenFol
     }
     return 'opened';
   } catch (error) {
+    if (error instanceof ReplayCancelledError) {
+      deps.show(`Opening ${fileName} stopped at your request. Your paper is as it was.`);
+      return 'cancelled';
+    }
     const what = opened.kind === 'creasePattern' ? 'This crease pattern cannot be folded' : 'This fold sequence cannot be replayed';
     deps.show(`${fileName} cannot be opened. ${what}: ${solverReason(error)}`, { tone: 'error' });
     return 'failed';

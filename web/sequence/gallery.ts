@@ -5,7 +5,7 @@
 
 import * as v from 'valibot';
 import type { RecordedOperation } from './recorded-operation';
-import { validateLog } from './share-link';
+import { listOf, MAX_OPERATIONS, validateLog } from './share-link';
 
 /** The models of the gallery, in menu order (`?model=NAME`). */
 export const galleryModels = ['airplane', 'cup', 'waterbomb', 'crane'] as const;
@@ -22,13 +22,13 @@ const fileSchema = v.object({
   name: v.pipe(v.string(), v.regex(/^[a-z][a-z0-9-]{0,31}$/)),
   title: v.pipe(v.string(), v.maxLength(80)),
   steps: v.pipe(
-    v.array(v.object({ caption: v.pipe(v.string(), v.maxLength(200)), operation: v.unknown() })),
+    listOf(v.object({ caption: v.pipe(v.string(), v.maxLength(200)), operation: v.unknown() }), MAX_OPERATIONS, 'too many steps'),
     v.minLength(1),
   ),
 });
 
 export function parseGallerySequence(json: unknown): GallerySequence {
-  const file = v.parse(fileSchema, json);
+  const file = v.parse(fileSchema, json, { abortEarly: true });
   const operations = validateLog(file.steps.map((s) => s.operation));
   return {
     name: file.name,

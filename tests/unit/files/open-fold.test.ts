@@ -5,13 +5,14 @@
 import { describe, expect, it } from 'vitest';
 import { openFoldText, type OpenFoldDeps } from '../../../web/files/open-fold';
 import type { Question } from '../../../web/ui/confirm-dialog';
+import { ReplayCancelledError } from '../../../web/sequence/sequences';
 import { SolverRequestError } from '../../../web/solver/client';
 
 const square = { vertices_coords: [[0, 0], [1, 0], [1, 1], [0, 1]], edges_vertices: [[0, 1], [1, 2], [2, 3], [3, 0]], edges_assignment: ['B', 'B', 'B', 'B'] };
 const diagonal = JSON.stringify({ ...square, edges_vertices: [...square.edges_vertices, [0, 2]], edges_assignment: [...square.edges_assignment, 'V'] });
 const sequence = JSON.stringify({ ...square, file_title: 'Crane', 'tsuru:ops': [{ kind: 'crease', segments: [0, 0, 1, 1] }] });
 
-function fakes(options: { steps?: number; answer?: boolean; solverRefuses?: string } = {}) {
+function fakes(options: { steps?: number; answer?: boolean; solverRefuses?: string; stopped?: boolean } = {}) {
   const calls: string[] = [];
   const questions: Question[] = [];
   const messages: { message: string; tone: string }[] = [];
@@ -20,6 +21,7 @@ function fakes(options: { steps?: number; answer?: boolean; solverRefuses?: stri
     openCreasePattern: async (segments) => {
       calls.push(`pattern ${Array.from(segments).join(',')}`);
       if (options.solverRefuses) throw new SolverRequestError('replay', options.solverRefuses);
+      if (options.stopped) throw new ReplayCancelledError();
     },
     sequences: {
       openSequence: async (operations, title) => {
@@ -69,6 +71,12 @@ describe('openFoldText', () => {
     expect(messages).toEqual([{ message: 'bad.fold cannot be opened: This file is not a FOLD file (it is not JSON).', tone: 'error' }]);
     expect(questions).toEqual([]);
     expect(calls).toEqual([]);
+  });
+
+  it('an open stopped by the person says so, not that the file is broken', async () => {
+    const { deps, messages } = fakes({ stopped: true });
+    expect(await openFoldText(diagonal, 'cp.fold', deps)).toBe('cancelled');
+    expect(messages).toEqual([{ message: 'Opening cp.fold stopped at your request. Your paper is as it was.', tone: 'info' }]);
   });
 
   it("the solver's refusal, without the request's name", async () => {
