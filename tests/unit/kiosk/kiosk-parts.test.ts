@@ -1,5 +1,6 @@
 // The kiosk's smaller parts: the language, the visitors' folds, the wake lock, the QR code.
 
+import fc from 'fast-check';
 import { describe, expect, it } from 'vitest';
 import { qrPath } from '../../../web/kiosk/qr';
 import { chooseLanguage, galleryText, kioskStrings, languages } from '../../../web/kiosk/strings';
@@ -66,6 +67,23 @@ describe("the visitors' folds", () => {
     folds.save('a', 0, [crease]);
     expect(folds.list()).toHaveLength(1);
     expect(map.get(UNREADABLE_FOLDS_KEY)).toEqual(['not a list']);
+  });
+
+  it('whatever the stored list holds, a save keeps every entry: in the list if it reads, aside if not', () => {
+    const good = fc.record({ id: fc.string({ maxLength: 8 }), startedAt: fc.nat(), savedAt: fc.nat(), operations: fc.constant([crease]) });
+    fc.assert(
+      fc.property(fc.array(fc.oneof(good, fc.jsonValue()), { maxLength: 20 }), (entries) => {
+        const { map, store } = memory();
+        map.set(VISITOR_FOLDS_KEY, entries);
+        const folds = new VisitorFolds(store, 100);
+        const readable = folds.list();
+        folds.save('\u0000new', 0, [crease]);
+        const kept = [...(map.get(VISITOR_FOLDS_KEY) as unknown[]), ...((map.get(UNREADABLE_FOLDS_KEY) as unknown[] | undefined) ?? [])];
+        for (const entry of entries) expect(kept).toContainEqual(entry);
+        expect(folds.list()).toHaveLength(readable.length + 1);
+      }),
+      { seed: 12, numRuns: 200 },
+    );
   });
 
   it('an entry that does not read leaves the others readable, and is kept aside on the next save', () => {

@@ -1,6 +1,7 @@
 // Autosave: debounced writes of the latest session, flushes on demand,
 // restores what it wrote, and keeps (never drops) a record it cannot read.
 
+import fc from 'fast-check';
 import { afterEach, beforeEach, describe, expect, it, vi } from 'vitest';
 import { Autosave, BROKEN_KEY, SESSION_KEY, type KeyValueStore } from '../../../web/sequence/autosave';
 import type { RecordedOperation } from '../../../web/sequence/recorded-operation';
@@ -80,6 +81,30 @@ describe('autosave', () => {
     await autosave.flush();
     expect(store.map.get(BROKEN_KEY)).toEqual(saved);
     expect(store.map.get(SESSION_KEY)).toMatchObject({ operations: [crease] });
+  });
+
+  it('any stored value gives a session, nothing, or a message with the value kept aside; never a throw', async () => {
+    const real = { format: 1, savedAt: 1, position: 2, operations: [crease, fold] };
+    /** The real record with one of its parts replaced by anything. */
+    const mutated = fc.oneof(
+      fc.jsonValue(),
+      fc.record({ key: fc.constantFrom('format', 'savedAt', 'position', 'operations'), value: fc.jsonValue() }).map(({ key, value }) => ({ ...real, [key]: value })),
+      fc.record({ at: fc.nat({ max: 1 }), value: fc.jsonValue() }).map(({ at, value }) => ({ ...real, operations: real.operations.map((op, k) => (k === at ? value : op)) })),
+    );
+    await fc.assert(
+      fc.asyncProperty(mutated, async (raw) => {
+        const store = new MapStore();
+        store.map.set(SESSION_KEY, raw);
+        const result = await new Autosave(store).load();
+        if (result.kind === 'unreadable') {
+          expect(result.message.length).toBeGreaterThan(0);
+          expect(store.map.get(BROKEN_KEY)).toEqual(raw);
+        } else if (result.kind === 'restored') {
+          expect(result.session.position).toBeLessThanOrEqual(result.session.operations.length);
+        }
+      }),
+      { seed: 12, numRuns: 300 },
+    );
   });
 
   it('saves nothing over an unreadable record it could not back up, and says so', async () => {
