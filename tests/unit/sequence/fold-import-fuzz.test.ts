@@ -50,15 +50,22 @@ function problem(text: string): string {
   }
 }
 
-/** The heap taken while refusing `text`, and the refusal (printed: measured, not asserted). */
+/**
+ * The refusal of `text`, with the time and memory it took printed (measured,
+ * not asserted): the heap and resident set grown, and the process's peak
+ * resident set before and after (it rises only if refusing went past it).
+ */
 function measured(label: string, text: string): string {
   const before = process.memoryUsage();
+  const peakBefore = process.resourceUsage().maxRSS;
   const start = performance.now();
   const message = problem(text);
   const after = process.memoryUsage();
-  const mb = (n: number) => (n / 2 ** 20).toFixed(0);
+  const peakAfter = process.resourceUsage().maxRSS;
+  const mb = (bytes: number) => (bytes / 2 ** 20).toFixed(0);
   console.info(
-    `${label} (${mb(text.length)} M characters): ${(performance.now() - start).toFixed(0)} ms, heap +${mb(after.heapUsed - before.heapUsed)} MB, rss +${mb(after.rss - before.rss)} MB: ${message}`,
+    `${label} (${mb(text.length)} M characters): ${(performance.now() - start).toFixed(0)} ms, heap +${mb(after.heapUsed - before.heapUsed)} MB, ` +
+      `rss +${mb(after.rss - before.rss)} MB, peak rss ${mb(peakBefore * 1024)} → ${mb(peakAfter * 1024)} MB: ${message}`,
   );
   return message;
 }
@@ -71,7 +78,9 @@ describe('hostile .fold files', () => {
   it('are refused from their text, before JSON.parse, when a list is too long, the nesting too deep or the lists too many', () => {
     const parse = vi.spyOn(JSON, 'parse');
     const pattern = '"vertices_coords":[[0,0],[1,1]],"edges_vertices":[[0,1]]';
-    // A million short entries (on main: 1.3 GB and 8 s, valibot making an issue of each).
+    // A million short entries. Before the text was measured, valibot made an
+    // issue of each: 3.2 s and a peak resident set of 680 MB for the numbers,
+    // 21 s and 1.7 GB for the empty lists, 4.8 s and 2 GB for the log.
     expect(measured('a million numbers as edge assignments', `{${pattern},"edges_assignment":${list(1_000_000, '0')}}`)).toMatch(/a list of more than 100,000 entries/);
     expect(measured('a million empty lists as edges', `{"vertices_coords":[[0,0],[1,1]],"edges_vertices":${list(1_000_000, '[]')}}`)).toMatch(/a list of more than/);
     expect(measured('a million steps in the log', `{"tsuru:ops":${list(1_000_000, '0')}}`)).toMatch(/a list of more than/);
