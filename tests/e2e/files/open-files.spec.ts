@@ -105,6 +105,23 @@ test('a broken file, or a pattern that cannot be folded, gets a message; the pap
   expect(await positions(page)).toEqual(before.positions);
   await expect(page.locator('#undo')).toBeEnabled();
 
+  // 3,000 random lines across the sheet, a million crossings: refused as soon as they are counted.
+  let seed = 7;
+  const random = () => (seed = (seed * 1103515245 + 12345) % 2 ** 31) / 2 ** 31;
+  const lines = 3_000;
+  const tangle = JSON.stringify({
+    vertices_coords: [[0, 0], [1, 0], [1, 1], [0, 1], ...Array.from({ length: 2 * lines }, () => [random(), random()])],
+    edges_vertices: [[0, 1], [1, 2], [2, 3], [3, 0], ...Array.from({ length: lines }, (_, k) => [4 + 2 * k, 5 + 2 * k])],
+    edges_assignment: ['B', 'B', 'B', 'B', ...Array<string>(lines).fill('M')],
+  });
+  const started = Date.now();
+  await dropFile(page, 'tangle.fold', tangle);
+  await page.getByRole('dialog').getByRole('button', { name: 'Replace my paper' }).click();
+  await expect(page.getByRole('alert')).toContainText('more crossings');
+  console.info(`3,000 random lines refused ${Date.now() - started} ms after the drop`);
+  await page.evaluate(() => window.tsuru.ready());
+  expect(await positions(page)).toEqual(before.positions);
+
   // The page still folds: the upper half over onto the lower one.
   expect(Math.abs((await foldOnto(page, [0.5, 0.85], [0.5, 0.15]))!)).toBe(180);
   expect((await state(page)).operations).toBe(2);
