@@ -10,13 +10,15 @@
 // Files are untrusted. Before the JSON is parsed, its text is measured: a
 // file nested too deep, with a list (or object) of too many entries, or too
 // many lists and objects in all, is refused before anything is made of its
-// entries. Then the parts used are checked by a valibot schema (stopping at
-// the first problem: no list of a million issues), and every refusal is a
-// `FoldFileError` with a message.
+// entries. Then only the parts used are checked, by valibot schemas that
+// stop at the first problem (no list of a million issues): the titles, then
+// a Tsuru file's log, or another tool's crease pattern, each of its lists
+// measured against the solver's cap before its entries are read. Every
+// refusal is a `FoldFileError` with a message.
 
 import * as v from 'valibot';
 import type { RecordedOperation } from './recorded-operation';
-import { MAX_SEGMENTS as MAX_LINK_SEGMENTS, ShareLinkError, validateLog } from './share-link';
+import { listOf, MAX_SEGMENTS as MAX_LINK_SEGMENTS, ShareLinkError, validateLog } from './share-link';
 
 /** Largest file accepted (characters of JSON). */
 export const MAX_FOLD_FILE_LENGTH = 8 << 20;
@@ -24,10 +26,13 @@ export const MAX_FOLD_FILE_LENGTH = 8 << 20;
 export const MAX_PATTERN_EDGES = 4_000;
 /**
  * Most entries one list (or object) of a file may have. Tsuru's own longest
- * list is a crease pattern's segments in its log (4 × 20,000 numbers); the
- * crane's export has none longer than 1,052.
+ * lists are a crease pattern's segments in its log (at most 4 × 20,000
+ * numbers) and a frame's face orders (a triple per pair of faces that
+ * overlap: the crane's 104 faces have 864; a model of a thousand faces all
+ * stacked would have half a million). A list of a million short entries is
+ * refused before it is parsed.
  */
-export const MAX_FOLD_LIST_ENTRIES = 100_000;
+export const MAX_FOLD_LIST_ENTRIES = 1 << 19;
 /** Deepest nesting of lists and objects (Tsuru writes 5: a frame's face's vertices). */
 export const MAX_FOLD_NESTING = 16;
 /** Most lists and objects in all (the crane's export has 16,000 in 220 kB: an 8 MB file of its kind, 600,000). */
@@ -53,15 +58,33 @@ export type OpenedFold =
       segments: Float64Array;
     };
 
+/** Most edges (creases and the sheet's outline in pieces) a crease pattern from another tool may list. */
+export const MAX_FILE_EDGES = 8 * MAX_PATTERN_EDGES;
+const TOO_MANY_CREASES = 'This crease pattern has more creases than Tsuru opens.';
+
 const coordinate = v.pipe(v.number(), v.finite());
-const foldSchema = v.looseObject({
+/** What every file is read for: its titles. */
+const titlesSchema = v.looseObject({
   file_title: v.optional(v.string()),
   frame_title: v.optional(v.string()),
-  vertices_coords: v.optional(v.array(v.pipe(v.array(coordinate), v.minLength(2), v.maxLength(3)))),
-  edges_vertices: v.optional(v.array(v.tuple([v.pipe(v.number(), v.integer(), v.minValue(0)), v.pipe(v.number(), v.integer(), v.minValue(0))]))),
-  edges_assignment: v.optional(v.array(v.string())),
-  frame_classes: v.optional(v.array(v.string())),
 });
+/** What a crease pattern from another tool is read for; each list measured before its entries are checked. */
+const creasePatternSchema = v.looseObject({
+  vertices_coords: v.optional(listOf(v.pipe(v.array(coordinate), v.minLength(2), v.maxLength(3)), 2 * MAX_FILE_EDGES, TOO_MANY_CREASES)),
+  edges_vertices: v.optional(
+    listOf(v.tuple([v.pipe(v.number(), v.integer(), v.minValue(0)), v.pipe(v.number(), v.integer(), v.minValue(0))]), MAX_FILE_EDGES, TOO_MANY_CREASES),
+  ),
+  edges_assignment: v.optional(listOf(v.string(), MAX_FILE_EDGES, TOO_MANY_CREASES)),
+  frame_classes: v.optional(listOf(v.string(), 64, 'too many frame classes')),
+});
+
+/** The fields of `schema` in the file, or its first problem as a FoldFileError. */
+function read<S extends v.GenericSchema>(schema: S, json: unknown): v.InferOutput<S> {
+  const parsed = v.safeParse(schema, json, { abortEarly: true });
+  if (parsed.success) return parsed.output;
+  const message = parsed.issues[0]?.message ?? 'bad field';
+  throw new FoldFileError(message === TOO_MANY_CREASES ? message : `This FOLD file is damaged (${message}).`);
+}
 
 const [QUOTE, BACKSLASH, COMMA] = ['"', '\\', ','].map((c) => c.charCodeAt(0));
 const OPENERS = new Set(['[', '{'].map((c) => c.charCodeAt(0)));
@@ -87,7 +110,7 @@ function checkJsonShape(text: string): void {
     } else if (CLOSERS.has(c)) {
       commas.pop();
     } else if (c === COMMA && commas.length > 0 && ++commas[commas.length - 1]! >= MAX_FOLD_LIST_ENTRIES) {
-      throw new FoldFileError(`This file has a list of more than ${MAX_FOLD_LIST_ENTRIES.toLocaleString('en')} entries, more than a fold Tsuru opens has.`);
+      throw new FoldFileError(`This file has a list of more than ${MAX_FOLD_LIST_ENTRIES.toLocaleString('en')} entries, more than a fold Tsuru opens.`);
     }
   }
 }
@@ -106,9 +129,7 @@ export function openFoldFile(text: string): OpenedFold {
     throw new FoldFileError('This file is not a FOLD file.');
   }
   const record = json as Record<string, unknown>;
-  const parsed = v.safeParse(foldSchema, json, { abortEarly: true });
-  if (!parsed.success) throw new FoldFileError(`This FOLD file is damaged (${parsed.issues[0]?.message ?? 'bad field'}).`);
-  const fold = parsed.output;
+  const fold = read(titlesSchema, json);
   // A frame's title names the model only in a file of one frame; in one of
   // many (Tsuru's: "Crease pattern", then the folded form and the steps) it
   // names the frame.
@@ -123,10 +144,10 @@ export function openFoldFile(text: string): OpenedFold {
       throw error;
     }
   }
-  return { kind: 'creasePattern', title, segments: creasePatternSegments(fold) };
+  return { kind: 'creasePattern', title, segments: creasePatternSegments(read(creasePatternSchema, json)) };
 }
 
-function creasePatternSegments(fold: v.InferOutput<typeof foldSchema>): Float64Array {
+function creasePatternSegments(fold: v.InferOutput<typeof creasePatternSchema>): Float64Array {
   const coords = fold.vertices_coords;
   const edges = fold.edges_vertices;
   if (!coords || !edges || coords.length === 0) {
@@ -140,7 +161,6 @@ function creasePatternSegments(fold: v.InferOutput<typeof foldSchema>): Float64A
   }
   const assignments = fold.edges_assignment ?? [];
   if (assignments.includes('C')) throw new FoldFileError('This crease pattern has cuts, and Tsuru folds uncut paper.');
-  if (edges.length > 8 * MAX_PATTERN_EDGES) throw new FoldFileError('This crease pattern has more creases than Tsuru opens.');
 
   // The sheet: the bounding box of every vertex, which must be a square.
   let [x0, y0, x1, y1] = [Infinity, Infinity, -Infinity, -Infinity];
@@ -161,7 +181,7 @@ function creasePatternSegments(fold: v.InferOutput<typeof foldSchema>): Float64A
     segments.push((p[0]! - x0) / size, (p[1]! - y0) / size, (q[0]! - x0) / size, (q[1]! - y0) / size);
   });
   if (segments.length / 4 > Math.min(MAX_PATTERN_EDGES, MAX_LINK_SEGMENTS)) {
-    throw new FoldFileError('This crease pattern has more creases than Tsuru opens.');
+    throw new FoldFileError(TOO_MANY_CREASES);
   }
   return Float64Array.from(segments);
 }

@@ -8,7 +8,7 @@ import { readFileSync } from 'node:fs';
 import fc from 'fast-check';
 import { afterEach, describe, expect, it, vi } from 'vitest';
 import { toFold } from '../../../web/fold-export';
-import { FoldFileError, MAX_FOLD_CONTAINERS, MAX_FOLD_LIST_ENTRIES, MAX_FOLD_NESTING, openFoldFile } from '../../../web/sequence/fold-import';
+import { FoldFileError, MAX_FILE_EDGES, MAX_FOLD_CONTAINERS, MAX_FOLD_LIST_ENTRIES, MAX_FOLD_NESTING, openFoldFile } from '../../../web/sequence/fold-import';
 import { galleryModels, operationsOf, parseGallerySequence } from '../../../web/sequence/gallery';
 import { encodeLog } from '../../../web/sequence/share-link';
 import { readModelBuffers } from '../../../web/solver/model-buffers';
@@ -81,7 +81,7 @@ describe('hostile .fold files', () => {
     // A million short entries. Before the text was measured, valibot made an
     // issue of each: 3.2 s and a peak resident set of 680 MB for the numbers,
     // 21 s and 1.7 GB for the empty lists, 4.8 s and 2 GB for the log.
-    expect(measured('a million numbers as edge assignments', `{${pattern},"edges_assignment":${list(1_000_000, '0')}}`)).toMatch(/a list of more than 100,000 entries/);
+    expect(measured('a million numbers as edge assignments', `{${pattern},"edges_assignment":${list(1_000_000, '0')}}`)).toMatch(/a list of more than 524,288 entries/);
     expect(measured('a million empty lists as edges', `{"vertices_coords":[[0,0],[1,1]],"edges_vertices":${list(1_000_000, '[]')}}`)).toMatch(/a list of more than/);
     expect(measured('a million steps in the log', `{"tsuru:ops":${list(1_000_000, '0')}}`)).toMatch(/a list of more than/);
     expect(problem(`{${pattern},"file_frames":${'['.repeat(MAX_FOLD_NESTING)}${']'.repeat(MAX_FOLD_NESTING)}}`)).toMatch(/nested deeper/);
@@ -94,11 +94,13 @@ describe('hostile .fold files', () => {
     expect(problem(`{${pattern},"file_title":${JSON.stringify(','.repeat(MAX_FOLD_LIST_ENTRIES + 1) + '['.repeat(100))}}`)).toBe('opened');
   });
 
-  it('within the caps, a list of bad entries is refused at its first (valibot stops there: no issue made per entry)', () => {
-    const text = `{"vertices_coords":[[0,0],[1,1]],"edges_vertices":[[0,1]],"edges_assignment":${list(MAX_FOLD_LIST_ENTRIES - 1, '0')}}`;
-    expect(measured('100,000 numbers as edge assignments', text)).toMatch(/damaged \(Invalid type: Expected string but received 0\)\.$/);
+  it("a crease pattern's lists are measured before their entries are checked, and a list of bad entries is refused at its first", () => {
+    const pattern = (n: number) => `{"vertices_coords":[[0,0],[1,1]],"edges_vertices":[[0,1]],"edges_assignment":${list(n, '0')}}`;
+    expect(measured('half a million numbers as edge assignments', pattern(MAX_FOLD_LIST_ENTRIES - 1))).toBe('This crease pattern has more creases than Tsuru opens.');
+    // Within the cap, valibot stops at the first bad entry (no issue made per entry).
+    expect(measured('32,000 numbers as edge assignments', pattern(MAX_FILE_EDGES))).toMatch(/damaged \(Invalid type: Expected string but received 0\)\.$/);
     const log = `{"tsuru:ops":[${Array(1_999).fill('{"kind":"turnOver"}').join(',')},${list(MAX_FOLD_LIST_ENTRIES - 1, '0')}]}`;
-    expect(measured('a log with 100,000 bad entries', log)).toMatch(/cannot be used/);
+    expect(measured('a log with a list of half a million numbers', log)).toMatch(/cannot be used/);
   });
 });
 
