@@ -15,7 +15,8 @@
 //
 // Decoding trusts nothing: a strict pattern and a length cap on the text, a
 // cap on the inflated size, one deflate stream with nothing after it, bounds
-// on every count, then every field checked by a valibot schema. Whatever the input, the result is a log or a
+// on every count, then every field checked by a valibot schema (each list
+// measured before its entries). Whatever the input, the result is a log or a
 // `ShareLinkError` with a message for the user — never a throw of another
 // kind, and never a hang (every loop is bounded by the input's length).
 
