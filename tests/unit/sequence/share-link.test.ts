@@ -13,6 +13,7 @@ import {
   MAX_FRAGMENT_LENGTH,
   ShareLinkError,
   type ShareLinkProblem,
+  validateLog,
 } from '../../../web/sequence/share-link';
 
 const gridUnit = fc.integer({ min: 0, max: GRID }).map((n) => n / GRID);
@@ -146,6 +147,24 @@ describe('share links', () => {
     const outside = encodeLog([{ kind: 'crease', segments: [0, 0, 2, 2] }]);
     const text = btoa(String.fromCharCode(...deflateSync(outside))).replace(/\+/g, '-').replace(/\//g, '_').replace(/=+$/, '');
     expect(outcome(`#v1.${text}`)).toBe('invalid');
+  });
+
+  it('stop checking a log at its first problem, and measure a list before reading its entries', () => {
+    let reads = 0;
+    const bad = () => ({
+      get kind() {
+        reads++;
+        return 'nope';
+      },
+    });
+    expect(() => validateLog([bad()])).toThrow(ShareLinkError);
+    const readsOfOne = reads;
+    reads = 0;
+    expect(() => validateLog(Array.from({ length: 1_000 }, bad))).toThrow(ShareLinkError);
+    expect(reads).toBe(readsOfOne); // the first entry's, not an issue made of every one
+    reads = 0;
+    expect(() => validateLog(Array.from({ length: 2_001 }, bad))).toThrow(/too many steps/);
+    expect(reads).toBe(0);
   });
 
   it('keep opening the links of every format version (golden links)', async () => {
