@@ -328,6 +328,10 @@ export class Sequences {
         await this.d.session.loadSequence(operations, position);
       } catch (error) {
         const kept = await this.d.autosave.setAside().catch(() => 'the saved data is still there');
+        if (error instanceof ReplayCancelledError) {
+          this.d.view.notify(`Reopening the fold saved on this device was stopped; a fresh sheet was started, and ${kept}.`);
+          return;
+        }
         this.d.view.notify(`The fold saved on this device could not be replayed (${error instanceof Error ? error.message : String(error)}); a fresh sheet was started, and ${kept}.`, { tone: 'error' });
       }
     }

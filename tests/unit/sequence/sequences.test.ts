@@ -5,6 +5,7 @@ import { describe, expect, it, vi } from 'vitest';
 import { History } from '../../../web/history/history';
 import { SequencePlayer } from '../../../web/sequence/player';
 import type { RecordedOperation } from '../../../web/sequence/recorded-operation';
+import { Autosave, BROKEN_KEY, SESSION_KEY, type KeyValueStore } from '../../../web/sequence/autosave';
 import { ReplayCancelledError, Sequences, type HistoryState, type SequencesSession } from '../../../web/sequence/sequences';
 import { decodeShareFragment } from '../../../web/sequence/share-link';
 
@@ -20,7 +21,7 @@ const galleryFile = {
   ],
 };
 
-function scripted({ answer = true, hold = false } = {}) {
+function scripted({ answer = true, hold = false, autosave = null as Autosave | null, replayFails = null as Error | null } = {}) {
   const history = new History(new Uint8Array([0]));
   const said: string[] = [];
   const fetched: string[] = [];
@@ -28,6 +29,7 @@ function scripted({ answer = true, hold = false } = {}) {
   let held: { reject: (error: Error) => void } | null = null;
   const load = async (operations: readonly RecordedOperation[], position = operations.length): Promise<HistoryState> => {
     if (hold) await new Promise((_, reject) => (held = { reject }));
+    if (replayFails) throw replayFails;
     const previous: HistoryState = {
       initial: history.initialState,
       steps: history.allEntries.map((e) => ({ operation: e.operation, after: e.after })),
@@ -67,7 +69,7 @@ function scripted({ answer = true, hold = false } = {}) {
         return answer;
       },
     },
-    autosave: null,
+    autosave,
     pageAddress: () => 'https://tsuru.example/?model=cup#v1.old',
     fetchJson: async (path) => {
       fetched.push(path);
@@ -102,6 +104,23 @@ describe('Sequences', () => {
     expect(said.slice(-2)).toEqual(['Opening stopped at your request. Your paper is as it was.', 'progress done']);
     expect(history.operations).toEqual([diagonal]);
     expect(sequences.canUndoReplace).toBe(false);
+  });
+
+  it('a saved fold that does not replay is set aside with a message, so the next save does not lose it', async () => {
+    const map = new Map<string, unknown>();
+    const store: KeyValueStore = { get: async (k) => structuredClone(map.get(k)), set: async (k, v) => void map.set(k, structuredClone(v)) };
+    const record = { format: 1, savedAt: 1, position: 1, operations: [crease] };
+    for (const [error, message] of [
+      [new Error('step 1 cannot be made'), /could not be replayed \(step 1 cannot be made\); a fresh sheet was started, and the saved data is kept/],
+      [new ReplayCancelledError(), /^Reopening the fold saved on this device was stopped; a fresh sheet was started, and the saved data is kept\.$/],
+    ] as const) {
+      map.clear();
+      map.set(SESSION_KEY, record);
+      const { sequences, said } = scripted({ autosave: new Autosave(store, 0), replayFails: error });
+      await sequences.start(() => ({ fragment: null, model: null }));
+      expect(said.at(-1)).toMatch(message);
+      expect(map.get(BROKEN_KEY)).toEqual(record);
+    }
   });
 
   it('keeps the fold when the answer is no', async () => {
