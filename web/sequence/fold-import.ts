@@ -7,17 +7,36 @@
 //   ready to fold by hand: its mountain, valley, flat and unassigned edges
 //   become creases; boundary edges are the sheet's outline.
 //
-// Files are untrusted: the parts used are checked by a valibot schema, sizes
-// are capped, and every refusal is a `FoldFileError` with a message.
+// Files are untrusted. Before the JSON is parsed, its text is measured: a
+// file nested too deep, with a list (or object) of too many entries, or too
+// many lists and objects in all, is refused before anything is made of its
+// entries. Then only the parts used are checked, by valibot schemas that
+// stop at the first problem (no list of a million issues): the titles, then
+// a Tsuru file's log, or another tool's crease pattern, each of its lists
+// measured against the solver's cap before its entries are read. Every
+// refusal is a `FoldFileError` with a message.
 
 import * as v from 'valibot';
 import type { RecordedOperation } from './recorded-operation';
-import { MAX_SEGMENTS as MAX_LINK_SEGMENTS, ShareLinkError, validateLog } from './share-link';
+import { listOf, MAX_SEGMENTS as MAX_LINK_SEGMENTS, ShareLinkError, validateLog } from './share-link';
 
 /** Largest file accepted (characters of JSON). */
 export const MAX_FOLD_FILE_LENGTH = 8 << 20;
 /** Most crease edges a crease pattern may have (the solver's import cap). */
 export const MAX_PATTERN_EDGES = 4_000;
+/**
+ * Most entries one list (or object) of a file may have. Tsuru's own longest
+ * lists are a crease pattern's segments in its log (at most 4 × 20,000
+ * numbers) and a frame's face orders (a triple per pair of faces that
+ * overlap: the crane's 104 faces have 864; a model of a thousand faces all
+ * stacked would have half a million). A list of a million short entries is
+ * refused before it is parsed.
+ */
+export const MAX_FOLD_LIST_ENTRIES = 1 << 19;
+/** Deepest nesting of lists and objects (Tsuru writes 5: a frame's face's vertices). */
+export const MAX_FOLD_NESTING = 16;
+/** Most lists and objects in all (the crane's export has 16,000 in 220 kB: an 8 MB file of its kind, 600,000). */
+export const MAX_FOLD_CONTAINERS = 1 << 20;
 /** Where Tsuru writes the operation log. */
 export const OPS_KEY = 'tsuru:ops';
 /** Where Tsuru wrote it before; still read. */
@@ -39,19 +58,67 @@ export type OpenedFold =
       segments: Float64Array;
     };
 
+/** Most edges (creases and the sheet's outline in pieces) a crease pattern from another tool may list. */
+export const MAX_FILE_EDGES = 8 * MAX_PATTERN_EDGES;
+const TOO_MANY_CREASES = 'This crease pattern has more creases than Tsuru opens.';
+
 const coordinate = v.pipe(v.number(), v.finite());
-const foldSchema = v.looseObject({
+/** What every file is read for: its titles. */
+const titlesSchema = v.looseObject({
   file_title: v.optional(v.string()),
   frame_title: v.optional(v.string()),
-  vertices_coords: v.optional(v.array(v.pipe(v.array(coordinate), v.minLength(2), v.maxLength(3)))),
-  edges_vertices: v.optional(v.array(v.tuple([v.pipe(v.number(), v.integer(), v.minValue(0)), v.pipe(v.number(), v.integer(), v.minValue(0))]))),
-  edges_assignment: v.optional(v.array(v.string())),
-  frame_classes: v.optional(v.array(v.string())),
 });
+/** What a crease pattern from another tool is read for; each list measured before its entries are checked. */
+const creasePatternSchema = v.looseObject({
+  vertices_coords: v.optional(listOf(v.pipe(v.array(coordinate), v.minLength(2), v.maxLength(3)), 2 * MAX_FILE_EDGES, TOO_MANY_CREASES)),
+  edges_vertices: v.optional(
+    listOf(v.tuple([v.pipe(v.number(), v.integer(), v.minValue(0)), v.pipe(v.number(), v.integer(), v.minValue(0))]), MAX_FILE_EDGES, TOO_MANY_CREASES),
+  ),
+  edges_assignment: v.optional(listOf(v.string(), MAX_FILE_EDGES, TOO_MANY_CREASES)),
+  frame_classes: v.optional(listOf(v.string(), 64, 'too many frame classes')),
+});
+
+/** The fields of `schema` in the file, or its first problem as a FoldFileError. */
+function read<S extends v.GenericSchema>(schema: S, json: unknown): v.InferOutput<S> {
+  const parsed = v.safeParse(schema, json, { abortEarly: true });
+  if (parsed.success) return parsed.output;
+  const message = parsed.issues[0]?.message ?? 'bad field';
+  throw new FoldFileError(message === TOO_MANY_CREASES ? message : `This FOLD file is damaged (${message}).`);
+}
+
+const [QUOTE, BACKSLASH, COMMA] = ['"', '\\', ','].map((c) => c.charCodeAt(0));
+const OPENERS = new Set(['[', '{'].map((c) => c.charCodeAt(0)));
+const CLOSERS = new Set([']', '}'].map((c) => c.charCodeAt(0)));
+
+/**
+ * Refuses, from the text alone, JSON too deep, with a list or object of too
+ * many entries, or with too many of them: JSON.parse would make a value of
+ * every entry first. One pass, with a count per open level (at most
+ * `MAX_FOLD_NESTING`). Text that is not JSON gets through: JSON.parse
+ * refuses it next.
+ */
+function checkJsonShape(text: string): void {
+  const commas: number[] = []; // per open list or object, the commas met so far
+  let containers = 0;
+  for (let i = 0; i < text.length; i++) {
+    const c = text.charCodeAt(i);
+    if (c === QUOTE) {
+      for (i++; i < text.length && text.charCodeAt(i) !== QUOTE; i++) if (text.charCodeAt(i) === BACKSLASH) i++;
+    } else if (OPENERS.has(c)) {
+      if (++containers > MAX_FOLD_CONTAINERS) throw new FoldFileError('This file has more lists than a fold Tsuru opens.');
+      if (commas.push(0) > MAX_FOLD_NESTING) throw new FoldFileError('This file is nested deeper than a FOLD file is.');
+    } else if (CLOSERS.has(c)) {
+      commas.pop();
+    } else if (c === COMMA && commas.length > 0 && ++commas[commas.length - 1]! >= MAX_FOLD_LIST_ENTRIES) {
+      throw new FoldFileError(`This file has a list of more than ${MAX_FOLD_LIST_ENTRIES.toLocaleString('en')} entries, more than a fold Tsuru opens.`);
+    }
+  }
+}
 
 /** Opens the text of a .fold file. Throws only FoldFileError. */
 export function openFoldFile(text: string): OpenedFold {
   if (text.length > MAX_FOLD_FILE_LENGTH) throw new FoldFileError('This file is too large to be a fold Tsuru can open.');
+  checkJsonShape(text);
   let json: unknown;
   try {
     json = JSON.parse(text);
@@ -62,9 +129,7 @@ export function openFoldFile(text: string): OpenedFold {
     throw new FoldFileError('This file is not a FOLD file.');
   }
   const record = json as Record<string, unknown>;
-  const parsed = v.safeParse(foldSchema, json);
-  if (!parsed.success) throw new FoldFileError(`This FOLD file is damaged (${parsed.issues[0]?.message ?? 'bad field'}).`);
-  const fold = parsed.output;
+  const fold = read(titlesSchema, json);
   // A frame's title names the model only in a file of one frame; in one of
   // many (Tsuru's: "Crease pattern", then the folded form and the steps) it
   // names the frame.
@@ -79,10 +144,10 @@ export function openFoldFile(text: string): OpenedFold {
       throw error;
     }
   }
-  return { kind: 'creasePattern', title, segments: creasePatternSegments(fold) };
+  return { kind: 'creasePattern', title, segments: creasePatternSegments(read(creasePatternSchema, json)) };
 }
 
-function creasePatternSegments(fold: v.InferOutput<typeof foldSchema>): Float64Array {
+function creasePatternSegments(fold: v.InferOutput<typeof creasePatternSchema>): Float64Array {
   const coords = fold.vertices_coords;
   const edges = fold.edges_vertices;
   if (!coords || !edges || coords.length === 0) {
@@ -96,7 +161,6 @@ function creasePatternSegments(fold: v.InferOutput<typeof foldSchema>): Float64A
   }
   const assignments = fold.edges_assignment ?? [];
   if (assignments.includes('C')) throw new FoldFileError('This crease pattern has cuts, and Tsuru folds uncut paper.');
-  if (edges.length > 8 * MAX_PATTERN_EDGES) throw new FoldFileError('This crease pattern has more creases than Tsuru opens.');
 
   // The sheet: the bounding box of every vertex, which must be a square.
   let [x0, y0, x1, y1] = [Infinity, Infinity, -Infinity, -Infinity];
@@ -117,7 +181,7 @@ function creasePatternSegments(fold: v.InferOutput<typeof foldSchema>): Float64A
     segments.push((p[0]! - x0) / size, (p[1]! - y0) / size, (q[0]! - x0) / size, (q[1]! - y0) / size);
   });
   if (segments.length / 4 > Math.min(MAX_PATTERN_EDGES, MAX_LINK_SEGMENTS)) {
-    throw new FoldFileError('This crease pattern has more creases than Tsuru opens.');
+    throw new FoldFileError(TOO_MANY_CREASES);
   }
   return Float64Array.from(segments);
 }

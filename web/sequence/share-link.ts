@@ -14,8 +14,9 @@
 // them reads exactly as it always did.
 //
 // Decoding trusts nothing: a strict pattern and a length cap on the text, a
-// cap on the inflated size, bounds on every count, then every field checked
-// by a valibot schema. Whatever the input, the result is a log or a
+// cap on the inflated size, one deflate stream with nothing after it, bounds
+// on every count, then every field checked by a valibot schema (each list
+// measured before its entries). Whatever the input, the result is a log or a
 // `ShareLinkError` with a message for the user — never a throw of another
 // kind, and never a hang (every loop is bounded by the input's length).
 
@@ -71,9 +72,17 @@ const finite = v.pipe(v.number(), v.finite(), v.minValue(-1e3), v.maxValue(1e3))
 const point2 = v.tuple([unit, unit]);
 const point3 = v.tuple([finite, finite, finite]);
 
+/**
+ * A list of at most `max` entries: measured before any entry is read or
+ * copied (a stored log of ten million entries is refused by its length).
+ */
+export function listOf<const T extends v.GenericSchema>(item: T, max: number, tooMany: string) {
+  return v.pipe(v.custom<unknown[]>(Array.isArray, 'not a list'), v.maxLength(max, tooMany), v.array(item));
+}
+
 /** x0, y0, x1, y1 per segment, on the sheet; at least one. */
 const segments = v.pipe(
-  v.array(unit),
+  listOf(unit, 4 * MAX_SEGMENTS, 'too many creases'),
   v.check((s) => s.length > 0 && s.length % 4 === 0, 'segments come in fours'),
 );
 
@@ -105,7 +114,7 @@ const operationSchema = v.variant('kind', [
       kind: v.literal('collapse'),
       face: point2,
       segments,
-      angles: v.array(angle),
+      angles: listOf(angle, MAX_SEGMENTS, 'too many creases'),
     }),
     v.check((op) => op.angles.length * 4 === op.segments.length, 'one angle per segment'),
   ),
@@ -123,8 +132,7 @@ const operationSchema = v.variant('kind', [
 ]);
 
 const logSchema = v.pipe(
-  v.array(operationSchema),
-  v.maxLength(MAX_OPERATIONS),
+  listOf(operationSchema, MAX_OPERATIONS, 'too many steps'),
   v.check(
     (ops) => ops.reduce((n, op) => n + ('segments' in op ? op.segments.length / 4 : 0), 0) <= MAX_SEGMENTS,
     'too many creases',
@@ -134,7 +142,8 @@ const logSchema = v.pipe(
 
 /** Checks a decoded (or any other untrusted) log. */
 export function validateLog(value: unknown): RecordedOperation[] {
-  const result = v.safeParse(logSchema, value);
+  // The first problem is enough (a log of a million bad entries would make a million issues).
+  const result = v.safeParse(logSchema, value, { abortEarly: true });
   if (!result.success) throw new ShareLinkError('invalid', result.issues[0]?.message);
   return result.output as RecordedOperation[];
 }
@@ -388,16 +397,39 @@ export function decodeShareFragment(linkOrFragment: string): RecordedOperation[]
   if (!match) throw new ShareLinkError('not-a-link');
   const version = Number(match[1]);
   if (version > SHARE_FORMAT_VERSION) throw new ShareLinkError('unknown-version');
+  // Format 1 is the only one so far; a later format dispatches on `version` here.
+  return decodeLog(inflateWhole(fromBase64Url(match[2]!)));
+}
+
+/** The bytes of a raw deflate stream, at most `MAX_INFLATED_BYTES` of them. */
+function inflateCapped(deflated: Uint8Array): Uint8Array {
+  // One byte more than allowed: a log that fills it is too large. (With a
+  // buffer of its own, fflate stops once the buffer is full.)
+  return inflateSync(deflated, { out: new Uint8Array(MAX_INFLATED_BYTES + 1) });
+}
+
+/**
+ * The log's bytes from the link's: one whole deflate stream and nothing
+ * after it. fflate stops at the stream's last block and ignores what follows
+ * (it does not say how much it read: fflate#221), so a link pasted twice
+ * would open as one. A deflate stream is a prefix code, so the stream ends
+ * before the last byte exactly when the input without that byte still
+ * inflates (inflateSync throws "unexpected EOF" on a stream cut short).
+ */
+function inflateWhole(deflated: Uint8Array): Uint8Array {
   let inflated: Uint8Array;
   try {
-    // One byte more than allowed: a log that fills it is too large.
-    const out = new Uint8Array(MAX_INFLATED_BYTES + 1);
-    inflated = inflateSync(fromBase64Url(match[2]!), { out });
-  } catch (error) {
-    if (error instanceof ShareLinkError) throw error;
+    inflated = inflateCapped(deflated);
+  } catch {
     throw new ShareLinkError('corrupt', 'cannot inflate');
   }
   if (inflated.length > MAX_INFLATED_BYTES) throw new ShareLinkError('too-large');
-  // Format 1 is the only one so far; a later format dispatches on `version` here.
-  return decodeLog(inflated);
+  let endsEarly = true;
+  try {
+    inflateCapped(deflated.subarray(0, -1));
+  } catch {
+    endsEarly = false;
+  }
+  if (endsEarly) throw new ShareLinkError('corrupt', 'bytes after the end');
+  return inflated;
 }

@@ -1,9 +1,10 @@
 // The kiosk's smaller parts: the language, the visitors' folds, the wake lock, the QR code.
 
+import fc from 'fast-check';
 import { describe, expect, it } from 'vitest';
 import { qrPath } from '../../../web/kiosk/qr';
 import { chooseLanguage, galleryText, kioskStrings, languages } from '../../../web/kiosk/strings';
-import { VisitorFolds, VISITOR_FOLDS_KEY } from '../../../web/kiosk/visitor-folds';
+import { UNREADABLE_FOLDS_KEY, VisitorFolds, VISITOR_FOLDS_KEY } from '../../../web/kiosk/visitor-folds';
 import { keepScreenAwake } from '../../../web/kiosk/wake-lock';
 import { galleryModels, parseGallerySequence } from '../../../web/sequence/gallery';
 import type { RecordedOperation } from '../../../web/sequence/recorded-operation';
@@ -58,13 +59,43 @@ describe("the visitors' folds", () => {
     expect(folds.list().map((f) => f.id)).toEqual(['b', 'd']);
   });
 
-  it('an unreadable list reads as empty and is replaced', () => {
+  it('an unreadable list reads as empty, and is kept aside, not saved over', () => {
     const { map, store } = memory();
     map.set(VISITOR_FOLDS_KEY, 'not a list');
     const folds = new VisitorFolds(store);
     expect(folds.list()).toEqual([]);
     folds.save('a', 0, [crease]);
     expect(folds.list()).toHaveLength(1);
+    expect(map.get(UNREADABLE_FOLDS_KEY)).toEqual(['not a list']);
+  });
+
+  it('whatever the stored list holds, a save keeps every entry: in the list if it reads, aside if not', () => {
+    const good = fc.record({ id: fc.string({ maxLength: 8 }), startedAt: fc.nat(), savedAt: fc.nat(), operations: fc.constant([crease]) });
+    fc.assert(
+      fc.property(fc.array(fc.oneof(good, fc.jsonValue()), { maxLength: 20 }), (entries) => {
+        const { map, store } = memory();
+        map.set(VISITOR_FOLDS_KEY, entries);
+        const folds = new VisitorFolds(store, 100);
+        const readable = folds.list();
+        folds.save('\u0000new', 0, [crease]);
+        const kept = [...(map.get(VISITOR_FOLDS_KEY) as unknown[]), ...((map.get(UNREADABLE_FOLDS_KEY) as unknown[] | undefined) ?? [])];
+        for (const entry of entries) expect(kept).toContainEqual(entry);
+        expect(folds.list()).toHaveLength(readable.length + 1);
+      }),
+      { seed: 12, numRuns: 200 },
+    );
+  });
+
+  it('an entry that does not read leaves the others readable, and is kept aside on the next save', () => {
+    const { map, store } = memory();
+    const good = { id: 'a', startedAt: 0, savedAt: 1, operations: [crease] };
+    const bad = { id: 'b', startedAt: 0, savedAt: 2, operations: [{ kind: 'crease', segments: [9, 9, 9, 9] }] };
+    map.set(VISITOR_FOLDS_KEY, [good, bad, 'garbage']);
+    const folds = new VisitorFolds(store);
+    expect(folds.list()).toEqual([good]);
+    folds.save('c', 0, [crease]);
+    expect(folds.list().map((f) => f.id)).toEqual(['a', 'c']);
+    expect(map.get(UNREADABLE_FOLDS_KEY)).toEqual([bad, 'garbage']);
   });
 });
 
