@@ -4,37 +4,11 @@
 // FoldFileError with a message, and a file too big in its shape is refused
 // from its text, before JSON.parse makes a value of every entry.
 
-import { readFileSync } from 'node:fs';
 import fc from 'fast-check';
 import { afterEach, describe, expect, it, vi } from 'vitest';
-import { toFold } from '../../../web/fold-export';
 import { FoldFileError, MAX_FILE_EDGES, MAX_FOLD_CONTAINERS, MAX_FOLD_LIST_ENTRIES, MAX_FOLD_NESTING, openFoldFile } from '../../../web/sequence/fold-import';
-import { galleryModels, operationsOf, parseGallerySequence } from '../../../web/sequence/gallery';
-import { encodeLog } from '../../../web/sequence/share-link';
-import { readModelBuffers } from '../../../web/solver/model-buffers';
-import { LogReplay } from '../../../web/solver/paper';
-import { loadSolver } from '../support/real-wasm';
-
-const Paper = loadSolver();
-
-/** A model of the gallery exported as Tsuru exports it: every step replayed, each frame's state. */
-function exportOf(name: string): string {
-  const operations = operationsOf(parseGallerySequence(JSON.parse(readFileSync(`public/gallery/${name}.json`, 'utf8'))));
-  const replay = new LogReplay(encodeLog(operations));
-  const modelNow = () => {
-    const paper = Paper.fromSnapshot(replay.snapshot());
-    const model = readModelBuffers(paper);
-    paper.free();
-    return model;
-  };
-  const steps = operations.map((operation) => {
-    replay.step();
-    return { operation, model: modelNow() };
-  });
-  const text = JSON.stringify(toFold(modelNow(), steps, name));
-  replay.free();
-  return text;
-}
+import { galleryModels } from '../../../web/sequence/gallery';
+import { exportOf } from '../support/gallery-exports';
 
 const exports = galleryModels.map(exportOf);
 
