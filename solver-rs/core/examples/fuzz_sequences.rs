@@ -6,7 +6,9 @@
 //! random angles (the bindings' `foldCreases`) — each committed and
 //! settled as the worker does. Per operation it records whether it was
 //! accepted or refused (with a message), panicked, took long, or left an
-//! accepted state whose spring error is above the settling tolerance.
+//! accepted state whose spring error is above what a commit accepts
+//! (`SETTLE.accepted`; `settled_above_tolerance` counts those above the
+//! settling's own tolerance, the grid's rounding).
 //!
 //! `cargo run --release -p tsuru-core --example fuzz_sequences [SEQUENCES] [SEED]`
 //! prints one JSON object: {tried, ok, refused, panics, hangs,
@@ -116,6 +118,7 @@ fn main() {
     let mut rng = Rng(seed.wrapping_mul(0x9e37_79b9_7f4a_7c15) | 1);
     let (mut tried, mut ok, mut refused, mut panics, mut hangs, mut over) = (0u64, 0u64, 0u64, 0u64, 0u64, 0u64);
     let (mut slowest_ms, mut slowest) = (0.0f64, String::new());
+    let mut above_tolerance = 0u64;
     let mut kinds_over: std::collections::BTreeMap<&str, u64> = Default::default();
     for _ in 0..sequences {
         let mut folding = Folding::default();
@@ -155,7 +158,10 @@ fn main() {
                     ok += 1;
                     log.push(gesture.clone());
                     let error = folding.sheet.max_spring_error();
-                    if !(error <= SETTLE.tolerance) {
+                    if error > SETTLE.tolerance {
+                        above_tolerance += 1;
+                    }
+                    if !(error <= SETTLE.accepted) {
                         over += 1;
                         *kinds_over.entry(kind).or_default() += 1;
                     }
@@ -173,7 +179,7 @@ fn main() {
     }
     eprintln!("over tolerance by kind: {kinds_over:?}");
     println!(
-        "{{\"tried\":{tried},\"ok\":{ok},\"refused\":{refused},\"panics\":{panics},\"hangs\":{hangs},\"over_tolerance\":{over},\"slowest_ms\":{slowest_ms:.1},\"slowest\":{slowest:?},\"peak_mb\":{:.1}}}",
+        "{{\"tried\":{tried},\"ok\":{ok},\"refused\":{refused},\"panics\":{panics},\"hangs\":{hangs},\"over_tolerance\":{over},\"slowest_ms\":{slowest_ms:.1},\"slowest\":{slowest:?},\"settled_above_tolerance\":{above_tolerance},\"peak_mb\":{:.1}}}",
         peak_mb()
     );
 }

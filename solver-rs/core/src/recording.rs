@@ -507,17 +507,19 @@ impl Folding {
     }
 
     /// Whether the paper an operation left is exact: every spring within
-    /// the settling tolerance, once settled within the settling's budget
-    /// (`SETTLE`: a rigid fold is exact at once, a fold the springs carry
-    /// settles in a few calls). Paper that stays stretched (creases given
-    /// angles that do not fit together, a face turned against the creases
-    /// that hold it) is refused, never committed.
-    fn exact(&mut self) -> Result<(), OperationError> {
+    /// `SETTLE.accepted` once settled within the settling's budget (a rigid
+    /// fold is exact at once; a squash or a fold the springs carry is
+    /// settled on a copy, so that the paper goes on settling in the
+    /// worker's slices as it always has). Paper that stays stretched
+    /// (creases given angles that do not fit together, a face turned
+    /// against the creases that hold it) is refused, never committed.
+    fn exact(&self) -> Result<(), OperationError> {
         if self.sheet.max_spring_error() <= SETTLE.tolerance {
             return Ok(());
         }
-        self.changed();
-        if self.settle_finish().settled {
+        let mut copy = self.sheet.clone();
+        let mut settling = Settling::start(SETTLE, copy.max_spring_error());
+        if settling.finish(&mut copy).max_error <= SETTLE.accepted {
             Ok(())
         } else {
             Err(SheetError::Stretches.into())

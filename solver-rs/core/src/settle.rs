@@ -20,12 +20,21 @@ pub struct SettleDef {
     /// Calls after the last change before giving up: a paper that will not
     /// converge is kept as it is then (stuck).
     pub max_calls: u32,
+    /// The largest relative spring error an operation may leave and still be
+    /// committed: above it the paper is stretched and the operation is
+    /// refused. Far above `tolerance`, because a recorded state is exact only
+    /// to its grid (2⁻²⁰ of the sheet): a folded crane's short edges keep
+    /// errors of 10⁻⁵ that no settling removes, and a fold the springs carry
+    /// relaxes each increment to 10⁻⁴ before settling; far below what paper
+    /// that cannot be shows (0.2 and more, seen by the fuzzer).
+    pub accepted: f64,
 }
 
 pub const SETTLE: SettleDef = SettleDef {
     iterations_per_call: 25,
     tolerance: 1e-5,
     max_calls: 400,
+    accepted: 1e-3,
 };
 
 impl Default for SettleDef {

@@ -83,13 +83,6 @@ impl std::fmt::Display for SheetError {
     }
 }
 
-/// The most solver iterations one increment of [`Sheet::rotate_face`] may
-/// take: a fold the springs can follow settles an increment in a few (the
-/// flap moves rigidly; Gauss–Newton converges in a handful), while one that
-/// would stretch the paper used the whole 10,000 of `SolverDef`'s budget at
-/// every increment (1.3 s on 8 faces, 18.8 s seen on 7).
-const ROTATE_STEP_ITERATIONS: u32 = 1000;
-
 /// A collapse whose creases' angles leave some spring stretched by more than
 /// this (relative) is refused at once: angles that fit together leave only
 /// the grid's rounding (the gallery crane's collapses: below 10⁻⁵), angles
@@ -700,9 +693,10 @@ impl Sheet {
             max_error: 0.0,
             settled: true,
         };
-        // Each increment has a budget; paper that cannot follow within it
-        // (a face turned against creases that hold it) is not stretched further.
-        let budget = self.def.max_iterations.min(ROTATE_STEP_ITERATIONS);
+        // Each increment has a budget (`SolverDef::max_iterations`); paper that
+        // cannot follow within it (a face turned against creases that hold it)
+        // is not stretched further: the fold is refused.
+        let budget = self.def.max_iterations;
         for k in 1..=steps {
             self.set_rotation(angle * f64::from(k) / f64::from(steps))?;
             let step = self.relax(budget, self.def.tolerance);

@@ -130,8 +130,13 @@ fn relative_error(length: f64, rest: f64) -> f64 {
 /// Configuration of the production solver.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct SolverDef {
-    /// Iteration budget: one iteration is a forward and a backward sweep over
-    /// every spring. [sweep pairs]
+    /// Iteration budget of one increment of a fold (`Sheet::rotate_face`):
+    /// one iteration is a Gauss–Newton step or a forward and a backward
+    /// sweep over every spring, so its time grows with the springs. A fold
+    /// the springs can follow settles an increment in a handful (the flap
+    /// moves rigidly); one that would stretch the paper used all of the
+    /// 10,000 this was at every increment (1.3 s on 8 faces, 18.8 s seen on
+    /// 7) and is now refused when an increment runs out of it. [iterations]
     pub max_iterations: u32,
     /// Stop once every spring is within this relative error. [1]
     pub tolerance: f64,
@@ -147,7 +152,7 @@ pub struct SolverDef {
 impl Default for SolverDef {
     fn default() -> Self {
         SolverDef {
-            max_iterations: 10_000,
+            max_iterations: 400,
             tolerance: 1e-4,
             over_relaxation: 1.0,
             predict_flap: true,

@@ -108,7 +108,7 @@ test('squash flattens a fold that is nearly flat, along the view', async ({ page
   expect(await page.evaluate(() => window.tsuru.ops().at(-1)?.kind)).toBe('squash');
 });
 
-test('squashing a face that stands on edge comes to rest (at the budget if need be), and undo brings it back', async ({ page }) => {
+test('squashing a face that stands on edge, which would leave the paper stretched, is refused with a message and the paper stays standing', async ({ page }) => {
   await openTsuru(page);
   await drawLine(page, [0, 0.5], [1, 0.5]);
   await page.evaluate(async () => {
@@ -118,20 +118,17 @@ test('squashing a face that stands on edge comes to rest (at the budget if need 
     await window.tsuru.ready();
   });
   const standing = await page.evaluate(() => window.tsuru.positions());
-  // From straight above, the upright half is seen edge-on: squashing it is degenerate.
-  await page.evaluate(() => window.tsuru.squash());
-  await settle(page); // it resolves: the solver stops, converged or at its budget, and goes idle
-  const state = await page.evaluate(() => window.tsuru.state());
-  expect(state.settled).toBe(true);
-  expect((await page.evaluate(() => window.tsuru.positions())).every(Number.isFinite)).toBe(true);
-  if (state.stuck) await expect(page.locator('#status')).toContainText('could not settle');
+  const steps = await page.evaluate(() => window.tsuru.ops().length);
+  // From straight above, the upright half is seen edge-on: squashing it along the view would crush it to a line.
+  await page.evaluate(() => window.tsuru.squash().catch(() => undefined));
+  await settle(page);
+  await expect(page.locator('#notice')).toContainText('without stretching');
+  expect(await page.evaluate(() => window.tsuru.ops().length)).toBe(steps);
+  expect(await page.evaluate(() => window.tsuru.positions())).toEqual(standing);
   // Idle: no more solver messages.
   const events = await page.evaluate(() => window.tsuru.debug.solverEventCount());
   await page.waitForTimeout(300);
   expect(await page.evaluate(() => window.tsuru.debug.solverEventCount())).toBe(events);
-  await page.getByRole('button', { name: 'Undo' }).click();
-  await settle(page);
-  expect(await page.evaluate(() => window.tsuru.positions())).toEqual(standing);
 });
 
 test('the toolbar is reachable by keyboard, and ? shows the keys', async ({ page }) => {
