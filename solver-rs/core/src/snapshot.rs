@@ -89,11 +89,14 @@ pub const MAX_EDGES: usize = 3 * MAX_FACES + 1;
 /// model have a handful of vertices each.
 pub const MAX_SPRINGS: usize = 2_000_000;
 
-/// How far (world units, the sheet's side) from the origin a vertex may be:
-/// the sheet is the unit square, connected, and stays about the origin, so
-/// no real state comes near; far beyond, the solver's arithmetic loses the
-/// sheet's scale.
-pub const MAX_COORDINATE: f64 = 10.0;
+/// How far (world units, the sheet's side) from the origin a vertex may be.
+/// Far beyond, f64 loses the precision the engine's tolerances need (its
+/// spacing is 2e-6 at 1e10, the length tolerance 1e-6; at this bound it is
+/// 2e-12). The sheet starts about the origin, relaxing does not move it as a
+/// whole, and a fold moves part of it at most twice its diameter (2√2), so
+/// the longest log (2,000 operations) cannot take it this far; nor can a
+/// torn sheet's own snapshot, which must read back.
+pub const MAX_COORDINATE: f64 = 1e4;
 
 /// How far outside the unit square a crease-pattern position may lie: cut
 /// points are interpolated along their edges, so a vertex on the sheet's

@@ -88,6 +88,12 @@ enum Mutation {
     Truncate { keep: usize },
     /// Copy a range over another place (or insert it there).
     Duplicate { from: usize, len: usize, to: usize, insert: bool },
+    /// One vertex's 3D position moved onto another's (a face pinched).
+    Pinch { from: usize, to: usize },
+    /// Every vertex moved to its crease-pattern point (the sheet unfolded
+    /// under creases that say it is folded), or only pressed flat (z = 0:
+    /// the layers of a folded model in one plane).
+    Flatten { unfold: bool },
 }
 
 const U32_EDGES: [u32; 6] = [0, 1, 2, u32::MAX, u32::MAX - 1, 1 << 31];
@@ -104,8 +110,8 @@ const F64_EDGES: [f64; 18] = [
     1.0,
     0.5,
     -1.0,
-    10.0,
-    10.000001,
+    1e4,
+    1e4 + 1.0,
     PI,
     -PI,
     PI + 1e-6,
@@ -118,6 +124,8 @@ fn mutation() -> impl Strategy<Value = Mutation> {
         5 => (any::<usize>(), any::<usize>(), 0..64u32, -2.0..2.0f64).prop_map(|(field, value, small, scale)| Mutation::Field { field, value, small, scale }),
         1 => any::<usize>().prop_map(|keep| Mutation::Truncate { keep }),
         1 => (any::<usize>(), 1..64usize, any::<usize>(), any::<bool>()).prop_map(|(from, len, to, insert)| Mutation::Duplicate { from, len, to, insert }),
+        1 => (any::<usize>(), any::<usize>()).prop_map(|(from, to)| Mutation::Pinch { from, to }),
+        1 => any::<bool>().prop_map(|unfold| Mutation::Flatten { unfold }),
     ]
 }
 
@@ -125,7 +133,29 @@ fn mutate(bytes: &mut Vec<u8>, fields: &[(usize, Kind)], m: &Mutation) {
     if bytes.is_empty() {
         return;
     }
+    // The seed's vertices: five f64 fields each after the header's four.
+    let vertices = fields[4..].iter().take_while(|f| f.1 == Kind::F64).count() / 5;
+    let vertex = |v: usize| 20 + 40 * (v % vertices);
+    let f64_at = |bytes: &[u8], at: usize| f64::from_le_bytes(bytes[at..at + 8].try_into().unwrap());
     match *m {
+        Mutation::Pinch { from, to } => {
+            let (from, to) = (vertex(from), vertex(to));
+            if from.max(to) + 24 <= bytes.len() {
+                bytes.copy_within(from..from + 24, to);
+            }
+        }
+        Mutation::Flatten { unfold } => {
+            for v in 0..vertices {
+                let at = vertex(v);
+                if at + 40 > bytes.len() {
+                    break;
+                }
+                if unfold {
+                    bytes.copy_within(at + 24..at + 40, at);
+                }
+                bytes[at + 16..at + 24].copy_from_slice(&0.0f64.to_le_bytes());
+            }
+        }
         Mutation::Flip { at, mask } => {
             let at = at % bytes.len();
             bytes[at] ^= mask;
@@ -145,7 +175,7 @@ fn mutate(bytes: &mut Vec<u8>, fields: &[(usize, Kind)], m: &Mutation) {
                     bytes[at..at + 4].copy_from_slice(&n.to_le_bytes());
                 }
                 Kind::F64 if slot(8) => {
-                    let old = f64::from_le_bytes(bytes[at..at + 8].try_into().unwrap());
+                    let old = f64_at(bytes, at);
                     let x = match value % 4 {
                         0 | 1 => F64_EDGES[value / 4 % F64_EDGES.len()],
                         // Near the old value: noise, or a shift that keeps it plausible.
@@ -379,7 +409,7 @@ fn a_sheet_of_the_wrong_size_or_out_of_bounds_is_refused() {
     paper.pos[1].x = 1e300;
     refused(&paper, "a coordinate of 1e300");
     let mut paper = book();
-    paper.pos[1].z = 10.5;
+    paper.pos[1].z = 1e4 + 1.0;
     refused(&paper, "a coordinate beyond the bound");
     let mut paper = book();
     let crease = paper.edges.iter().position(|e| e.faces[1] != NO_FACE).unwrap();
@@ -397,4 +427,31 @@ fn counts_beyond_the_engine_s_limits_are_refused_before_allocating() {
     bytes.resize(bytes.len() + 8 * (snapshot::MAX_FACES + 1), 0);
     let error = snapshot::decode(&bytes).unwrap_err();
     assert!(error.contains("larger than Tsuru opens"), "{error}");
+}
+
+
+
+#[test]
+fn relaxing_a_tangle_does_not_drag_the_sheet_away() {
+    // The creased sheet with a vertex flung to y = 10, or one vertex moved
+    // onto another (a face flipped over within the plane: a tangle the
+    // solver cannot undo in the plane). Relaxed call after call, the solver
+    // once dragged the whole sheet off (7 to 10 units by the end of a
+    // settle, without bound), and the paper's own snapshot no longer read
+    // back (found by the fuzz). Springs pull in pairs: the sheet's centroid
+    // stays where it was.
+    let creased = snapshot::decode(&seeds()[1]).unwrap();
+    let mut flung = creased.clone();
+    flung.pos[5] = DVec3::new(0.0, 10.0, 0.0);
+    let mut pinched = creased.clone();
+    pinched.pos[3] = pinched.pos[4];
+    for paper in [flung, pinched] {
+        let centroid = |paper: &Paper| paper.pos.iter().sum::<DVec3>() / paper.pos.len() as f64;
+        let before = centroid(&paper);
+        let mut folding = Folding::from_snapshot(&snapshot::encode(&paper)).unwrap();
+        folding.settle_finish();
+        let after = centroid(&folding.sheet.paper);
+        assert!(after.distance(before) < 1e-9, "the sheet moved from {before} to {after}");
+        assert_eq!(exercise(&snapshot::encode(&paper), (0.41, 0.05, 0.31)), Ok(Outcome::Accepted));
+    }
 }
