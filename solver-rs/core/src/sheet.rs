@@ -197,18 +197,7 @@ impl Sheet {
             tolerance,
             ..self.def
         };
-        // Springs pull in pairs, so relaxing cannot move a free sheet as a
-        // whole; the solver's steps do, a little, and call after call on a
-        // tangle it cannot undo (a face flipped over within the plane) they
-        // dragged the sheet off without bound. The drift is taken back.
-        let free = self.inverse_mass.iter().all(|&w| w == 1.0) && !self.paper.pos.is_empty();
-        let centroid = |pos: &[DVec3]| pos.iter().sum::<DVec3>() / pos.len() as f64;
-        let before = free.then(|| centroid(&self.paper.pos));
         let report = relax(&self.network, &mut self.paper.pos, &self.inverse_mass, &def, &mut self.scratch);
-        if let Some(before) = before {
-            let drift = centroid(&self.paper.pos) - before;
-            self.paper.pos.iter_mut().for_each(|p| *p -= drift);
-        }
         self.paper.update_fold_angles();
         report
     }

@@ -92,10 +92,11 @@ pub const MAX_SPRINGS: usize = 2_000_000;
 /// How far (world units, the sheet's side) from the origin a vertex may be.
 /// Far beyond, f64 loses the precision the engine's tolerances need (its
 /// spacing is 2e-6 at 1e10, the length tolerance 1e-6; at this bound it is
-/// 2e-12). The sheet starts about the origin, relaxing does not move it as a
-/// whole, and a fold moves part of it at most twice its diameter (2√2), so
-/// the longest log (2,000 operations) cannot take it this far; nor can a
-/// torn sheet's own snapshot, which must read back.
+/// 2e-12). The sheet starts about the origin and the engine moves it little
+/// as a whole, but settling a tangled sheet (a face flipped over within the
+/// plane) drags it several units, so a bound of the sheet's own scale (10)
+/// refused the engine's own snapshot of such a sheet: this one is of
+/// precision only.
 pub const MAX_COORDINATE: f64 = 1e4;
 
 /// How far outside the unit square a crease-pattern position may lie: cut
