@@ -6,7 +6,7 @@
 //   sequences  random fold sequences through the engine as the worker drives it
 //              (solver-rs/core/examples/fuzz_sequences.rs; 10,000 sequences)
 //   snapshots  mutated snapshots of real states decoded and used
-//              (solver-rs/core/examples/fuzz_snapshots.rs; 10,000)
+//              (solver-rs/core/tests/snapshot_fuzz.rs; 10,000)
 //   files      mutated .fold files opened as the page opens them, what opens
 //              made by the real WASM (tests/fuzz; 10,000)
 //   replays    random sequences shared by link and replayed, bit for bit
@@ -16,7 +16,7 @@
 // Exits non-zero when a part panics, hangs or commits a state over tolerance.
 
 import { spawnSync } from 'node:child_process';
-import { existsSync, mkdtempSync, readFileSync, readdirSync, writeFileSync } from 'node:fs';
+import { mkdtempSync, readFileSync, readdirSync, writeFileSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { repoRoot } from './setup.mjs';
@@ -37,8 +37,16 @@ function cargoExample(name, args) {
 }
 
 results.sequences = cargoExample('fuzz_sequences', [size('SEQUENCES', 10_000), '1']);
-if (existsSync(join(repoRoot, 'solver-rs', 'core', 'examples', 'fuzz_snapshots.rs'))) {
-  results.snapshots = cargoExample('fuzz_snapshots', [size('SNAPSHOTS', 10_000), '1']);
+{
+  // The snapshot fuzz is a property test (solver-rs/core/tests/snapshot_fuzz.rs); its tally line is read.
+  const run = spawnSync('cargo', ['test', '--quiet', '--release', '-p', 'tsuru-core', '--test', 'snapshot_fuzz', '--', '--nocapture', 'no_mutated_snapshot'], {
+    cwd: join(repoRoot, 'solver-rs'),
+    encoding: 'utf8',
+    env: { ...process.env, TSURU_FUZZ_CASES: size('SNAPSHOTS', 10_000), TSURU_FUZZ_TALLY: '1' },
+    maxBuffer: 1 << 26,
+  });
+  const line = `${run.stdout}\n${run.stderr}`.split('\n').find((l) => l.startsWith('fuzz-result '));
+  results.snapshots = line ? JSON.parse(line.slice('fuzz-result '.length)) : { error: `snapshot fuzz exited ${run.status}` };
 }
 
 const out = mkdtempSync(join(tmpdir(), 'tsuru-fuzz-'));

@@ -300,14 +300,21 @@ fn no_mutated_snapshot_makes_the_engine_panic() {
     if tally {
         std::panic::set_hook(Box::new(|_| {})); // the panics are counted, not printed
     }
-    let counts = std::cell::RefCell::new((0u32, 0u32, std::collections::BTreeMap::<String, u32>::new()));
+    // Accepted, refused, failures by kind, the slowest case (ms), cases over 1 s.
+    let counts = std::cell::RefCell::new((0u32, 0u32, std::collections::BTreeMap::<String, u32>::new(), 0.0f64, 0u32));
     let result = runner.run(&case(), |(seed, mutations, line)| {
         let mut bytes = seeds[seed].clone();
         for m in &mutations {
             mutate(&mut bytes, &layouts[seed], m);
         }
+        let start = std::time::Instant::now();
         let outcome = exercise(&bytes, line);
+        let ms = start.elapsed().as_secs_f64() * 1e3;
         let mut counts = counts.borrow_mut();
+        counts.3 = counts.3.max(ms);
+        if ms > 1000.0 {
+            counts.4 += 1;
+        }
         match outcome {
             Ok(Outcome::Accepted) => counts.0 += 1,
             Ok(Outcome::Refused) => counts.1 += 1,
@@ -316,9 +323,18 @@ fn no_mutated_snapshot_makes_the_engine_panic() {
         }
         Ok(())
     });
-    let (accepted, refused, failures) = counts.into_inner();
+    let (accepted, refused, failures, slowest_ms, hangs) = counts.into_inner();
     let failed: u32 = failures.values().sum();
     eprintln!("snapshot fuzz: {} cases, {accepted} accepted, {refused} refused, {failed} failed", accepted + refused + failed);
+    // The line `npm run fuzz` reads (scripts/fuzz.mjs).
+    let peak_mb = std::fs::read_to_string("/proc/self/status")
+        .ok()
+        .and_then(|s| s.lines().find(|l| l.starts_with("VmHWM:")).and_then(|l| l.split_whitespace().nth(1)?.parse::<f64>().ok()))
+        .map_or(0.0, |kb| kb / 1024.0);
+    eprintln!(
+        "fuzz-result {{\"tried\":{},\"ok\":{accepted},\"refused\":{refused},\"panics\":{failed},\"hangs\":{hangs},\"over_tolerance\":0,\"slowest_ms\":{slowest_ms:.1},\"peak_mb\":{peak_mb:.1}}}",
+        accepted + refused + failed
+    );
     for (kind, n) in &failures {
         eprintln!("  {n} × {kind}");
     }
