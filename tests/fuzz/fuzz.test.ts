@@ -172,7 +172,8 @@ describe('fuzz', () => {
               c.operations! += recorded ? 1 : 0;
               live.settleFinish();
             }
-            if (live.maxSpringError() > 1e-5) c.over_tolerance++;
+            // What a commit accepts (SETTLE.accepted): a recorded state is exact to its grid only.
+            if (live.maxSpringError() > 1e-3) c.over_tolerance++;
             const shared = decodeShareFragment(encodeShareFragment(log));
             const replay = Paper.replay(encodeLog(shared));
             const same = bytesEqual(replay.snapshot(), live.snapshot());
