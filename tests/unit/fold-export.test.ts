@@ -5,13 +5,10 @@
 
 import { createRequire } from 'node:module';
 import { describe, expect, it } from 'vitest';
-import { toFold, type FoldFile, type FoldFrame, type FoldStep } from '../../web/fold-export';
+import type { FoldFile, FoldFrame, FoldStep } from '../../web/fold-export';
 import { openFoldFile } from '../../web/sequence/fold-import';
 import type { RecordedOperation } from '../../web/sequence/recorded-operation';
-import { encodeLog } from '../../web/sequence/share-link';
-import { readModelBuffers } from '../../web/solver/model-buffers';
-import { LogReplay } from '../../web/solver/paper';
-import { loadSolver } from './support/real-wasm';
+import { exportedFold } from './support/gallery-exports';
 
 const require = createRequire(import.meta.url);
 interface FoldObject {
@@ -39,7 +36,6 @@ const fold = require('fold') as {
   };
 };
 
-const Paper = loadSolver();
 const edgeKey = ([a, b]: readonly number[]) => `${Math.min(a!, b!)}-${Math.max(a!, b!)}`;
 /** A face loop up to where it starts: the same face whichever vertex a tool lists first. */
 const faceKey = (loop: readonly number[]) => {
@@ -49,19 +45,7 @@ const faceKey = (loop: readonly number[]) => {
 
 /** Replays a log from a fresh sheet as the worker does, with the model after every step. */
 function exportOf(operations: RecordedOperation[]): { file: FoldFile; steps: FoldStep[] } {
-  const replay = new LogReplay(encodeLog(operations));
-  const modelNow = () => {
-    const paper = Paper.fromSnapshot(replay.snapshot());
-    const model = readModelBuffers(paper);
-    paper.free();
-    return model;
-  };
-  const steps = operations.map((operation) => {
-    replay.step();
-    return { operation, model: modelNow() };
-  });
-  const file = toFold(modelNow(), steps, 'Test fold');
-  replay.free();
+  const { file, steps } = exportedFold(operations, 'Test fold');
   return { file: JSON.parse(JSON.stringify(file)) as FoldFile, steps };
 }
 

@@ -3,7 +3,8 @@
 // the fuzzer to open and mutate.
 
 import { readFileSync } from 'node:fs';
-import { toFold } from '../../../web/fold-export';
+import { toFold, type FoldStep } from '../../../web/fold-export';
+import type { RecordedOperation } from '../../../web/sequence/recorded-operation';
 import { operationsOf, parseGallerySequence } from '../../../web/sequence/gallery';
 import { encodeLog } from '../../../web/sequence/share-link';
 import { readModelBuffers } from '../../../web/solver/model-buffers';
@@ -15,10 +16,9 @@ export function galleryOperations(name: string) {
   return operationsOf(parseGallerySequence(JSON.parse(readFileSync(`public/gallery/${name}.json`, 'utf8'))));
 }
 
-/** The gallery model `name` exported as a .fold file's text. */
-export function exportOf(name: string): string {
+/** A log replayed from a fresh sheet as the worker does, exported with the model after every step. */
+export function exportedFold(operations: RecordedOperation[], title: string): { file: ReturnType<typeof toFold>; steps: FoldStep[] } {
   const Paper = loadSolver();
-  const operations = galleryOperations(name);
   const replay = new LogReplay(encodeLog(operations));
   const modelNow = () => {
     const paper = Paper.fromSnapshot(replay.snapshot());
@@ -30,7 +30,12 @@ export function exportOf(name: string): string {
     replay.step();
     return { operation, model: modelNow() };
   });
-  const text = JSON.stringify(toFold(modelNow(), steps, name));
+  const file = toFold(modelNow(), steps, title);
   replay.free();
-  return text;
+  return { file, steps };
+}
+
+/** The gallery model `name` exported as a .fold file's text. */
+export function exportOf(name: string): string {
+  return JSON.stringify(exportedFold(galleryOperations(name), name).file);
 }
