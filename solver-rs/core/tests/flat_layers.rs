@@ -84,18 +84,25 @@ fn two_corners_folded_one_after_the_other_reuse_the_layer_solver_s_memo() {
         } else {
             // On the sheet alone: the middle of the strip stays where the
             // first fold left it, and only the moved corner is worked out.
-            let moving = folding.moving_faces(corner, edge, Layers::All, true).unwrap();
-            let sign = tsuru_core::hinges::towards_viewer_sign(&folding.sheet.paper, edge, press);
-            let sheet = &mut folding.sheet;
-            sheet.begin_flap_rotation(corner, edge, &moving).unwrap();
-            sheet.set_rotation(sign * PI).unwrap();
-            sheet.end_rotation().unwrap();
-            let memo = sheet.layer_cache();
+            turn_on_the_sheet(&mut folding, corner, edge, press);
+            let memo = folding.sheet.layer_cache();
             assert!(memo.hits > 0 && memo.misses > 0, "{memo:?}");
         }
         layers_valid(&folding.sheet.paper).unwrap();
     }
     assert_eq!(folding.sheet.paper.faces.len(), 6);
+}
+
+/// Face `f`'s flap, every layer with it, turned over about crease `edge`
+/// towards the viewer on the sheet alone: its layers solved once, as the live
+/// gesture's end solves them (a commit would make the fold again from its record).
+fn turn_on_the_sheet(folding: &mut Folding, f: u32, edge: u32, press: DVec3) {
+    let moving = folding.moving_faces(f, edge, Layers::All, true).unwrap();
+    let sign = tsuru_core::hinges::towards_viewer_sign(&folding.sheet.paper, edge, press);
+    let sheet = &mut folding.sheet;
+    sheet.begin_flap_rotation(f, edge, &moving).unwrap();
+    sheet.set_rotation(sign * PI).unwrap();
+    sheet.end_rotation().unwrap();
 }
 
 #[test]
@@ -252,12 +259,8 @@ fn after_a_fold_only_the_pairs_with_a_face_that_moved_are_decided_anew() {
     let edge = hinges.iter().find(|h| h.line.direction.y.abs() < 1e-9).expect("the line y = 0.2").edge;
     // Turned on the sheet alone (a commit would make the fold again from its
     // record, with every pair known from this first time).
-    let moving = folding.moving_faces(f, edge, Layers::All, true).unwrap();
-    let sign = tsuru_core::hinges::towards_viewer_sign(&folding.sheet.paper, edge, press);
-    let sheet = &mut folding.sheet;
-    sheet.begin_flap_rotation(f, edge, &moving).unwrap();
-    sheet.set_rotation(sign * PI).unwrap();
-    sheet.end_rotation().unwrap();
+    turn_on_the_sheet(&mut folding, f, edge, press);
+    let sheet = &folding.sheet;
     let paper = &sheet.paper;
     layers_valid(paper).unwrap();
     let memo = sheet.layer_cache();
