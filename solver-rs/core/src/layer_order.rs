@@ -1641,7 +1641,8 @@ pub fn solved_layers_cached(paper: &Paper, cache: &mut LayerCache) -> Option<Res
         .collect();
     let order = problem
         .solve(&known)
-        .or_else(|_| if carried.is_empty() { problem.solve(&[]) } else { problem.solve(&carried) })
+        // With nothing carried, the carried order alone is no order: one search, not two.
+        .or_else(|error| if carried.is_empty() { Err(error) } else { problem.solve(&carried) })
         .or_else(|_| problem.solve(&[]));
     cache.carried = carried.len();
     cache.decided = problem.pairs.len() - carried.len();
