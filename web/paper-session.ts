@@ -15,11 +15,14 @@ import type { RecordedOperation } from './sequence/recorded-operation';
 import { ReplayCancelledError, type HistoryState } from './sequence/sequences';
 import { noOpenGesture, uncommittedGesture, type OpenGesture } from './session/open-gesture';
 import { SolverConnection, type SpawnSolver } from './session/solver-connection';
-import { SolverCrashedError, type SolverCrash } from './solver/client';
+import { SolverCrashedError, SolverRequestError, type SolverCrash } from './solver/client';
 import type { CompoundFold, Hinge, Layers } from './solver/paper';
-import type { ModelBuffers, PaperOperation, PaperPose, RelaxStatus, SolverEvent, Vec3 } from './solver/protocol';
+import { replayCancelledReason, type ModelBuffers, type PaperOperation, type PaperPose, type RelaxStatus, type SolverEvent, type Vec3 } from './solver/protocol';
 
 export type { HistoryState, SpawnSolver };
+
+/** How long a stopped replay may take to finish the step it is on before its worker is replaced (ms). */
+export const replayStopGraceMs = 2000;
 
 export interface PaperSessionListener {
   /** New topology (or the first model). */
@@ -64,8 +67,8 @@ export class PaperSession {
   private restoring = 0;
   private readonly settledWaiters: (() => void)[] = [];
   private gesture: OpenGesture = noOpenGesture;
-  /** The replays in flight, and whether `cancelReplay` stopped them. */
-  private replays = { running: 0, cancelled: false };
+  /** The replays in flight, whether `cancelReplay` stopped them, and the restart it falls back on. */
+  private replays = { running: 0, cancelled: false, fallback: null as ReturnType<typeof setTimeout> | null };
 
   constructor(
     spawn: SpawnSolver,
@@ -230,10 +233,14 @@ export class PaperSession {
     try {
       response = await this.connection.request({ kind: 'replay', log: encodeLog(operations) });
     } catch (error) {
-      if (this.replays.cancelled) throw new ReplayCancelledError();
+      if (this.replays.cancelled || (error instanceof SolverRequestError && error.reason === replayCancelledReason)) throw new ReplayCancelledError();
       throw error;
     } finally {
-      if (--this.replays.running === 0) this.replays.cancelled = false;
+      if (--this.replays.running === 0) {
+        this.replays.cancelled = false;
+        if (this.replays.fallback !== null) clearTimeout(this.replays.fallback);
+        this.replays.fallback = null;
+      }
     }
     // The replay ran on a temporary paper: on failure nothing has changed.
     if (response.failed) throw new SequenceError(response.failed.message, response.failed.step);
@@ -246,13 +253,22 @@ export class PaperSession {
 
   /**
    * Stops the replay under way (`loadSequence` then rejects with
-   * ReplayCancelledError and the paper is as it was): the worker is replaced
-   * by one holding the last committed state. False when none is under way.
+   * ReplayCancelledError and the paper is as it was): the worker stops it
+   * before its next step. Should one step not end within
+   * `replayStopGraceMs`, the worker is replaced by one holding the last
+   * committed state. False when none is under way.
    */
   cancelReplay(): boolean {
     if (this.replays.running === 0) return false;
+    if (this.replays.cancelled) return true;
     this.replays.cancelled = true;
-    this.connection.restart();
+    this.connection.request({ kind: 'cancelReplay' }).catch(() => {
+      // The worker is gone already (crashed or replaced): the replay rejected with it.
+    });
+    this.replays.fallback = setTimeout(() => {
+      this.replays.fallback = null;
+      if (this.replays.running > 0) this.connection.restart();
+    }, replayStopGraceMs);
     return true;
   }
 

@@ -2,7 +2,7 @@
 // the worker dies, spawns a new one and loads that snapshot into it.
 
 import { describe, expect, it, vi } from 'vitest';
-import { PaperSession } from '../../web/paper-session';
+import { PaperSession, replayStopGraceMs } from '../../web/paper-session';
 import { ReplayCancelledError } from '../../web/sequence/sequences';
 import { SolverClient, type SolverClientCallbacks } from '../../web/solver/client';
 import type { ModelBuffers, SolverRequest } from '../../web/solver/protocol';
@@ -32,6 +32,8 @@ function squareModel(): ModelBuffers {
 /** A scripted solver: answers load and apply, then settles; its "state" is the snapshot bytes. */
 function scriptedSolver(worker: FakeWorker, log: SolverRequest[]) {
   let state = new Uint8Array([0]);
+  /** A replay under way that `cancelReplay` stops (one turnOver), or one stuck in a step that never ends (two). */
+  let running: { id: number; stuck: boolean } | null = null;
   worker.respond = (request, w) => {
     log.push(request);
     queueMicrotask(() => {
@@ -58,7 +60,11 @@ function scriptedSolver(worker: FakeWorker, log: SolverRequest[]) {
         case 'replay': {
           // The log is "replayable" up to its first squash; step i's state is [0, 1, …, i + 1].
           const operations = readLog(request.log);
-          if (operations.some((op) => op.kind === 'turnOver')) break; // a replay that runs until it is stopped
+          const turns = operations.filter((op) => op.kind === 'turnOver').length;
+          if (turns > 0) {
+            running = { id: request.id, stuck: turns > 1 }; // a replay that runs until it is stopped
+            break;
+          }
           const bad = operations.findIndex((op) => op.kind === 'squash');
           const made = bad >= 0 ? operations.slice(0, bad) : operations;
           const snapshots = made.map((_, i) => Uint8Array.from({ length: i + 2 }, (_, k) => k));
@@ -66,6 +72,13 @@ function scriptedSolver(worker: FakeWorker, log: SolverRequest[]) {
           w.emit({ kind: 'replay', id: request.id, ok: true, initial: new Uint8Array([0]), snapshots, failed });
           break;
         }
+        case 'cancelReplay':
+          w.emit({ kind: 'cancelReplay', id: request.id, ok: true, stopping: running !== null });
+          if (running && !running.stuck) {
+            w.emit({ kind: 'error', id: running.id, ok: false, reason: 'cancelled', message: 'the replay was stopped' });
+            running = null;
+          }
+          break;
         case 'modelsOf':
           w.emit({ kind: 'modelsOf', id: request.id, ok: true, models: request.snapshots.map(() => squareModel()) });
           break;
@@ -249,7 +262,7 @@ describe('PaperSession', () => {
     expect(log.slice(requests).map((r) => r.kind)).toEqual(['replay']);
   });
 
-  it('a replay under way can be stopped: another worker takes the last committed state, nothing changes, no crash is counted', async () => {
+  it('a replay under way is stopped by the worker between two steps: the same worker goes on, nothing changes', async () => {
     const { session, workers, log, crashes } = sessionWithFakes();
     await session.ready();
     await session.apply(split);
@@ -257,6 +270,26 @@ describe('PaperSession', () => {
     const committed = Array.from(session.lastCommittedSnapshot!);
     expect(session.cancelReplay()).toBe(false);
     const loading = session.loadSequence([recorded, { kind: 'turnOver' }]);
+    await vi.waitFor(() => expect(log.at(-1)!.kind).toBe('replay'));
+    expect(session.cancelReplay()).toBe(true);
+    await expect(loading).rejects.toBeInstanceOf(ReplayCancelledError);
+    expect(log.at(-1)!.kind).toBe('cancelReplay');
+    expect(workers.map((w) => w.terminated)).toEqual([false]);
+    expect(Array.from(session.lastCommittedSnapshot!)).toEqual(committed);
+    expect(session.operations).toEqual([recorded]);
+    expect(session.cancelReplay()).toBe(false);
+    await session.loadSequence([recorded, recorded]);
+    expect(session.operations).toEqual([recorded, recorded]);
+    expect([crashes, session.crashCount, workers.length]).toEqual([[], 0, 1]);
+  });
+
+  it(`a replay stuck in one step is stopped by replacing the worker after ${replayStopGraceMs} ms: it takes the last committed state, no crash is counted`, async () => {
+    const { session, workers, log, crashes } = sessionWithFakes();
+    await session.ready();
+    await session.apply(split);
+    await session.ready();
+    const committed = Array.from(session.lastCommittedSnapshot!);
+    const loading = session.loadSequence([recorded, { kind: 'turnOver' }, { kind: 'turnOver' }]);
     await vi.waitFor(() => expect(log.at(-1)!.kind).toBe('replay'));
     expect(session.cancelReplay()).toBe(true);
     await expect(loading).rejects.toBeInstanceOf(ReplayCancelledError);

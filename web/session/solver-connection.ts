@@ -70,8 +70,8 @@ export class SolverConnection {
   }
 
   /**
-   * Stops the worker in the middle of what it is doing (a long replay being
-   * cancelled: a replay does not read messages until it ends) and starts
+   * Stops the worker in the middle of what it is doing (a replay stopped
+   * that did not end the step it was on in time) and starts
    * another from the last committed state, as after a crash but not counted
    * as one. The requests in flight reject with SolverTerminatedError.
    */

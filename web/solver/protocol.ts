@@ -183,6 +183,11 @@ export type SolverRequest =
       log: Uint8Array;
     }
   | {
+      kind: 'cancelReplay';
+      id: number;
+      /** Stops the replay under way before its next step (it rejects with `replayCancelledReason`); answered at once, ahead of the requests queued behind the replay. */
+    }
+  | {
       kind: 'beginFold';
       id: number;
       /** Opens a rotation gesture for a recorded fold (a log of one fold's bytes), to animate it with `setRotation`; answers the solver-sense angle it reaches. */
@@ -209,6 +214,9 @@ export type SolverRequest =
     };
 
 export type SolverRequestKind = SolverRequest['kind'];
+
+/** The `reason` a replay stopped by `cancelReplay` rejects with, to tell it from a step that failed. */
+export const replayCancelledReason = 'cancelled';
 
 /** What each request kind answers with (besides `id` and `kind`). */
 export interface ResponsePayloads {
@@ -251,6 +259,7 @@ export interface ResponsePayloads {
     /** Set when a step failed: its index, the solver's reason code and the message; `snapshots` then holds the steps before it. */
     failed: { step: number; reason: string; message: string } | null;
   };
+  cancelReplay: { /** Whether a replay was under way (and now stops). */ stopping: boolean };
   beginFold: { angleRadians: number };
   collapseFrame: Record<string, never>;
   modelsOf: { /** One per snapshot, in order. */ models: ModelBuffers[] };
@@ -348,6 +357,7 @@ export function transferablesOf(message: SolverRequest | WorkerMessage): ArrayBu
       if ('plans' in message) buffers.push(...message.plans.map((plan) => plan.operation.buffer));
       break;
     case 'hello':
+    case 'cancelReplay':
     case 'replayProgress':
     case 'hinges':
     case 'beginHingeRotation':

@@ -3,13 +3,17 @@
 // While the paper is unsettled it relaxes the springs in short slices (about
 // one frame's worth of CPU each), posting positions after every slice and
 // yielding to the event loop so requests get in between. Once settled it posts
-// `settled` and schedules nothing: an idle worker costs no CPU.
+// `settled` and schedules nothing: an idle worker costs no CPU. A replay runs
+// in slices too (as many whole steps as fit in a slice), so that a long link
+// can be stopped between any two of its steps by `cancelReplay`, which is
+// answered at once, ahead of the queue.
 
 import wasmUrl from '../solver-wasm/solver_bg.wasm?url';
 import { readModelBuffers } from './model-buffers';
 import { LogReplay, loadSolver, Paper, PaperError, type Commit, type SettleReport } from './paper';
 import {
   assertNever,
+  replayCancelledReason,
   transferablesOf,
   type ModelBuffers,
   type PaperOperation,
@@ -34,6 +38,7 @@ const timing = {
   replayProgressMs: 50,
 } as const;
 
+
 /** The worker's global scope, typed here because the page's tsconfig uses the DOM library. */
 interface WorkerScope {
   postMessage(message: WorkerMessage, transfer: Transferable[]): void;
@@ -45,6 +50,8 @@ let paper: Paper | null = null;
 let relaxTimer: ReturnType<typeof setTimeout> | null = null;
 let status: RelaxStatus = { maxSpringError: 0, settled: true, iterations: 0 };
 let dead = false;
+/** The replay under way, if any: `cancelReplay` marks it stopped, and it stops at its next slice. */
+let replaying: { cancelled: boolean } | null = null;
 
 const wasmReady = loadSolver(wasmUrl);
 
@@ -168,7 +175,7 @@ function modelOfSnapshot(snapshot: Uint8Array): ModelBuffers {
   }
 }
 
-function handle(request: SolverRequest): Payload<SolverRequestKind> {
+function handle(request: Exclude<SolverRequest, { kind: 'cancelReplay' }>): Payload<SolverRequestKind> | Promise<Payload<'replay'>> {
   switch (request.kind) {
     case 'hello': {
       const probe = new Paper();
@@ -281,34 +288,51 @@ function handle(request: SolverRequest): Payload<SolverRequestKind> {
 /**
  * A log replayed from a fresh sheet by the solver, one step at a time, with
  * the state after every step and progress events on the way. The live
- * paper is untouched: the page loads the step it wants to show.
+ * paper is untouched: the page loads the step it wants to show. Whole steps
+ * are made for a slice's worth of time, then the worker yields, so a
+ * `cancelReplay` sent meanwhile stops it before its next step (rejected with
+ * `replayCancelledReason`).
  */
-function replay(log: Uint8Array): Payload<'replay'> {
-  const replaying = new LogReplay(log);
+async function replay(log: Uint8Array): Promise<Payload<'replay'>> {
+  const replay = new LogReplay(log);
+  const run = { cancelled: false };
+  replaying = run;
   try {
-    const initial = replaying.snapshot();
+    const initial = replay.snapshot();
     const snapshots: Uint8Array[] = [];
     let failed: Payload<'replay'>['failed'] = null;
     let lastProgress = performance.now();
+    let sliceStart = performance.now();
     for (;;) {
+      if (performance.now() - sliceStart > timing.sliceBudgetMs) {
+        await nextTask();
+        sliceStart = performance.now();
+      }
+      if (run.cancelled) throw new PaperError(replayCancelledReason, `the replay was stopped after ${snapshots.length} of ${replay.total} steps`);
       try {
-        if (!replaying.step()) break;
+        if (!replay.step()) break;
       } catch (error) {
         if (!(error instanceof PaperError) || error.step === null) throw error;
         failed = { step: error.step, reason: error.reason, message: error.message };
         break;
       }
-      snapshots.push(replaying.snapshot());
+      snapshots.push(replay.snapshot());
       if (performance.now() - lastProgress > timing.replayProgressMs) {
-        post({ kind: 'replayProgress', done: replaying.done, total: replaying.total });
+        post({ kind: 'replayProgress', done: replay.done, total: replay.total });
         lastProgress = performance.now();
       }
     }
-    post({ kind: 'replayProgress', done: snapshots.length, total: replaying.total });
+    post({ kind: 'replayProgress', done: snapshots.length, total: replay.total });
     return { initial, snapshots, failed };
   } finally {
-    replaying.free();
+    replaying = null;
+    replay.free();
   }
+}
+
+/** Resolves in a later task, after the messages that arrived meanwhile have been read. */
+function nextTask(): Promise<void> {
+  return new Promise((resolve) => setTimeout(resolve, 0));
 }
 
 /** A panic leaves the WASM instance in an unknown state: report it and stop answering. */
@@ -328,11 +352,18 @@ let queue: Promise<void> = Promise.resolve();
 
 scope.onmessage = (event) => {
   const request = event.data;
+  if (request.kind === 'cancelReplay') {
+    // Ahead of the queue: the replay it stops is what the queue waits on.
+    const stopping = replaying !== null && !replaying.cancelled;
+    if (replaying) replaying.cancelled = true;
+    post({ kind: 'cancelReplay', id: request.id, ok: true, stopping });
+    return;
+  }
   queue = queue.then(async () => {
     if (dead) return;
     try {
       await wasmReady;
-      const payload = handle(request);
+      const payload = await handle(request);
       post({ ...payload, kind: request.kind, id: request.id, ok: true } as WorkerMessage);
     } catch (error) {
       if (isWasmPanic(error)) return die(error);

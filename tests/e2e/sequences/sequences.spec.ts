@@ -229,13 +229,16 @@ test('hostile and broken links get a message, and the page still folds', async (
   expect(await page.evaluate(() => window.tsuru.state().faces)).toBe(2);
 });
 
-test('a link at the cap (the crane, its last step repeated to 2,000) replays with progress, the page answering, and can be stopped', async ({ page }) => {
+test('a link at the cap (the crane, its last step repeated to 2,000) replays with progress, the page answering, and the worker stops it between two steps', async ({ page }) => {
   const json: unknown = JSON.parse(readFileSync(new URL('../../../public/gallery/crane.json', import.meta.url), 'utf8'));
   const crane = parseGallerySequence(json).steps.map((s) => s.operation);
   const link = encodeShareFragment([...crane, ...Array<RecordedOperation>(MAX_OPERATIONS - crane.length).fill(crane.at(-1)!)]);
+  const workersStarted: string[] = [];
+  page.on('worker', (worker) => workersStarted.push(worker.url()));
   const log = await openTsuru(page);
   await drawLine(page, [0, 0.5], [1, 0.5]);
   const mine = await positions(page);
+  expect(workersStarted).toHaveLength(1);
   // How late a 10 ms timer on the page's main thread runs while the link opens: the replay is the worker's.
   await page.evaluate(() => {
     const w = window as unknown as { latest: number; worstLateMs: number };
@@ -255,16 +258,22 @@ test('a link at the cap (the crane, its last step repeated to 2,000) replays wit
   await expect(stop).toBeVisible();
   await expect.poll(() => page.locator('#replay-progress').evaluate((p: HTMLProgressElement) => p.value), { timeout: 60_000 }).toBeGreaterThan(50);
   const progress = await page.locator('#replay-progress').evaluate((p: HTMLProgressElement) => [p.value, p.max]);
+  const stopAt = Date.now();
   await stop.click();
   expect(await page.evaluate(() => (window as unknown as { opening: Promise<boolean> }).opening)).toBe(false);
+  const stoppedInMs = Date.now() - stopAt;
   await expect(page.locator('#notice')).toContainText('Opening stopped');
   await expect(stop).toBeHidden();
   const worstLateMs = await page.evaluate(() => (window as unknown as { worstLateMs: number }).worstLateMs);
-  console.info(`stopped at ${progress[0]} / ${progress[1]} steps after ${Date.now() - started} ms; the main thread's timer ran at worst ${worstLateMs.toFixed(0)} ms late`);
+  console.info(
+    `stopped at ${progress[0]} / ${progress[1]} steps after ${stopAt - started} ms, ${stoppedInMs} ms after Stop; the main thread's timer ran at worst ${worstLateMs.toFixed(0)} ms late`,
+  );
   await tsuruReady(page);
+  // The worker stopped the replay itself (between two of its steps): it was not replaced.
+  expect(workersStarted).toHaveLength(1);
   expect(await positions(page)).toEqual(mine);
   expect((await steps(page)).length).toBe(1);
-  // The new worker folds on.
+  // The same worker folds on.
   await page.keyboard.press('c');
   await drawLine(page, [0.5, 0], [0.5, 1]);
   expect(await page.evaluate(() => window.tsuru.state().faces)).toBe(4);
