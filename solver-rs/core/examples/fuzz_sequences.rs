@@ -12,8 +12,11 @@
 //!
 //! `cargo run --release -p tsuru-core --example fuzz_sequences [SEQUENCES] [SEED]`
 //! prints one JSON object: {tried, ok, refused, panics, hangs,
-//! over_tolerance, slowest_ms, slowest, peak_mb} (hangs: operations over
-//! 1 s; slowest: the slowest operation's kind and face count).
+//! over_tolerance, slowest_ms, slowest, settled_above_tolerance,
+//! commits_over_a_frame, slowest_commit_ms, peak_mb} (hangs: operations
+//! over 1 s; slowest: the slowest operation's kind and face count; a commit
+//! is what holds the worker in one request — the settling after it runs in
+//! slices — so `commits_over_a_frame` counts those over 1/60 s).
 
 use std::panic::{catch_unwind, AssertUnwindSafe};
 use std::time::Instant;
@@ -25,6 +28,8 @@ use tsuru_core::settle::SETTLE;
 use tsuru_core::split::Wedge;
 
 const STEPS: usize = 12;
+/// A frame at 60 Hz (ms): how long one request may hold the worker.
+const FRAME_MS: f64 = 1000.0 / 60.0;
 
 /// xorshift64*: a seeded stream, the same sequences on every machine.
 struct Rng(u64);
@@ -119,6 +124,7 @@ fn main() {
     let (mut tried, mut ok, mut refused, mut panics, mut hangs, mut over) = (0u64, 0u64, 0u64, 0u64, 0u64, 0u64);
     let (mut slowest_ms, mut slowest) = (0.0f64, String::new());
     let mut above_tolerance = 0u64;
+    let (mut over_frame, mut slowest_commit_ms) = (0u64, 0.0f64);
     let mut kinds_over: std::collections::BTreeMap<&str, u64> = Default::default();
     for _ in 0..sequences {
         let mut folding = Folding::default();
@@ -128,12 +134,19 @@ fn main() {
             tried += 1;
             let faces = folding.sheet.paper.faces.len();
             let start = Instant::now();
+            let mut commit_ms = 0.0;
             let result = catch_unwind(AssertUnwindSafe(|| {
                 let commit = folding.commit(&gesture);
+                commit_ms = start.elapsed().as_secs_f64() * 1e3;
                 folding.settle_finish();
                 commit
             }));
             let ms = start.elapsed().as_secs_f64() * 1e3;
+            // The commit is one request in the worker; the settling after it runs in slices.
+            if commit_ms > FRAME_MS {
+                over_frame += 1;
+            }
+            slowest_commit_ms = slowest_commit_ms.max(commit_ms);
             if ms > slowest_ms {
                 slowest_ms = ms;
                 slowest = format!("{kind} on {faces} faces");
@@ -179,7 +192,7 @@ fn main() {
     }
     eprintln!("over tolerance by kind: {kinds_over:?}");
     println!(
-        "{{\"tried\":{tried},\"ok\":{ok},\"refused\":{refused},\"panics\":{panics},\"hangs\":{hangs},\"over_tolerance\":{over},\"slowest_ms\":{slowest_ms:.1},\"slowest\":{slowest:?},\"settled_above_tolerance\":{above_tolerance},\"peak_mb\":{:.1}}}",
+        "{{\"tried\":{tried},\"ok\":{ok},\"refused\":{refused},\"panics\":{panics},\"hangs\":{hangs},\"over_tolerance\":{over},\"slowest_ms\":{slowest_ms:.1},\"slowest\":{slowest:?},\"settled_above_tolerance\":{above_tolerance},\"commits_over_a_frame\":{over_frame},\"slowest_commit_ms\":{slowest_commit_ms:.1},\"peak_mb\":{:.1}}}",
         peak_mb()
     );
 }
