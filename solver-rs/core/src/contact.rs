@@ -113,3 +113,98 @@ fn faces_cross(paper: &Paper, f: FaceId, g: FaceId, origin: DVec3, axis: DVec3) 
     let off_axis = |x: DVec3| (x - origin).reject_from_normalized(axis).length() > 10.0 * TOUCH;
     off_axis(at(from)) || off_axis(at(to)) || off_axis(at(0.5 * (from + to)))
 }
+
+/// Where a planned fold's path first passes one face through another, as
+/// thick paper folds it: every face off its plane by its layer (`layer`
+/// world units a layer, counted from the middle of its stack), going from
+/// its layer before the fold to its layer in `after` (the paper once
+/// folded, the same faces; None: the layers stay), each crease turning
+/// midway between the layers of its two faces by `change(e, t)` at `t`
+/// of the way. Sampled at `samples` steps strictly between the ends;
+/// pairs of faces joined at a vertex, or moving as one, are not looked at.
+/// None: the path passes clear at every sample. All pairs at every sample:
+/// a measurement (`examples/path_contact.rs`), not for a frame's budget.
+pub fn path_crossing(
+    paper: &Paper,
+    fixed: FaceId,
+    change: impl Fn(crate::model::EdgeId, f64) -> f64,
+    samples: usize,
+    layer: f64,
+    after: Option<&Paper>,
+) -> Option<(f64, FaceId, FaceId)> {
+    use crate::kinematics::face_motions;
+    let start: Vec<DVec3> = crate::layers::centred_offsets(paper).into_iter().map(|o| o * layer).collect();
+    let faces = paper.faces.len();
+    let joined = |f: usize, g: usize| paper.faces[f].vertices.iter().any(|v| paper.faces[g].vertices.contains(v));
+    let end = face_motions(paper, fixed, |e| change(e, 1.0), |g, h| 0.5 * (start[g as usize] + start[h as usize]));
+    // The layers' offsets where the fold ends, in each face's frame before it.
+    let finish: Vec<DVec3> = match after {
+        Some(after) => crate::layers::centred_offsets(after)
+            .into_iter()
+            .enumerate()
+            .map(|(f, o)| end[f].matrix3.inverse() * (o * layer))
+            .collect(),
+        None => start.clone(),
+    };
+    for k in 1..samples {
+        let t = k as f64 / samples as f64;
+        let thickness: Vec<DVec3> = start.iter().zip(&finish).map(|(a, b)| a.lerp(*b, t)).collect();
+        let lift = |g: FaceId, h: FaceId| 0.5 * (thickness[g as usize] + thickness[h as usize]);
+        let motions = face_motions(paper, fixed, |e| change(e, t), lift);
+        let polygons: Vec<Vec<DVec3>> = (0..faces)
+            .map(|f| paper.faces[f].vertices.iter().map(|&v| motions[f].transform_point3(paper.pos[v as usize] + thickness[f])).collect())
+            .collect();
+        for f in 0..faces {
+            for g in f + 1..faces {
+                let together = motions[f].abs_diff_eq(motions[g], 1e-9);
+                if together || joined(f, g) {
+                    continue;
+                }
+                if polygons_cross(&polygons[f], &polygons[g]) {
+                    return Some((t, f as FaceId, g as FaceId));
+                }
+            }
+        }
+    }
+    None
+}
+
+/// Whether two convex planar polygons cross: each reaches through the
+/// other's plane, and the parts of the planes' line inside each overlap by
+/// more than `TOUCH`.
+pub fn polygons_cross(p: &[DVec3], q: &[DVec3]) -> bool {
+    let plane = |pts: &[DVec3]| -> Option<(DVec3, f64)> {
+        let n = (1..pts.len() - 1).map(|k| (pts[k] - pts[0]).cross(pts[k + 1] - pts[0])).sum::<DVec3>().normalize_or_zero();
+        (n != DVec3::ZERO).then(|| (n, n.dot(pts[0])))
+    };
+    let (Some((nf, df)), Some((ng, dg))) = (plane(p), plane(q)) else { return false };
+    let direction = nf.cross(ng);
+    if direction.length() < 1e-9 {
+        return false;
+    }
+    let direction = direction.normalize();
+    let span = |pts: &[DVec3], n: DVec3, d: f64| -> Option<(f64, f64)> {
+        let side: Vec<f64> = pts.iter().map(|x| n.dot(*x) - d).collect();
+        if side.iter().all(|&s| s > -TOUCH) || side.iter().all(|&s| s < TOUCH) {
+            return None;
+        }
+        let mut range = (f64::INFINITY, f64::NEG_INFINITY);
+        for k in 0..pts.len() {
+            let (a, b) = (pts[k], pts[(k + 1) % pts.len()]);
+            let (sa, sb) = (side[k], side[(k + 1) % pts.len()]);
+            let mut take = |x: DVec3| {
+                let t = direction.dot(x);
+                range = (range.0.min(t), range.1.max(t));
+            };
+            if sa.abs() <= TOUCH {
+                take(a);
+            }
+            if (sa > TOUCH && sb < -TOUCH) || (sa < -TOUCH && sb > TOUCH) {
+                take(a.lerp(b, sa / (sa - sb)));
+            }
+        }
+        (range.0 <= range.1).then_some(range)
+    };
+    let (Some(a), Some(b)) = (span(p, ng, dg), span(q, nf, df)) else { return false };
+    a.1.min(b.1) - a.0.max(b.0) > TOUCH
+}
