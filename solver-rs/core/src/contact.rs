@@ -173,6 +173,11 @@ pub fn path_crossing(
 /// other's plane, and the parts of the planes' line inside each overlap by
 /// more than `TOUCH`.
 pub fn polygons_cross(p: &[DVec3], q: &[DVec3]) -> bool {
+    polygons_cross_within(p, q, TOUCH)
+}
+
+/// [`polygons_cross`], distances below `touch` counting as touching.
+pub fn polygons_cross_within(p: &[DVec3], q: &[DVec3], touch: f64) -> bool {
     let plane = |pts: &[DVec3]| -> Option<(DVec3, f64)> {
         let n = (1..pts.len() - 1).map(|k| (pts[k] - pts[0]).cross(pts[k + 1] - pts[0])).sum::<DVec3>().normalize_or_zero();
         (n != DVec3::ZERO).then(|| (n, n.dot(pts[0])))
@@ -185,7 +190,7 @@ pub fn polygons_cross(p: &[DVec3], q: &[DVec3]) -> bool {
     let direction = direction.normalize();
     let span = |pts: &[DVec3], n: DVec3, d: f64| -> Option<(f64, f64)> {
         let side: Vec<f64> = pts.iter().map(|x| n.dot(*x) - d).collect();
-        if side.iter().all(|&s| s > -TOUCH) || side.iter().all(|&s| s < TOUCH) {
+        if side.iter().all(|&s| s > -touch) || side.iter().all(|&s| s < touch) {
             return None;
         }
         let mut range = (f64::INFINITY, f64::NEG_INFINITY);
@@ -196,15 +201,15 @@ pub fn polygons_cross(p: &[DVec3], q: &[DVec3]) -> bool {
                 let t = direction.dot(x);
                 range = (range.0.min(t), range.1.max(t));
             };
-            if sa.abs() <= TOUCH {
+            if sa.abs() <= touch {
                 take(a);
             }
-            if (sa > TOUCH && sb < -TOUCH) || (sa < -TOUCH && sb > TOUCH) {
+            if (sa > touch && sb < -touch) || (sa < -touch && sb > touch) {
                 take(a.lerp(b, sa / (sa - sb)));
             }
         }
         (range.0 <= range.1).then_some(range)
     };
     let (Some(a), Some(b)) = (span(p, ng, dg), span(q, nf, df)) else { return false };
-    a.1.min(b.1) - a.0.max(b.0) > TOUCH
+    a.1.min(b.1) - a.0.max(b.0) > touch
 }
