@@ -19,7 +19,7 @@
 import { OPS_KEY } from './sequence/fold-import';
 import { stepName } from './sequence/step-names';
 import type { RecordedOperation } from './sequence/recorded-operation';
-import { DrawnKind, drawnKind, EdgeKind, type ModelBuffers } from './solver/protocol';
+import { DrawnKind, drawnKind, EdgeKind, type FoldModel, type ModelBuffers } from './solver/protocol';
 import { faceLoops } from './render/paper-geometry';
 
 export type FoldAssignment = 'B' | 'M' | 'V' | 'F' | 'U';
@@ -54,7 +54,7 @@ export interface FoldFile extends FoldFrame {
 /** One entry of the operation log with the state right after it. */
 export interface FoldStep {
   operation: RecordedOperation;
-  model: ModelBuffers;
+  model: FoldModel;
 }
 
 
@@ -165,7 +165,7 @@ export function stepTitle(operation: RecordedOperation, after: ModelBuffers | nu
  * The FOLD file of a model (the current state) and the steps that made it
  * (oldest first; each step's model is the state after it).
  */
-export function toFold(model: ModelBuffers, steps: readonly FoldStep[] = [], title?: string): FoldFile {
+export function toFold(model: FoldModel, steps: readonly FoldStep[] = [], title?: string): FoldFile {
   const stepFrames: FoldFrame[] = steps.map(({ operation, model: after }) => ({
     frame_title: stepTitle(operation, after),
     frame_classes: ['foldedForm'],

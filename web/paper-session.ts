@@ -17,7 +17,7 @@ import { noOpenGesture, uncommittedGesture, type OpenGesture } from './session/o
 import { SolverConnection, type SpawnSolver } from './session/solver-connection';
 import { SolverCrashedError, SolverRequestError, type SolverCrash } from './solver/client';
 import type { CompoundFold, Hinge, Layers } from './solver/paper';
-import { replayCancelledReason, type ModelBuffers, type PaperOperation, type PaperPose, type RelaxStatus, type SolverEvent, type Vec3 } from './solver/protocol';
+import { replayCancelledReason, type FoldModel, type ModelBuffers, type PaperOperation, type PaperPose, type RelaxStatus, type SolverEvent, type Vec3 } from './solver/protocol';
 
 export type { HistoryState, SpawnSolver };
 
@@ -336,16 +336,19 @@ export class PaperSession {
   }
 
   /**
-   * The state after every entry of the history, as models (one worker
-   * request: the worker reads each snapshot in a temporary Paper). Entries
-   * are those of the current state, oldest first.
+   * What a FOLD export writes: the state now and the state after every
+   * entry of the history (entries of the current state, oldest first), as
+   * models with their face orders, in one worker request (the worker reads
+   * each snapshot in a temporary Paper; the face orders are worked out
+   * only here, not on every change).
    */
-  async entryModels(): Promise<{ operation: RecordedOperation; model: ModelBuffers }[]> {
+  async foldModels(): Promise<{ now: FoldModel; steps: { operation: RecordedOperation; model: FoldModel }[] }> {
     await this.connection.loaded;
+    const now = this.committedSnapshot;
+    if (!now) throw new Error('the paper is not loaded yet');
     const entries = this.history?.entries ?? [];
-    if (entries.length === 0) return [];
-    const { models } = await this.connection.request({ kind: 'modelsOf', snapshots: entries.map((e) => e.after.slice()) });
-    return entries.map((entry, i) => ({ operation: entry.operation, model: models[i]! }));
+    const { models } = await this.connection.request({ kind: 'modelsOf', snapshots: [now.slice(), ...entries.map((e) => e.after.slice())] });
+    return { now: models[0]!, steps: entries.map((entry, i) => ({ operation: entry.operation, model: models[i + 1]! })) };
   }
 
   /** A copy of the last committed snapshot (the session keeps its own). */

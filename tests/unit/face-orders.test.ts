@@ -14,7 +14,7 @@ import { createRequire } from 'node:module';
 import { describe, expect, it } from 'vitest';
 import { toFold } from '../../web/fold-export';
 import { galleryModels, parseGallerySequence } from '../../web/sequence/gallery';
-import { readModelBuffers } from '../../web/solver/model-buffers';
+import { readFoldModel } from '../../web/solver/model-buffers';
 import { replayed } from './support/real-wasm';
 
 interface LayerSolution {
@@ -66,7 +66,7 @@ describe('faceOrders against the creases', () => {
       let [flatStates, checked, reSolved] = [0, 0, 0];
       for (let k = 1; k <= ops.length; k++) {
         const paper = replayed(ops.slice(0, k));
-        const file = toFold(readModelBuffers(paper));
+        const file = toFold(readFoldModel(paper));
         paper.free();
         const coords = file.file_frames[0]!.vertices_coords!;
         const z = coords.map((p) => p[2]!);

@@ -11,7 +11,7 @@ import {
   locateOnSheet,
   sheetTriangles,
 } from '../../web/render/paper-geometry';
-import { readModelBuffers } from '../../web/solver/model-buffers';
+import { readFoldModel, readModelBuffers } from '../../web/solver/model-buffers';
 import { foldedInHalf, loadSolver } from './support/real-wasm';
 
 const Paper = loadSolver();
@@ -63,7 +63,7 @@ describe('on the fresh sheet', () => {
 
 describe('folded in half', () => {
   const paper = foldedInHalf(Paper);
-  const model = readModelBuffers(paper);
+  const model = readFoldModel(paper);
   const normals = model.faceNormals;
   const offsets = layerOffsets(model, normals);
 

@@ -21,7 +21,6 @@ function squareModel(): ModelBuffers {
     faceVertices: new Uint32Array([4, 0, 1, 2, 3]),
     faceNormals: new Float32Array([0, 0, 1]),
     faceLayers: new Int32Array(1),
-    faceOrders: new Int32Array(0),
     faceCount: 1,
     vertexCount: 4,
     edgeCount: 4,
@@ -80,7 +79,7 @@ function scriptedSolver(worker: FakeWorker, log: SolverRequest[]) {
           }
           break;
         case 'modelsOf':
-          w.emit({ kind: 'modelsOf', id: request.id, ok: true, models: request.snapshots.map(() => squareModel()) });
+          w.emit({ kind: 'modelsOf', id: request.id, ok: true, models: request.snapshots.map(() => ({ ...squareModel(), faceOrders: new Int32Array(0) })) });
           break;
         default:
           w.emit({ kind: 'error', id: request.id, ok: false, reason: 'error', message: 'not scripted' });
@@ -304,17 +303,18 @@ describe('PaperSession', () => {
     expect(session.operations).toEqual([recorded, recorded]);
   });
 
-  it('reads the state after every entry in one request, with copies of the snapshots', async () => {
+  it('reads the state now and after every entry in one request, with copies of the snapshots', async () => {
     const { session, workers } = sessionWithFakes();
     await session.ready();
     await session.apply(split);
     await session.ready();
     await session.apply(split);
     await session.ready();
-    const steps = await session.entryModels();
+    const { steps } = await session.foldModels();
     expect(steps.map((s) => s.operation)).toEqual([recorded, recorded]);
     const post = workers[0]!.posted.find((p) => p.message.kind === 'modelsOf')!;
-    expect(post.transfer).toHaveLength(2);
+    expect(post.message.kind === 'modelsOf' && post.message.snapshots.map((s) => Array.from(s))).toEqual([[0, 1, 2], [0, 1], [0, 1, 2]]);
+    expect(post.transfer).toHaveLength(3);
     structuredClone(post.transfer, { transfer: post.transfer as ArrayBuffer[] });
     expect(session.history!.entries.map((e) => Array.from(e.after))).toEqual([[0, 1], [0, 1, 2]]);
   });

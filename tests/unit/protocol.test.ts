@@ -1,6 +1,6 @@
 import { describe, expect, it } from 'vitest';
 import { transferablesOf } from '../../web/solver/protocol';
-import { readModelBuffers } from '../../web/solver/model-buffers';
+import { readFoldModel, readModelBuffers } from '../../web/solver/model-buffers';
 import { loadSolver } from './support/real-wasm';
 
 const Paper = loadSolver();
@@ -10,9 +10,10 @@ describe('transferablesOf', () => {
     const paper = new Paper();
     const model = readModelBuffers(paper);
     const buffers = transferablesOf({ kind: 'model', model, status: { maxSpringError: 0, settled: true, iterations: 0 } });
-    // One buffer per typed array of the model (11 today), each once.
+    // One buffer per typed array of the model (10 today: the face orders are an export's, not posted), each once.
     const arrays = Object.values(model).filter((value) => ArrayBuffer.isView(value)).length;
-    expect(arrays).toBe(11);
+    expect(arrays).toBe(10);
+    expect('faceOrders' in model).toBe(false);
     expect(buffers).toHaveLength(arrays);
     expect(new Set(buffers).size).toBe(arrays);
     // The glue copies out of WASM memory: transferring these cannot detach the module's memory.
@@ -35,7 +36,7 @@ describe('transferablesOf', () => {
     const paper = new Paper();
     const [a, b] = [paper.snapshot(), paper.snapshot()];
     expect(transferablesOf({ kind: 'modelsOf', id: 3, snapshots: [a, b] })).toEqual([a.buffer, b.buffer]);
-    const models = [readModelBuffers(paper), readModelBuffers(paper)];
+    const models = [readFoldModel(paper), readFoldModel(paper)];
     expect(transferablesOf({ kind: 'modelsOf', id: 3, ok: true, models })).toHaveLength(22);
     const log = new Uint8Array([0]);
     expect(transferablesOf({ kind: 'replay', id: 5, log })).toEqual([log.buffer]);

@@ -69,7 +69,7 @@ describe('the WASM Paper', () => {
     expect(Math.abs(model.foldAngles[crease]!)).toBeCloseTo(180, 0);
     // The two faces are stacked in different layers, and the order says which is above.
     expect(model.faceLayers[0]).not.toBe(model.faceLayers[1]);
-    expect(model.faceOrders.length).toBe(3);
+    expect(paper.faceOrders().length).toBe(3);
 
     const restored = Paper.fromSnapshot(paper.snapshot());
     expect(Array.from(restored.positionsF64())).toEqual(Array.from(paper.positionsF64()));

@@ -74,8 +74,8 @@ export function mountFileMenu(elements: FileMenuElements, deps: FileMenuDeps): F
   const actions: FileActions = {
     async exportFold() {
       await session.ready();
-      const steps = await session.entryModels();
-      return toFold(model(), steps);
+      const { now, steps } = await session.foldModels();
+      return toFold(now, steps);
     },
     exportSvg: () => creasePatternSvg(model()),
     exportPng: () => deps.renderImage('image/png'),

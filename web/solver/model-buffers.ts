@@ -34,12 +34,26 @@ export interface ModelBuffers extends PaperPose {
   faceVertices: Uint32Array;
   /** Per face: stacking offset in layer units along the face's own front normal (higher: further out front). */
   faceLayers: Int32Array;
-  /** FOLD faceOrders [f, g, s] for every pair of stacked faces (stride 3). */
-  faceOrders: Int32Array;
   faceCount: number;
   vertexCount: number;
   edgeCount: number;
   creaseCount: number;
+}
+
+/**
+ * A model as a FOLD file writes it: with its `faceOrders`, which only an
+ * export reads. They are not part of what is posted on every change (all
+ * stacked pairs: as many as the layers' overlaps, quadratic in a stack's
+ * depth).
+ */
+export interface FoldModel extends ModelBuffers {
+  /** FOLD faceOrders [f, g, s] for every pair of stacked faces (stride 3). */
+  faceOrders: Int32Array;
+}
+
+/** What an export writes of a paper: its model and its face orders. */
+export function readFoldModel(paper: Paper): FoldModel {
+  return { ...readModelBuffers(paper), faceOrders: paper.faceOrders() };
 }
 
 export function readModelBuffers(paper: Paper): ModelBuffers {
@@ -54,7 +68,6 @@ export function readModelBuffers(paper: Paper): ModelBuffers {
     faceVertices: paper.faceVertices(),
     faceNormals: paper.faceNormals(),
     faceLayers: paper.faceLayers(),
-    faceOrders: paper.faceOrders(),
     faceCount: paper.faceCount(),
     vertexCount: paper.vertexCount(),
     edgeCount: paper.edgeCount(),
@@ -74,8 +87,9 @@ export function faceLoops(faceVertices: Uint32Array): Uint32Array[] {
 }
 
 /** The buffers of a model, to transfer rather than copy. */
-export function modelBuffersOf(m: ModelBuffers): ArrayBufferLike[] {
+export function modelBuffersOf(m: ModelBuffers | FoldModel): ArrayBufferLike[] {
   return [
+    ...('faceOrders' in m ? [m.faceOrders.buffer] : []),
     m.positions.buffer,
     m.creasePatternPositions.buffer,
     m.triangles.buffer,
@@ -86,6 +100,5 @@ export function modelBuffersOf(m: ModelBuffers): ArrayBufferLike[] {
     m.faceVertices.buffer,
     m.faceNormals.buffer,
     m.faceLayers.buffer,
-    m.faceOrders.buffer,
   ];
 }

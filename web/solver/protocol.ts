@@ -12,12 +12,12 @@
 // format (one operation, or the whole log for a replay): web/sequence
 // encodes and decodes them; the worker hands them to the solver as they are.
 
-import { modelBuffersOf, type ModelBuffers } from './model-buffers';
+import { modelBuffersOf, type FoldModel, type ModelBuffers } from './model-buffers';
 import type { CompoundFold, CreaseSense, Hinge, Layers } from './paper';
 
 // ------------------------------------------------------------------ model data
 
-export type { ModelBuffers, PaperPose } from './model-buffers';
+export type { FoldModel, ModelBuffers, PaperPose } from './model-buffers';
 
 /** The edge kinds of `ModelBuffers.edges`, as the solver numbers them. */
 export const EdgeKind = {
@@ -262,7 +262,7 @@ export interface ResponsePayloads {
   cancelReplay: { /** Whether a replay was under way (and now stops). */ stopping: boolean };
   beginFold: { angleRadians: number };
   collapseFrame: Record<string, never>;
-  modelsOf: { /** One per snapshot, in order. */ models: ModelBuffers[] };
+  modelsOf: { /** One per snapshot, in order, as an export writes them (with their face orders). */ models: FoldModel[] };
   crashForTesting: Record<string, never>;
 }
 

@@ -9,13 +9,13 @@
 // answered at once, ahead of the queue.
 
 import wasmUrl from '../solver-wasm/solver_bg.wasm?url';
-import { readModelBuffers } from './model-buffers';
+import { readFoldModel, readModelBuffers } from './model-buffers';
 import { LogReplay, loadSolver, Paper, PaperError, type Commit, type SettleReport } from './paper';
 import {
   assertNever,
   replayCancelledReason,
   transferablesOf,
-  type ModelBuffers,
+  type FoldModel,
   type PaperOperation,
   type RelaxStatus,
   type ResponsePayloads,
@@ -165,11 +165,11 @@ function setPaper(next: Paper): Paper {
 
 type Payload<K extends SolverRequestKind> = ResponsePayloads[K];
 
-/** What a state looks like, read from a temporary Paper that is freed again. */
-function modelOfSnapshot(snapshot: Uint8Array): ModelBuffers {
+/** What a state looks like as an export writes it, read from a temporary Paper that is freed again. */
+function modelOfSnapshot(snapshot: Uint8Array): FoldModel {
   const temporary = Paper.fromSnapshot(snapshot);
   try {
-    return readModelBuffers(temporary);
+    return readFoldModel(temporary);
   } finally {
     temporary.free();
   }

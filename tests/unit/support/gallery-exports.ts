@@ -7,7 +7,7 @@ import { toFold, type FoldStep } from '../../../web/fold-export';
 import type { RecordedOperation } from '../../../web/sequence/recorded-operation';
 import { operationsOf, parseGallerySequence } from '../../../web/sequence/gallery';
 import { encodeLog } from '../../../web/sequence/share-link';
-import { readModelBuffers } from '../../../web/solver/model-buffers';
+import { readFoldModel } from '../../../web/solver/model-buffers';
 import { LogReplay } from '../../../web/solver/paper';
 import { loadSolver } from './real-wasm';
 
@@ -22,7 +22,7 @@ export function exportedFold(operations: RecordedOperation[], title: string): { 
   const replay = new LogReplay(encodeLog(operations));
   const modelNow = () => {
     const paper = Paper.fromSnapshot(replay.snapshot());
-    const model = readModelBuffers(paper);
+    const model = readFoldModel(paper);
     paper.free();
     return model;
   };
