@@ -16,37 +16,53 @@ use crate::model::{FaceId, Paper};
 /// above the springs' noise on a rigid turn (some 1e-9), far below a layer.
 const TOUCH: f64 = 1e-6;
 
+/// The faces that stay while a flap turns, indexed by their boxes (an
+/// R-tree, `crate::spatial`): made once for a step of the turn, during
+/// which they do not move, and asked about every turning face.
+pub struct StillFaces {
+    faces: Vec<FaceId>,
+    boxes: Vec<(DVec3, DVec3)>,
+    index: crate::spatial::BoxIndex,
+}
+
+impl StillFaces {
+    pub fn new(paper: &Paper, faces: &[FaceId]) -> Self {
+        let boxes = boxes_of(paper, faces);
+        let index = crate::spatial::BoxIndex::new(boxes.iter().copied());
+        StillFaces { faces: faces.to_vec(), boxes, index }
+    }
+}
+
+/// Each face's box, `TOUCH` larger all round.
+fn boxes_of(paper: &Paper, faces: &[FaceId]) -> Vec<(DVec3, DVec3)> {
+    faces
+        .iter()
+        .map(|&f| {
+            let vertices = &paper.faces[f as usize].vertices;
+            vertices.iter().fold((DVec3::INFINITY, DVec3::NEG_INFINITY), |(lo, hi), &v| {
+                let p = paper.pos[v as usize];
+                (lo.min(p - TOUCH), hi.max(p + TOUCH))
+            })
+        })
+        .collect()
+}
+
 /// A pair of faces, one turning and one still, that cross each other in the
 /// paper as it lies now; none when the turning faces pass clear. Pairs that
 /// share a vertex (joined at the hinge) are not looked at, nor crossings
-/// that lie on the line through `origin` along the unit `axis`.
-pub fn crossing(paper: &Paper, turning: &[FaceId], still: &[FaceId], origin: DVec3, axis: DVec3) -> Option<(FaceId, FaceId)> {
-    let boxes = |faces: &[FaceId]| -> Vec<(DVec3, DVec3)> {
-        faces
-            .iter()
-            .map(|&f| {
-                let vertices = &paper.faces[f as usize].vertices;
-                vertices.iter().fold((DVec3::INFINITY, DVec3::NEG_INFINITY), |(lo, hi), &v| {
-                    let p = paper.pos[v as usize];
-                    (lo.min(p - TOUCH), hi.max(p + TOUCH))
-                })
-            })
-            .collect()
-    };
-    let (turning_boxes, still_boxes) = (boxes(turning), boxes(still));
-    // Still faces by their boxes' lowest x, swept for each turning face's box.
-    let mut by_x: Vec<usize> = (0..still.len()).collect();
-    by_x.sort_by(|&i, &j| still_boxes[i].0.x.total_cmp(&still_boxes[j].0.x));
-    let lowest: Vec<f64> = by_x.iter().map(|&i| still_boxes[i].0.x).collect();
+/// that lie on the line through `origin` along the unit `axis`. The still
+/// faces near each turning face are looked at by their boxes' lowest x
+/// (then their place in the list): the order a sweep along x gives.
+pub fn crossing(paper: &Paper, turning: &[FaceId], still: &StillFaces, origin: DVec3, axis: DVec3) -> Option<(FaceId, FaceId)> {
+    let turning_boxes = boxes_of(paper, turning);
+    let mut near: Vec<usize> = Vec::new();
     for (k, &m) in turning.iter().enumerate() {
         let (lo, hi) = turning_boxes[k];
-        let end = lowest.partition_point(|&x| x <= hi.x);
-        for &i in &by_x[..end] {
-            let (slo, shi) = still_boxes[i];
-            if shi.x < lo.x || shi.y < lo.y || slo.y > hi.y || shi.z < lo.z || slo.z > hi.z {
-                continue;
-            }
-            let s = still[i];
+        near.clear();
+        near.extend(still.index.meeting(lo, hi).map(|i| i as usize));
+        near.sort_unstable_by(|&i, &j| still.boxes[i].0.x.total_cmp(&still.boxes[j].0.x).then(i.cmp(&j)));
+        for &i in &near {
+            let s = still.faces[i];
             let shares = paper.faces[m as usize].vertices.iter().any(|v| paper.faces[s as usize].vertices.contains(v));
             if !shares && faces_cross(paper, m, s, origin, axis) {
                 return Some((m, s));

@@ -9,6 +9,7 @@
 use glam::{DVec2, DVec3};
 
 use crate::model::{FaceId, Paper};
+use crate::spatial::BoxIndex;
 
 /// Two faces are coplanar when their normals agree this closely and their
 /// planes are this close (world units): loose enough for a settled model.
@@ -134,13 +135,23 @@ pub fn stack_moved_faces(paper: &mut Paper, before: &[DVec3], rotated: FaceId, l
     let moved_faces: Vec<FaceId> = (0..face_count).filter(|&f| moved[f as usize]).collect();
     let still_faces: Vec<FaceId> = (0..face_count).filter(|&f| !moved[f as usize]).collect();
 
-    // The first contact decides the plane; the rotated face's contacts first.
+    // The first contact decides the plane; the rotated face's contacts first,
+    // each face's in handle order. Faces stacked on one another have boxes
+    // that meet (the boxes a plane's distance larger): only those are looked at.
+    let boxes = face_boxes(paper, 2.0 * PLANE_DISTANCE);
+    let still_index = BoxIndex::new(still_faces.iter().map(|&g| boxes[g as usize]));
+    let mut near: Vec<u32> = Vec::new();
     let mut contact = None;
     'search: for &f in std::iter::once(&rotated).chain(&moved_faces) {
         if !moved[f as usize] {
             continue;
         }
-        for &g in &still_faces {
+        let (lo, hi) = boxes[f as usize];
+        near.clear();
+        near.extend(still_index.meeting(lo, hi));
+        near.sort_unstable();
+        for &k in &near {
+            let g = still_faces[k as usize];
             if stacked(paper, f, g) {
                 contact = Some(g);
                 break 'search;
@@ -155,10 +166,14 @@ pub fn stack_moved_faces(paper: &mut Paper, before: &[DVec3], rotated: FaceId, l
             && (paper.face_centroid(f) - plane_point).dot(up).abs() <= PLANE_DISTANCE
     };
     let group: Vec<FaceId> = moved_faces.iter().copied().filter(|&f| in_plane(paper, f)).collect();
+    let group_index = BoxIndex::new(group.iter().map(|&f| boxes[f as usize]));
     let below: Vec<FaceId> = still_faces
         .iter()
         .copied()
-        .filter(|&g| in_plane(paper, g) && group.iter().any(|&f| stacked(paper, f, g)))
+        .filter(|&g| {
+            let (lo, hi) = boxes[g as usize];
+            in_plane(paper, g) && group_index.meeting(lo, hi).any(|k| stacked(paper, group[k as usize], g))
+        })
         .collect();
     let offset = |paper: &Paper, f: FaceId| paper.faces[f as usize].layer * facing(paper.face_normal(f), up);
 

@@ -1,7 +1,8 @@
 //! Tsuru's solver: the paper model, the crease splitter and the spring
 //! solver of Furuta, Mitani and Fukui's virtual origami system.
 //!
-//! glam and std only: the WebAssembly bindings are the crate `tsuru-wasm`.
+//! glam, rstar (the R-tree of `spatial`) and std only: the WebAssembly
+//! bindings are the crate `tsuru-wasm`.
 
 pub mod collapses;
 pub mod compound_folds;
@@ -19,6 +20,7 @@ pub mod recording;
 pub mod settle;
 pub mod sheet;
 pub mod snapshot;
+pub mod spatial;
 pub mod split;
 pub mod springs;
 pub mod squash_lines;

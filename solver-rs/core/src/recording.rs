@@ -709,12 +709,21 @@ impl Folding {
             self.sheet.end_rotation()?;
             return Err(OperationError::new("no-gesture", "no rotation to end"));
         }
-        if let Err(error) = self.sheet.end_rotation() {
-            if let Some(open) = self.rotation.take() {
-                self.restore(&open.before)?;
-                self.changed();
+        // A flap turned by hand is recorded from the paper before it, and the
+        // record applied to that paper is the commit: the live turn's own end
+        // (its landing, its layers solved) would be worked out only to be
+        // thrown away — unless the flap met paper where it starts, which only
+        // the live turn knows (refused there, naming the two faces).
+        let hinge = self.rotation.as_ref().is_some_and(|open| open.hinge.is_some());
+        let met_at_start = self.sheet.rotation_contact().is_some() && angle == 0.0;
+        if !hinge || met_at_start {
+            if let Err(error) = self.sheet.end_rotation() {
+                if let Some(open) = self.rotation.take() {
+                    self.restore(&open.before)?;
+                    self.changed();
+                }
+                return Err(error.into());
             }
-            return Err(error.into());
         }
         let open = self
             .rotation

@@ -477,23 +477,25 @@ impl Sheet {
         if rotation.rigid && rotation.stops {
             rotation.contact = None;
             self.place(&rotation, previous);
+            // The still faces do not move while the flap turns: indexed once for this step.
+            let still = crate::contact::StillFaces::new(&self.paper, &rotation.still);
             if let Some(pair) = (previous == 0.0).then(|| self.stacked_in_the_way(&rotation, angle)).flatten() {
                 // Lying flat on the turning face where it starts, a still face is met at once.
                 rotation.angle = 0.0;
                 rotation.contact = Some(pair);
-            } else if self.crossing(&rotation).is_none() {
+            } else if self.crossing(&rotation, &still).is_none() {
                 let steps = ((angle - previous).abs() / CONTACT_STEP).ceil().max(1.0) as u32;
                 let at = |k: u32| previous + (angle - previous) * f64::from(k) / f64::from(steps);
                 let met = (1..=steps).find_map(|k| {
                     self.place(&rotation, at(k));
-                    self.crossing(&rotation).map(|pair| (pair, k))
+                    self.crossing(&rotation, &still).map(|pair| (pair, k))
                 });
                 if let Some((pair, k)) = met {
                     let (mut clear, mut crossed) = (at(k - 1), at(k));
                     while (crossed - clear).abs() > 1e-5 {
                         let middle = 0.5 * (clear + crossed);
                         self.place(&rotation, middle);
-                        if self.crossing(&rotation).is_some() {
+                        if self.crossing(&rotation, &still).is_some() {
                             crossed = middle;
                         } else {
                             clear = middle;
@@ -568,16 +570,16 @@ impl Sheet {
         let height = |g: FaceId| self.height_before(rotation, g);
         let over = self.turns_over(rotation, angle);
         let boxes = layers::face_boxes(&self.paper, 1e-3);
-        let near = |a: FaceId, b: FaceId| {
-            let (a, b) = (&boxes[a as usize], &boxes[b as usize]);
-            a.0.cmple(b.1).all() && b.0.cmple(a.1).all()
-        };
+        let index = crate::spatial::BoxIndex::new(rotation.still.iter().map(|&s| boxes[s as usize]));
+        let mut near: Vec<u32> = Vec::new();
         rotation.moving.iter().find_map(|&m| {
-            rotation
-                .still
-                .iter()
-                .copied()
-                .filter(|&s| near(m, s))
+            let (lo, hi) = boxes[m as usize];
+            near.clear();
+            near.extend(index.meeting(lo, hi));
+            // In the order of the still faces' list.
+            near.sort_unstable();
+            near.iter()
+                .map(|&k| rotation.still[k as usize])
                 .filter(|&s| if over { height(s) > height(m) } else { height(s) < height(m) })
                 .find(|&s| layers::stacked_within(&self.paper, m, s, crate::hinges::LINE_TOLERANCE))
                 .map(|s| (m, s))
@@ -585,8 +587,8 @@ impl Sheet {
     }
 
     /// A turning face and a still one that cross each other now (`crate::contact`).
-    fn crossing(&self, rotation: &Rotation) -> Option<(FaceId, FaceId)> {
-        crate::contact::crossing(&self.paper, &rotation.moving, &rotation.still, rotation.origin, rotation.axis)
+    fn crossing(&self, rotation: &Rotation, still: &crate::contact::StillFaces) -> Option<(FaceId, FaceId)> {
+        crate::contact::crossing(&self.paper, &rotation.moving, still, rotation.origin, rotation.axis)
     }
 
     /// The rotation in progress, a rigid turn by hand, stops where it meets

@@ -76,11 +76,17 @@ fn two_corners_folded_one_after_the_other_reuse_the_layer_solver_s_memo() {
             .expect("the corner's line")
             .edge;
         if direction > 0.0 {
+            // Committed, the fold is made once, from its record: its layers
+            // are solved once, with as many look-ups as the live turn's end
+            // on the sheet alone makes from the same memo.
+            let mut alone = folding.clone();
+            turn_on_the_sheet(&mut alone, corner, edge, press);
+            let once = alone.sheet.layer_cache();
             turn_flap(&mut folding, corner, edge, Layers::All, press, PI);
-            // Committed, the fold was made twice (live, then replayed from its
-            // record): the second time every answer came from the memo.
             let memo = folding.sheet.layer_cache();
-            assert!(memo.hits > 0 && memo.misses == 0, "{memo:?}");
+            assert!(memo.misses > 0, "{memo:?}");
+            assert_eq!((memo.hits, memo.misses), (once.hits, once.misses));
+            assert_eq!(folding.sheet.paper.pos, alone.sheet.paper.pos);
         } else {
             // On the sheet alone: the middle of the strip stays where the
             // first fold left it, and only the moved corner is worked out.

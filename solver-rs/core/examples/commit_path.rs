@@ -1,0 +1,58 @@
+//! A measurement: the worker's path of one flap turned by hand on a layered
+//! model (the square folded in half twice, then lines through every layer
+//! until it has N faces): press, frames, release. `cargo run --release -p
+//! tsuru-core --example commit_path [FACES]` prints the times (ms).
+use std::time::Instant;
+
+use glam::DVec3;
+use tsuru_core::hinges::Layers;
+use tsuru_core::recording::{Folding, Gesture};
+use tsuru_core::split::Wedge;
+
+fn line(a: [f64; 2], b: [f64; 2]) -> Gesture {
+    Gesture::Crease(Wedge::Orthographic { a: DVec3::new(a[0], a[1], 5.0), b: DVec3::new(b[0], b[1], 5.0), view: DVec3::NEG_Z })
+}
+
+fn turn(folding: &mut Folding, at: [f64; 2], layers: Layers) -> (f64, f64, f64) {
+    let paper = &folding.sheet.paper;
+    let face = paper.face_at_point(at[0], at[1]).expect("a face there");
+    let press = paper.world_of_cp(face, glam::DVec2::new(at[0], at[1]));
+    let t = Instant::now();
+    let (hinges, preferred) = folding.hinges(face, press, false);
+    let edge = hinges[preferred.unwrap_or(0)].edge;
+    folding.begin_hinge_rotation(face, edge, layers, true).expect("begins");
+    let press_ms = t.elapsed().as_secs_f64() * 1e3;
+    let t = Instant::now();
+    for k in 1..=18 {
+        folding.set_rotation(k as f64 * std::f64::consts::PI / 18.0).expect("turns");
+        folding.settle_step();
+    }
+    let frames_ms = t.elapsed().as_secs_f64() * 1e3 / 18.0;
+    let t = Instant::now();
+    folding.end_rotation().expect("ends");
+    let end_ms = t.elapsed().as_secs_f64() * 1e3;
+    folding.settle_finish();
+    (press_ms, frames_ms, end_ms)
+}
+
+fn main() {
+    let faces: usize = std::env::args().nth(1).and_then(|s| s.parse().ok()).unwrap_or(2048);
+    let mut folding = Folding::default();
+    folding.commit(&line([0.5, -1.0], [0.5, 2.0])).unwrap();
+    turn(&mut folding, [0.9, 0.5], Layers::All);
+    folding.commit(&line([-1.0, 0.5], [2.0, 0.5])).unwrap();
+    turn(&mut folding, [0.25, 0.9], Layers::All);
+    let mut s: u32 = 3;
+    let mut next = || {
+        s = s.wrapping_mul(1664525).wrapping_add(1013904223);
+        f64::from(s) / 2f64.powi(32)
+    };
+    while folding.sheet.paper.faces.len() < faces {
+        let (x, y, a) = (0.05 + 0.4 * next(), 0.05 + 0.4 * next(), std::f64::consts::PI * next());
+        folding.sheet.crease(&Wedge::Orthographic { a: DVec3::new(x - 3.0 * a.cos(), y - 3.0 * a.sin(), 5.0), b: DVec3::new(x + 3.0 * a.cos(), y + 3.0 * a.sin(), 5.0), view: DVec3::NEG_Z }).unwrap();
+    }
+    folding.settle_finish();
+    let n = folding.sheet.paper.faces.len();
+    let (press_ms, frames_ms, end_ms) = turn(&mut folding, [0.4, 0.4], Layers::Lifted);
+    println!("{{\"faces\":{n},\"press_ms\":{press_ms:.2},\"frame_ms\":{frames_ms:.2},\"end_ms\":{end_ms:.2}}}");
+}

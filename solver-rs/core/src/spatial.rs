@@ -1,0 +1,58 @@
+//! Which faces' boxes meet a box: an R-tree (the `rstar` crate) over
+//! axis-aligned boxes, so that a contact or stacking test looks at the faces
+//! near a face and not at every face of the model.
+
+use glam::DVec3;
+use rstar::primitives::{GeomWithData, Rectangle};
+use rstar::{RTree, AABB};
+
+/// Boxes (lowest and highest corners), each known by its index in the list built from.
+#[derive(Clone, Debug)]
+pub struct BoxIndex {
+    tree: RTree<GeomWithData<Rectangle<[f64; 3]>, u32>>,
+}
+
+impl BoxIndex {
+    pub fn new(boxes: impl IntoIterator<Item = (DVec3, DVec3)>) -> Self {
+        let items = boxes
+            .into_iter()
+            .enumerate()
+            .map(|(k, (lo, hi))| GeomWithData::new(Rectangle::from_corners(lo.to_array(), hi.to_array()), k as u32))
+            .collect();
+        BoxIndex { tree: RTree::bulk_load(items) }
+    }
+
+    /// The indices of the boxes that meet the box lo–hi (touching counts), in no set order.
+    pub fn meeting(&self, lo: DVec3, hi: DVec3) -> impl Iterator<Item = u32> + '_ {
+        self.tree
+            .locate_in_envelope_intersecting(AABB::from_corners(lo.to_array(), hi.to_array()))
+            .map(|item| item.data)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn finds_exactly_the_boxes_that_meet() {
+        let boxes: Vec<(DVec3, DVec3)> = (0..50)
+            .map(|k| {
+                let x = f64::from(k) * 0.1;
+                (DVec3::new(x, 0.0, 0.0), DVec3::new(x + 0.15, 1.0, 0.0))
+            })
+            .collect();
+        let index = BoxIndex::new(boxes.iter().copied());
+        let (lo, hi) = (DVec3::new(1.0, 0.5, -1.0), DVec3::new(1.3, 0.6, 1.0));
+        let mut found: Vec<u32> = index.meeting(lo, hi).collect();
+        found.sort_unstable();
+        let want: Vec<u32> = (0..50u32)
+            .filter(|&k| {
+                let (a, b) = boxes[k as usize];
+                a.x <= hi.x && lo.x <= b.x && a.y <= hi.y && lo.y <= b.y && a.z <= hi.z && lo.z <= b.z
+            })
+            .collect();
+        assert_eq!(found, want);
+        assert_eq!(want, vec![9, 10, 11, 12, 13]);
+    }
+}
