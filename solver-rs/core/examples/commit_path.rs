@@ -20,6 +20,9 @@ fn turn(folding: &mut Folding, at: [f64; 2], layers: Layers) -> (f64, f64, f64) 
     let t = Instant::now();
     let (hinges, preferred) = folding.hinges(face, press, false);
     let edge = hinges[preferred.unwrap_or(0)].edge;
+    if std::env::var("TSURU_EACH").is_ok() {
+        eprintln!("hinges {:.2} ms", t.elapsed().as_secs_f64() * 1e3);
+    }
     folding.begin_hinge_rotation(face, edge, layers, true).expect("begins");
     let press_ms = t.elapsed().as_secs_f64() * 1e3;
     let t = Instant::now();

@@ -23,14 +23,48 @@ pub struct StillFaces {
     faces: Vec<FaceId>,
     boxes: Vec<(DVec3, DVec3)>,
     index: crate::spatial::BoxIndex,
+    /// Each face's outline and plane (unit normal, offset; none: degenerate), as it lies.
+    outlines: Vec<Vec<DVec3>>,
+    planes: Vec<Option<(DVec3, f64)>>,
 }
 
 impl StillFaces {
     pub fn new(paper: &Paper, faces: &[FaceId]) -> Self {
         let boxes = boxes_of(paper, faces);
         let index = crate::spatial::BoxIndex::new(boxes.iter().copied());
-        StillFaces { faces: faces.to_vec(), boxes, index }
+        let outlines: Vec<Vec<DVec3>> = faces
+            .iter()
+            .map(|&f| paper.faces[f as usize].vertices.iter().map(|&v| paper.pos[v as usize]).collect())
+            .collect();
+        let planes = outlines.iter().map(|o| plane_of(o)).collect();
+        StillFaces { faces: faces.to_vec(), boxes, index, outlines, planes }
     }
+}
+
+/// The plane of a convex planar outline: its unit normal (from its winding) and offset.
+fn plane_of(points: &[DVec3]) -> Option<(DVec3, f64)> {
+    let n = (1..points.len() - 1)
+        .map(|k| (points[k] - points[0]).cross(points[k + 1] - points[0]))
+        .sum::<DVec3>()
+        .normalize_or_zero();
+    (n != DVec3::ZERO).then(|| (n, n.dot(points[0])))
+}
+
+/// The least and greatest of `c + a cos θ + b sin θ` for θ between `from` and `to`.
+fn sinusoid_range(c: f64, a: f64, b: f64, from: f64, to: f64) -> (f64, f64) {
+    let (lo, hi) = (from.min(to), from.max(to));
+    let value = |t: f64| c + a * t.cos() + b * t.sin();
+    let mut range = (value(lo).min(value(hi)), value(lo).max(value(hi)));
+    // Where it turns: θ = atan2(b, a) + kπ.
+    let turn = b.atan2(a);
+    let pi = std::f64::consts::PI;
+    let mut t = turn + ((lo - turn) / pi).ceil() * pi;
+    while t <= hi {
+        let v = value(t);
+        range = (range.0.min(v), range.1.max(v));
+        t += pi;
+    }
+    range
 }
 
 /// Each face's box, `TOUCH` larger all round.
@@ -72,17 +106,147 @@ pub fn crossing(paper: &Paper, turning: &[FaceId], still: &StillFaces, origin: D
     None
 }
 
+/// Where a rigid turn first meets paper that stays.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum TurnContact {
+    /// The turning faces pass clear all the way.
+    Clear,
+    /// They cross still paper where the turn starts (as a replayed older
+    /// fold may leave it): the turn is not stopped.
+    AlreadyCrossing,
+    /// They meet it: the last angle clear of it (to 10⁻⁵ rad) and the two faces.
+    Met { clear: f64, faces: (FaceId, FaceId) },
+}
+
+/// The faces `turning` turned rigidly about the line through `origin` along
+/// the unit `axis` from angle `from` to `to` (their vertices at angle θ:
+/// `origin + R(θ)(before[v] − origin)`), checked against the still faces
+/// every `step` radians at most (so that no face is passed through between
+/// two checks) and bisected where they first cross, as [`crossing`] judges
+/// a crossing (and names the pair it would name). Only the pairs whose
+/// boxes meet somewhere on the turn are looked at: each stretch of the turn
+/// of at most `SWEPT_STRETCH` is boxed from the faces at its two ends,
+/// grown by how far an arc of it strays from its chord.
+pub fn first_contact(
+    paper: &Paper,
+    turning: &[FaceId],
+    still: &StillFaces,
+    (origin, axis): (DVec3, DVec3),
+    before: &[DVec3],
+    (from, to): (f64, f64),
+    step: f64,
+) -> TurnContact {
+    /// The longest stretch of a turn one box covers (radians): an arc of it
+    /// strays from its chord by at most 3% of its radius.
+    const SWEPT_STRETCH: f64 = 0.5;
+    let outline_at = |f: FaceId, angle: f64| -> Vec<DVec3> {
+        let turn = glam::DQuat::from_axis_angle(axis, angle);
+        paper.faces[f as usize].vertices.iter().map(|&v| origin + turn * (before[v as usize] - origin)).collect()
+    };
+    let radius: Vec<f64> = turning
+        .iter()
+        .map(|&f| {
+            let vertices = &paper.faces[f as usize].vertices;
+            vertices.iter().map(|&v| (before[v as usize] - origin).reject_from_normalized(axis).length()).fold(0.0, f64::max)
+        })
+        .collect();
+    // The first pair crossing at `angle` among `pairs` (sorted as `crossing` looks at them).
+    let first_crossing = |pairs: &[(usize, usize)], angle: f64| -> Option<(FaceId, FaceId)> {
+        let mut outline: Option<(usize, Vec<DVec3>)> = None;
+        pairs.iter().find_map(|&(k, i)| {
+            if outline.as_ref().is_none_or(|(at, _)| *at != k) {
+                outline = Some((k, outline_at(turning[k], angle)));
+            }
+            let (m, s) = (turning[k], still.faces[i]);
+            let p = &outline.as_ref().expect("set above").1;
+            outlines_cross(p, &still.outlines[i], origin, axis).then_some((m, s))
+        })
+    };
+    // Whether turning face m, somewhere between angles a and b, reaches
+    // through still face i's plane (a crossing needs it): each vertex's
+    // distance to the plane is a sinusoid of the angle, whose range on the
+    // stretch is known exactly.
+    let reaches_through = |m: FaceId, i: usize, a: f64, b: f64| -> bool {
+        let Some((n, d)) = still.planes[i] else { return false };
+        let (mut below, mut above) = (false, false);
+        for &v in &paper.faces[m as usize].vertices {
+            let q = before[v as usize] - origin;
+            let along = axis * axis.dot(q);
+            let across = q - along;
+            let (lo, hi) = sinusoid_range(n.dot(origin + along) - d, n.dot(across), n.dot(axis.cross(across)), a, b);
+            below |= lo < -TOUCH;
+            above |= hi > TOUCH;
+            if below && above {
+                return true;
+            }
+        }
+        false
+    };
+    let steps = ((to - from).abs() / step).ceil().max(1.0) as u32;
+    let at = |k: u32| from + (to - from) * f64::from(k) / f64::from(steps);
+    let per_stretch = ((SWEPT_STRETCH / ((to - from).abs() / f64::from(steps)).max(1e-12)).floor() as u32).clamp(1, steps);
+    let mut k0 = 0;
+    while k0 < steps {
+        let k1 = (k0 + per_stretch).min(steps);
+        let (a, b) = (at(k0), at(k1));
+        let stray = 1.0 - (0.5 * (b - a).abs()).cos();
+        // The pairs whose boxes meet on this stretch, in `crossing`'s order.
+        let mut pairs: Vec<(usize, usize)> = Vec::new();
+        for (k, &m) in turning.iter().enumerate() {
+            let (lo, hi) = outline_at(m, a)
+                .into_iter()
+                .chain(outline_at(m, b))
+                .fold((DVec3::INFINITY, DVec3::NEG_INFINITY), |(lo, hi), p| (lo.min(p), hi.max(p)));
+            let grow = radius[k] * stray + TOUCH;
+            let start = pairs.len();
+            for i in still.index.meeting(lo - grow, hi + grow) {
+                let s = still.faces[i as usize];
+                let joined = paper.faces[m as usize].vertices.iter().any(|v| paper.faces[s as usize].vertices.contains(v));
+                if !joined && reaches_through(m, i as usize, a, b) {
+                    pairs.push((k, i as usize));
+                }
+            }
+            pairs[start..].sort_unstable_by(|x, y| still.boxes[x.1].0.x.total_cmp(&still.boxes[y.1].0.x).then(x.1.cmp(&y.1)));
+        }
+        if k0 == 0 && first_crossing(&pairs, from).is_some() {
+            return TurnContact::AlreadyCrossing;
+        }
+        if !pairs.is_empty() {
+            for k in k0 + 1..=k1 {
+                if let Some(faces) = first_crossing(&pairs, at(k)) {
+                    let (mut clear, mut crossed) = (at(k - 1), at(k));
+                    while (crossed - clear).abs() > 1e-5 {
+                        let middle = 0.5 * (clear + crossed);
+                        if first_crossing(&pairs, middle).is_some() {
+                            crossed = middle;
+                        } else {
+                            clear = middle;
+                        }
+                    }
+                    return TurnContact::Met { clear, faces };
+                }
+            }
+        }
+        k0 = k1;
+    }
+    TurnContact::Clear
+}
+
 /// Whether faces `f` and `g` (convex, planar) cross: the parts of the line
 /// where their planes meet that lie inside each overlap by more than
 /// `TOUCH`, away from the turning axis.
 fn faces_cross(paper: &Paper, f: FaceId, g: FaceId, origin: DVec3, axis: DVec3) -> bool {
     let points = |h: FaceId| -> Vec<DVec3> { paper.faces[h as usize].vertices.iter().map(|&v| paper.pos[v as usize]).collect() };
-    let (p, q) = (points(f), points(g));
+    outlines_cross(&points(f), &points(g), origin, axis)
+}
+
+/// [`faces_cross`] of two outlines.
+fn outlines_cross(p: &[DVec3], q: &[DVec3], origin: DVec3, axis: DVec3) -> bool {
     let plane = |pts: &[DVec3]| -> Option<(DVec3, f64)> {
         let n = (1..pts.len() - 1).map(|k| (pts[k] - pts[0]).cross(pts[k + 1] - pts[0])).sum::<DVec3>().normalize_or_zero();
         (n != DVec3::ZERO).then(|| (n, n.dot(pts[0])))
     };
-    let (Some((nf, df)), Some((ng, dg))) = (plane(&p), plane(&q)) else { return false };
+    let (Some((nf, df)), Some((ng, dg))) = (plane(p), plane(q)) else { return false };
     let direction = nf.cross(ng);
     if direction.length() < 1e-9 {
         return false; // parallel planes: stacked, or apart
@@ -111,7 +275,7 @@ fn faces_cross(paper: &Paper, f: FaceId, g: FaceId, origin: DVec3, axis: DVec3) 
         }
         (range.0 <= range.1).then_some(range)
     };
-    let (Some(a), Some(b)) = (span(&p, ng, dg), span(&q, nf, df)) else { return false };
+    let (Some(a), Some(b)) = (span(p, ng, dg), span(q, nf, df)) else { return false };
     let (from, to) = (a.0.max(b.0), a.1.min(b.1));
     if to - from <= TOUCH {
         return false;

@@ -348,7 +348,7 @@ pub fn moving_faces(paper: &Paper, f: FaceId, line: &CreaseLine, layers: Layers,
     let count = paper.faces.len();
     let on_own_side: Vec<bool> = (0..count as FaceId).map(|g| side(g).dot(own_side) > 0.0).collect();
     let boxes = crate::layers::face_boxes(paper, 1e-3);
-    let near = |a: usize, b: usize| boxes[a].0.cmple(boxes[b].1).all() && boxes[b].0.cmple(boxes[a].1).all();
+    let index = crate::spatial::BoxIndex::new(boxes.iter().copied());
     // How high a face lies in the stack of `m`, counted towards the viewer.
     let height = |g: FaceId, m: FaceId| {
         let n = paper.face_normal(m);
@@ -361,9 +361,15 @@ pub fn moving_faces(paper: &Paper, f: FaceId, line: &CreaseLine, layers: Layers,
         taken[g as usize] = true;
     }
     let mut frontier = moving.clone();
+    let mut near: Vec<FaceId> = Vec::new();
     while let Some(m) = frontier.pop() {
-        for g in 0..paper.faces.len() as FaceId {
-            if taken[g as usize] || !on_own_side[g as usize] || !near(m as usize, g as usize) || !crate::layers::stacked_within(paper, m, g, LINE_TOLERANCE) {
+        // The faces whose boxes meet m's, in handle order.
+        let (lo, hi) = boxes[m as usize];
+        near.clear();
+        near.extend(index.meeting(lo, hi));
+        near.sort_unstable();
+        for &g in &near {
+            if taken[g as usize] || !on_own_side[g as usize] || !crate::layers::stacked_within(paper, m, g, LINE_TOLERANCE) {
                 continue;
             }
             let in_the_way = match layers {

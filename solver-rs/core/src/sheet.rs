@@ -477,32 +477,25 @@ impl Sheet {
         if rotation.rigid && rotation.stops {
             rotation.contact = None;
             self.place(&rotation, previous);
-            // The still faces do not move while the flap turns: indexed once for this step.
-            let still = crate::contact::StillFaces::new(&self.paper, &rotation.still);
             if let Some(pair) = (previous == 0.0).then(|| self.stacked_in_the_way(&rotation, angle)).flatten() {
                 // Lying flat on the turning face where it starts, a still face is met at once.
                 rotation.angle = 0.0;
                 rotation.contact = Some(pair);
-            } else if self.crossing(&rotation, &still).is_none() {
-                let steps = ((angle - previous).abs() / CONTACT_STEP).ceil().max(1.0) as u32;
-                let at = |k: u32| previous + (angle - previous) * f64::from(k) / f64::from(steps);
-                let met = (1..=steps).find_map(|k| {
-                    self.place(&rotation, at(k));
-                    self.crossing(&rotation, &still).map(|pair| (pair, k))
-                });
-                if let Some((pair, k)) = met {
-                    let (mut clear, mut crossed) = (at(k - 1), at(k));
-                    while (crossed - clear).abs() > 1e-5 {
-                        let middle = 0.5 * (clear + crossed);
-                        self.place(&rotation, middle);
-                        if self.crossing(&rotation, &still).is_some() {
-                            crossed = middle;
-                        } else {
-                            clear = middle;
-                        }
-                    }
+            } else {
+                // The still faces do not move while the flap turns: indexed once for this step.
+                let still = crate::contact::StillFaces::new(&self.paper, &rotation.still);
+                let turn = crate::contact::first_contact(
+                    &self.paper,
+                    &rotation.moving,
+                    &still,
+                    (rotation.origin, rotation.axis),
+                    &rotation.before,
+                    (previous, angle),
+                    CONTACT_STEP,
+                );
+                if let crate::contact::TurnContact::Met { clear, faces } = turn {
                     rotation.angle = clear;
-                    rotation.contact = Some(pair);
+                    rotation.contact = Some(faces);
                 }
             }
             self.place(&rotation, rotation.angle);
@@ -584,11 +577,6 @@ impl Sheet {
                 .find(|&s| layers::stacked_within(&self.paper, m, s, crate::hinges::LINE_TOLERANCE))
                 .map(|s| (m, s))
         })
-    }
-
-    /// A turning face and a still one that cross each other now (`crate::contact`).
-    fn crossing(&self, rotation: &Rotation, still: &crate::contact::StillFaces) -> Option<(FaceId, FaceId)> {
-        crate::contact::crossing(&self.paper, &rotation.moving, still, rotation.origin, rotation.axis)
     }
 
     /// The rotation in progress, a rigid turn by hand, stops where it meets

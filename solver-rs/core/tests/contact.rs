@@ -96,3 +96,110 @@ fn a_corner_turned_alone_towards_a_layer_lying_on_it_is_met_at_once_and_refused_
     assert!(folding.sheet.rotation_contact().is_none());
     assert!((folding.sheet.rotation_axis().unwrap().2.abs() - PI / 2.0).abs() < 1e-12);
 }
+
+/// Where a turn from `from` to `to` stops, found the plain way: every turning
+/// face against every still one (`contact::crossing`), at every step of
+/// `CONTACT_STEP` (0.02 rad), then bisected to 1e-5 rad; None when it goes
+/// the whole way (or starts crossing).
+fn plain_stop(
+    paper: &tsuru_core::Paper,
+    moving: &[u32],
+    before: &[DVec3],
+    (origin, axis): (DVec3, DVec3),
+    (from, to): (f64, f64),
+) -> Option<(f64, (u32, u32))> {
+    use tsuru_core::contact::{crossing, StillFaces};
+    let still: Vec<u32> = (0..paper.faces.len() as u32).filter(|f| !moving.contains(f)).collect();
+    let index = StillFaces::new(paper, &still);
+    let mut placed = paper.clone();
+    let mut place = |angle: f64| {
+        let turn = glam::DQuat::from_axis_angle(axis, angle);
+        for &f in moving {
+            for &v in &paper.faces[f as usize].vertices {
+                placed.pos[v as usize] = origin + turn * (before[v as usize] - origin);
+            }
+        }
+        crossing(&placed, moving, &index, origin, axis)
+    };
+    if place(from).is_some() {
+        return None;
+    }
+    let steps = ((to - from).abs() / 0.02).ceil().max(1.0) as u32;
+    let at = |k: u32| from + (to - from) * f64::from(k) / f64::from(steps);
+    let (k, pair) = (1..=steps).find_map(|k| place(at(k)).map(|pair| (k, pair)))?;
+    let (mut clear, mut crossed) = (at(k - 1), at(k));
+    while (crossed - clear).abs() > 1e-5 {
+        let middle = 0.5 * (clear + crossed);
+        if place(middle).is_some() {
+            crossed = middle;
+        } else {
+            clear = middle;
+        }
+    }
+    Some((clear, pair))
+}
+
+proptest::proptest! {
+    #![proptest_config(proptest::prelude::ProptestConfig {
+        cases: common::fuzz_cases(24),
+        rng_seed: proptest::test_runner::RngSeed::Fixed(11),
+        ..proptest::prelude::ProptestConfig::default()
+    })]
+
+    /// The turn's contact search looks only at the pairs of faces whose boxes
+    /// meet on the way and that reach through each other's plane: it stops
+    /// where, and names the pair that, checking every pair at every step does.
+    #[test]
+    fn a_turn_stops_where_checking_every_pair_at_every_step_stops_it(
+        hinge in 0.3f64..0.5,
+        reach in 0.0f64..1.2,
+        standing in 30f64..150.0,
+        cuts in proptest::collection::vec((0.05f64..0.95, -0.5f64..0.5), 0..4),
+        stride in 7f64..61.0,
+    ) {
+        // The wall stands within the flap's reach (reach < 1), or beyond it.
+        let wall = (hinge + 0.03 + reach * (hinge - 0.03)).min(0.95);
+        let mut folding = Folding::default();
+        // A wall: the strip beyond x = wall stood up towards the viewer; lines across the sheet for more faces.
+        crease_and_turn(&mut folding, [wall, -0.01], [wall, 1.01], [0.97, 0.5], standing.to_radians());
+        for &(y, slope) in &cuts {
+            folding.commit(&Gesture::Crease(top_line([-0.01, y - slope * 0.5], [hinge - 0.02, y + slope * 0.5]))).unwrap();
+        }
+        folding.commit(&Gesture::Crease(top_line([hinge, -0.01], [hinge, 1.01]))).unwrap();
+        folding.settle_finish();
+        let press = DVec3::new(0.02, 0.5, 0.0);
+        let f = face_at(&folding.sheet, [0.02, 0.5]);
+        let (hinges, _) = folding.hinges(f, press, false);
+        let Some(line) = hinges.iter().find(|h| (h.line.point.x - hinge).abs() < 1e-6 && h.line.direction.x.abs() < 1e-6) else { return Ok(()) };
+        let edge = line.edge;
+        let moving = folding.moving_faces(f, edge, Layers::Lifted, true).unwrap();
+        let before = folding.sheet.paper.pos.clone();
+        let paper = folding.sheet.paper.clone();
+        folding.begin_hinge_rotation(f, edge, Layers::Lifted, true).unwrap();
+        let (origin, axis, _) = folding.sheet.rotation_axis().unwrap();
+        let sign = towards_viewer_sign(&folding.sheet.paper, edge, press);
+        let mut previous = 0.0;
+        let mut degrees = 0.0;
+        while degrees < 180.0 {
+            degrees = (degrees + stride).min(180.0);
+            let angle = sign * f64::from(degrees).to_radians();
+            let want = plain_stop(&paper, &moving, &before, (origin, axis), (previous, angle));
+            folding.set_rotation(angle).unwrap();
+            let (_, _, got) = folding.sheet.rotation_axis().unwrap();
+            match want {
+                Some((clear, pair)) => {
+                    proptest::prop_assert_eq!(got, clear);
+                    proptest::prop_assert_eq!(folding.sheet.rotation_contact(), Some(pair));
+                }
+                None => {
+                    proptest::prop_assert_eq!(got, angle);
+                    proptest::prop_assert_eq!(folding.sheet.rotation_contact(), None);
+                }
+            }
+            previous = got;
+            if want.is_some() {
+                break;
+            }
+        }
+    }
+}
