@@ -57,5 +57,9 @@ fn main() {
     folding.settle_finish();
     let n = folding.sheet.paper.faces.len();
     let (press_ms, frames_ms, end_ms) = turn(&mut folding, [0.4, 0.4], Layers::Lifted);
-    println!("{{\"faces\":{n},\"press_ms\":{press_ms:.2},\"frame_ms\":{frames_ms:.2},\"end_ms\":{end_ms:.2}}}");
+    // A line through every layer, across the whole model.
+    let t = Instant::now();
+    folding.commit(&line([-1.0, 0.13], [2.0, 0.37])).unwrap();
+    let crease_ms = t.elapsed().as_secs_f64() * 1e3;
+    println!("{{\"faces\":{n},\"press_ms\":{press_ms:.2},\"frame_ms\":{frames_ms:.2},\"end_ms\":{end_ms:.2},\"crease_ms\":{crease_ms:.2}}}");
 }

@@ -22,6 +22,12 @@ impl BoxIndex {
         BoxIndex { tree: RTree::bulk_load(items) }
     }
 
+    /// Adds a box known by `id` (an index may hold one id in several boxes,
+    /// and boxes larger than what they stand for: a look-up finds candidates).
+    pub fn insert(&mut self, lo: DVec3, hi: DVec3, id: u32) {
+        self.tree.insert(GeomWithData::new(Rectangle::from_corners(lo.to_array(), hi.to_array()), id));
+    }
+
     /// The indices of the boxes that meet the box lo–hi (touching counts), in no set order.
     pub fn meeting(&self, lo: DVec3, hi: DVec3) -> impl Iterator<Item = u32> + '_ {
         self.tree

@@ -125,6 +125,13 @@ pub const CREASE_PATTERN_TOLERANCE: f64 = 4e-6;
 /// Returns the new creases.
 pub fn split_faces_along_segments(paper: &mut Paper, segments: &[[DVec2; 2]]) -> Vec<EdgeId> {
     let mut creases = Vec::new();
+    // The faces by their crease-pattern boxes: a segment's face is looked
+    // for among those whose boxes hold its midpoint, lowest handle first (as
+    // a scan of every face finds it). A face cut in two keeps its box (the
+    // halves lie in it) and the new half is added with it.
+    let boxes = (0..paper.faces.len() as FaceId).map(|f| cp_box(paper, f));
+    let mut index = crate::spatial::BoxIndex::new(boxes);
+    let mut near: Vec<FaceId> = Vec::new();
     for &[p, q] in segments {
         let direction = q - p;
         let length = direction.length();
@@ -132,7 +139,13 @@ pub fn split_faces_along_segments(paper: &mut Paper, segments: &[[DVec2; 2]]) ->
             continue;
         }
         let normal = direction.perp() / length;
-        let Some(f) = paper.face_at_cp(0.5 * (p + q)) else {
+        let middle = 0.5 * (p + q);
+        let at = DVec3::new(middle.x, middle.y, 0.0);
+        near.clear();
+        near.extend(index.meeting(at, at));
+        near.sort_unstable();
+        near.dedup();
+        let Some(f) = near.iter().copied().find(|&f| paper.face_contains_cp(f, middle, crate::model::LENGTH_TOLERANCE)) else {
             continue;
         };
         let distance = |paper: &Paper, v: VertexId| (paper.cp[v as usize] - p).dot(normal);
@@ -157,9 +170,27 @@ pub fn split_faces_along_segments(paper: &mut Paper, segments: &[[DVec2; 2]]) ->
                 split_edge(paper, e, da / (da - db))
             }
         });
+        let faces_before = paper.faces.len() as FaceId;
         creases.push(split_face(paper, f, a, b));
+        for g in faces_before..paper.faces.len() as FaceId {
+            let (lo, hi) = cp_box(paper, g);
+            index.insert(lo, hi, g);
+        }
     }
     creases
+}
+
+/// Face f's box in the crease pattern (z = 0), larger all round by far more
+/// than the face-finding tolerance reaches past a corner (it reaches
+/// `LENGTH_TOLERANCE / sin(½ angle)` past a corner of that angle: 10⁻³
+/// covers corners down to a tenth of a degree).
+fn cp_box(paper: &Paper, f: FaceId) -> (DVec3, DVec3) {
+    let grow = DVec2::splat(1e-3);
+    let (lo, hi) = paper.faces[f as usize]
+        .vertices
+        .iter()
+        .fold((DVec2::INFINITY, DVec2::NEG_INFINITY), |(lo, hi), &v| (lo.min(paper.cp[v as usize]), hi.max(paper.cp[v as usize])));
+    ((lo - grow).extend(0.0), (hi + grow).extend(0.0))
 }
 
 /// Cuts every face the wedge crosses; returns the new creases (one chord
