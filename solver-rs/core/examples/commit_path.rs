@@ -56,10 +56,15 @@ fn main() {
     }
     folding.settle_finish();
     let n = folding.sheet.paper.faces.len();
+    let cache_before = folding.sheet.layer_cache().clone();
     let (press_ms, frames_ms, end_ms) = turn(&mut folding, [0.4, 0.4], Layers::Lifted);
+    // Of the release, the layer solve's part: the state after it solved again from the memo the turn started with.
+    let t = Instant::now();
+    let _ = tsuru_core::layer_order::solved_layers_cached(&folding.sheet.paper, &mut cache_before.clone());
+    let layers_ms = t.elapsed().as_secs_f64() * 1e3;
     // A line through every layer, across the whole model.
     let t = Instant::now();
     folding.commit(&line([-1.0, 0.13], [2.0, 0.37])).unwrap();
     let crease_ms = t.elapsed().as_secs_f64() * 1e3;
-    println!("{{\"faces\":{n},\"press_ms\":{press_ms:.2},\"frame_ms\":{frames_ms:.2},\"end_ms\":{end_ms:.2},\"crease_ms\":{crease_ms:.2}}}");
+    println!("{{\"faces\":{n},\"press_ms\":{press_ms:.2},\"frame_ms\":{frames_ms:.2},\"end_ms\":{end_ms:.2},\"end_layers_ms\":{layers_ms:.2},\"crease_ms\":{crease_ms:.2}}}");
 }

@@ -221,14 +221,20 @@ pub fn order_by_depth(paper: &mut Paper, view: DVec3) {
         .iter()
         .map(|o| o.iter().fold((DVec2::INFINITY, DVec2::NEG_INFINITY), |(lo, hi), p| (lo.min(*p), hi.max(*p))))
         .collect();
+    // Each face above every face before it in that order whose outline it
+    // overlaps: those are looked for among the faces whose boxes meet its own.
+    let flat = |(lo, hi): (DVec2, DVec2)| (lo.extend(0.0), hi.extend(0.0));
+    let index = BoxIndex::new(boxes.iter().map(|&b| flat(b)));
+    let mut rank = vec![0usize; face_count as usize];
+    for (k, &f) in order.iter().enumerate() {
+        rank[f as usize] = k;
+    }
     let mut height = vec![0i32; face_count as usize];
     for (k, &f) in order.iter().enumerate() {
-        let (lo, hi) = boxes[f as usize];
+        let (lo, hi) = flat(boxes[f as usize]);
         let mut h = 0;
-        for &g in &order[..k] {
-            let (glo, ghi) = boxes[g as usize];
-            let apart = hi.x < glo.x || ghi.x < lo.x || hi.y < glo.y || ghi.y < lo.y;
-            if !apart && convex_overlap(&outlines[f as usize], &outlines[g as usize]) {
+        for g in index.meeting(lo, hi) {
+            if rank[g as usize] < k && convex_overlap(&outlines[f as usize], &outlines[g as usize]) {
                 h = h.max(height[g as usize] + 1);
             }
         }

@@ -17,7 +17,10 @@ impl BoxIndex {
         let items = boxes
             .into_iter()
             .enumerate()
-            .map(|(k, (lo, hi))| GeomWithData::new(Rectangle::from_corners(lo.to_array(), hi.to_array()), k as u32))
+            .map(|(k, (lo, hi))| {
+                let (lo, hi) = finite(lo, hi);
+                GeomWithData::new(Rectangle::from_corners(lo.to_array(), hi.to_array()), k as u32)
+            })
             .collect();
         BoxIndex { tree: RTree::bulk_load(items) }
     }
@@ -25,6 +28,7 @@ impl BoxIndex {
     /// Adds a box known by `id` (an index may hold one id in several boxes,
     /// and boxes larger than what they stand for: a look-up finds candidates).
     pub fn insert(&mut self, lo: DVec3, hi: DVec3, id: u32) {
+        let (lo, hi) = finite(lo, hi);
         self.tree.insert(GeomWithData::new(Rectangle::from_corners(lo.to_array(), hi.to_array()), id));
     }
 
@@ -33,6 +37,18 @@ impl BoxIndex {
         self.tree
             .locate_in_envelope_intersecting(AABB::from_corners(lo.to_array(), hi.to_array()))
             .map(|item| item.data)
+    }
+}
+
+/// A box with a coordinate that is not a number stands for "anywhere": it
+/// is met by every look-up (a degenerate face is then only looked at, as it
+/// would be without the index).
+fn finite(lo: DVec3, hi: DVec3) -> (DVec3, DVec3) {
+    const FAR: f64 = 1e300;
+    if lo.is_finite() && hi.is_finite() {
+        (lo, hi)
+    } else {
+        (DVec3::splat(-FAR), DVec3::splat(FAR))
     }
 }
 
@@ -60,5 +76,12 @@ mod tests {
             .collect();
         assert_eq!(found, want);
         assert_eq!(want, vec![9, 10, 11, 12, 13]);
+    }
+
+    #[test]
+    fn a_box_that_is_not_a_number_is_met_everywhere() {
+        let index = BoxIndex::new([(DVec3::ZERO, DVec3::ONE), (DVec3::splat(f64::NAN), DVec3::ONE)]);
+        let found: Vec<u32> = index.meeting(DVec3::splat(5.0), DVec3::splat(6.0)).collect();
+        assert_eq!(found, vec![1]);
     }
 }
