@@ -336,19 +336,21 @@ export class PaperSession {
   }
 
   /**
-   * What a FOLD export writes: the state now and the state after every
-   * entry of the history (entries of the current state, oldest first), as
-   * models with their face orders, in one worker request (the worker reads
-   * each snapshot in a temporary Paper; the face orders are worked out
-   * only here, not on every change).
+   * What a FOLD export writes: the paper now (the model as drawn, with the
+   * live paper's face orders) and the state after every entry of the
+   * history (entries of the current state, oldest first), as models with
+   * their face orders, in one worker request (the worker reads each
+   * snapshot in a temporary Paper; face orders are worked out only here,
+   * not on every change).
    */
   async foldModels(): Promise<{ now: FoldModel; steps: { operation: RecordedOperation; model: FoldModel }[] }> {
     await this.connection.loaded;
-    const now = this.committedSnapshot;
-    if (!now) throw new Error('the paper is not loaded yet');
     const entries = this.history?.entries ?? [];
-    const { models } = await this.connection.request({ kind: 'modelsOf', snapshots: [now.slice(), ...entries.map((e) => e.after.slice())] });
-    return { now: models[0]!, steps: entries.map((entry, i) => ({ operation: entry.operation, model: models[i + 1]! })) };
+    const model = this.model;
+    if (!model) throw new Error('the paper is not loaded yet');
+    const { models, faceOrders } = await this.connection.request({ kind: 'modelsOf', snapshots: entries.map((e) => e.after.slice()), faceOrders: true });
+    if (!faceOrders) throw new Error('the solver did not read the face orders');
+    return { now: { ...model, faceOrders }, steps: entries.map((entry, i) => ({ operation: entry.operation, model: models[i]! })) };
   }
 
   /** A copy of the last committed snapshot (the session keeps its own). */

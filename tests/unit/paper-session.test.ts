@@ -79,7 +79,13 @@ function scriptedSolver(worker: FakeWorker, log: SolverRequest[]) {
           }
           break;
         case 'modelsOf':
-          w.emit({ kind: 'modelsOf', id: request.id, ok: true, models: request.snapshots.map(() => ({ ...squareModel(), faceOrders: new Int32Array(0) })) });
+          w.emit({
+            kind: 'modelsOf',
+            id: request.id,
+            ok: true,
+            models: request.snapshots.map(() => ({ ...squareModel(), faceOrders: new Int32Array(0) })),
+            ...(request.faceOrders ? { faceOrders: new Int32Array(0) } : {}),
+          });
           break;
         default:
           w.emit({ kind: 'error', id: request.id, ok: false, reason: 'error', message: 'not scripted' });
@@ -313,8 +319,8 @@ describe('PaperSession', () => {
     const { steps } = await session.foldModels();
     expect(steps.map((s) => s.operation)).toEqual([recorded, recorded]);
     const post = workers[0]!.posted.find((p) => p.message.kind === 'modelsOf')!;
-    expect(post.message.kind === 'modelsOf' && post.message.snapshots.map((s) => Array.from(s))).toEqual([[0, 1, 2], [0, 1], [0, 1, 2]]);
-    expect(post.transfer).toHaveLength(3);
+    expect(post.message.kind === 'modelsOf' && [post.message.faceOrders, post.message.snapshots.map((s) => Array.from(s))]).toEqual([true, [[0, 1], [0, 1, 2]]]);
+    expect(post.transfer).toHaveLength(2);
     structuredClone(post.transfer, { transfer: post.transfer as ArrayBuffer[] });
     expect(session.history!.entries.map((e) => Array.from(e.after))).toEqual([[0, 1], [0, 1, 2]]);
   });

@@ -205,6 +205,8 @@ export type SolverRequest =
       id: number;
       /** States to read (history snapshots); each is loaded into a temporary Paper, read and freed. The live paper is untouched. */
       snapshots: Uint8Array[];
+      /** Also the live paper's face orders (an export's "now"), in `faceOrders`. */
+      faceOrders?: boolean;
     }
   | {
       kind: 'crashForTesting';
@@ -262,7 +264,12 @@ export interface ResponsePayloads {
   cancelReplay: { /** Whether a replay was under way (and now stops). */ stopping: boolean };
   beginFold: { angleRadians: number };
   collapseFrame: Record<string, never>;
-  modelsOf: { /** One per snapshot, in order, as an export writes them (with their face orders). */ models: FoldModel[] };
+  modelsOf: {
+    /** One per snapshot, in order, as an export writes them (with their face orders). */
+    models: FoldModel[];
+    /** The live paper's FOLD faceOrders [f, g, s] (stride 3), when asked for. */
+    faceOrders?: Int32Array;
+  };
   crashForTesting: Record<string, never>;
 }
 
@@ -321,7 +328,10 @@ export function transferablesOf(message: SolverRequest | WorkerMessage): ArrayBu
       break;
     case 'modelsOf':
       if ('snapshots' in message) buffers.push(...message.snapshots.map((s) => s.buffer));
-      else for (const model of message.models) buffers.push(...modelBuffersOf(model));
+      else {
+        for (const model of message.models) buffers.push(...modelBuffersOf(model));
+        if (message.faceOrders) buffers.push(message.faceOrders.buffer);
+      }
       break;
     case 'positions':
       buffers.push(message.positions.buffer, message.faceNormals.buffer);

@@ -268,8 +268,12 @@ function handle(request: Exclude<SolverRequest, { kind: 'cancelReplay' }>): Payl
       postModel();
       return { angleRadians } satisfies Payload<'beginFold'>;
     }
-    case 'modelsOf':
-      return { models: request.snapshots.map(modelOfSnapshot) } satisfies Payload<'modelsOf'>;
+    case 'modelsOf': {
+      const models = request.snapshots.map(modelOfSnapshot);
+      if (!request.faceOrders) return { models } satisfies Payload<'modelsOf'>;
+      finishRelaxing();
+      return { models, faceOrders: requirePaper().faceOrders() } satisfies Payload<'modelsOf'>;
+    }
     case 'crashForTesting':
       if (request.how === 'uncaught') {
         setTimeout(() => {

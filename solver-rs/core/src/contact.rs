@@ -119,8 +119,9 @@ pub enum TurnContact {
 }
 
 /// The faces `turning` turned rigidly about the line through `origin` along
-/// the unit `axis` from angle `from` to `to` (their vertices at angle θ:
-/// `origin + R(θ)(before[v] − origin)`), checked against the still faces
+/// the unit `axis` from angle `from` to `to` (the vertices that turn,
+/// `turns[v]`, at angle θ: `origin + R(θ)(before[v] − origin)`; a still
+/// face may hold some, on the axis, that turn with them), checked against the still faces
 /// every `step` radians at most (so that no face is passed through between
 /// two checks) and bisected where they first cross, as [`crossing`] judges
 /// a crossing (and names the pair it would name). Only the pairs whose
@@ -133,6 +134,7 @@ pub fn first_contact(
     still: &StillFaces,
     (origin, axis): (DVec3, DVec3),
     before: &[DVec3],
+    turns: &[bool],
     (from, to): (f64, f64),
     step: f64,
 ) -> TurnContact {
@@ -143,13 +145,34 @@ pub fn first_contact(
         let turn = glam::DQuat::from_axis_angle(axis, angle);
         paper.faces[f as usize].vertices.iter().map(|&v| origin + turn * (before[v as usize] - origin)).collect()
     };
-    let radius: Vec<f64> = turning
-        .iter()
-        .map(|&f| {
-            let vertices = &paper.faces[f as usize].vertices;
-            vertices.iter().map(|&v| (before[v as usize] - origin).reject_from_normalized(axis).length()).fold(0.0, f64::max)
-        })
-        .collect();
+    let radius_of = |f: FaceId| {
+        let vertices = &paper.faces[f as usize].vertices;
+        vertices
+            .iter()
+            .filter(|&&v| turns[v as usize])
+            .map(|&v| (before[v as usize] - origin).reject_from_normalized(axis).length())
+            .fold(0.0, f64::max)
+    };
+    let radius: Vec<f64> = turning.iter().map(|&f| radius_of(f)).collect();
+    // Still faces holding a vertex that turns: where they are changes with the angle.
+    let moves = |f: FaceId| paper.faces[f as usize].vertices.iter().any(|&v| turns[v as usize]);
+    let dynamic: Vec<bool> = still.faces.iter().map(|&s| moves(s)).collect();
+    let dynamic_faces: Vec<usize> = (0..still.faces.len()).filter(|&i| dynamic[i]).collect();
+    let still_at = |i: usize, angle: f64| -> Vec<DVec3> {
+        let turn = glam::DQuat::from_axis_angle(axis, angle);
+        paper.faces[still.faces[i] as usize]
+            .vertices
+            .iter()
+            .map(|&v| if turns[v as usize] { origin + turn * (before[v as usize] - origin) } else { paper.pos[v as usize] })
+            .collect()
+    };
+    let swept_box = |outline: &dyn Fn(f64) -> Vec<DVec3>, a: f64, b: f64, grow: f64| -> (DVec3, DVec3) {
+        let (lo, hi) = outline(a)
+            .into_iter()
+            .chain(outline(b))
+            .fold((DVec3::INFINITY, DVec3::NEG_INFINITY), |(lo, hi), p| (lo.min(p), hi.max(p)));
+        (lo - grow, hi + grow)
+    };
     // The first pair crossing at `angle` among `pairs` (sorted as `crossing` looks at them).
     let first_crossing = |pairs: &[(usize, usize)], angle: f64| -> Option<(FaceId, FaceId)> {
         let mut outline: Option<(usize, Vec<DVec3>)> = None;
@@ -159,7 +182,8 @@ pub fn first_contact(
             }
             let (m, s) = (turning[k], still.faces[i]);
             let p = &outline.as_ref().expect("set above").1;
-            outlines_cross(p, &still.outlines[i], origin, axis).then_some((m, s))
+            let crosses = if dynamic[i] { outlines_cross(p, &still_at(i, angle), origin, axis) } else { outlines_cross(p, &still.outlines[i], origin, axis) };
+            crosses.then_some((m, s))
         })
     };
     // Whether turning face m, somewhere between angles a and b, reaches
@@ -192,18 +216,24 @@ pub fn first_contact(
         let stray = 1.0 - (0.5 * (b - a).abs()).cos();
         // The pairs whose boxes meet on this stretch, in `crossing`'s order.
         let mut pairs: Vec<(usize, usize)> = Vec::new();
+        let dynamic_boxes: Vec<(DVec3, DVec3)> = dynamic_faces
+            .iter()
+            .map(|&i| swept_box(&|angle| still_at(i, angle), a, b, radius_of(still.faces[i]) * stray + TOUCH))
+            .collect();
         for (k, &m) in turning.iter().enumerate() {
-            let (lo, hi) = outline_at(m, a)
-                .into_iter()
-                .chain(outline_at(m, b))
-                .fold((DVec3::INFINITY, DVec3::NEG_INFINITY), |(lo, hi), p| (lo.min(p), hi.max(p)));
-            let grow = radius[k] * stray + TOUCH;
+            let (lo, hi) = swept_box(&|angle| outline_at(m, angle), a, b, radius[k] * stray + TOUCH);
             let start = pairs.len();
-            for i in still.index.meeting(lo - grow, hi + grow) {
-                let s = still.faces[i as usize];
-                let joined = paper.faces[m as usize].vertices.iter().any(|v| paper.faces[s as usize].vertices.contains(v));
-                if !joined && reaches_through(m, i as usize, a, b) {
-                    pairs.push((k, i as usize));
+            let joined = |s: FaceId| paper.faces[m as usize].vertices.iter().any(|v| paper.faces[s as usize].vertices.contains(v));
+            for i in still.index.meeting(lo, hi) {
+                let i = i as usize;
+                if !dynamic[i] && !joined(still.faces[i]) && reaches_through(m, i, a, b) {
+                    pairs.push((k, i));
+                }
+            }
+            for (&i, &(dlo, dhi)) in dynamic_faces.iter().zip(&dynamic_boxes) {
+                let meet = dlo.cmple(hi).all() && lo.cmple(dhi).all();
+                if meet && !joined(still.faces[i]) {
+                    pairs.push((k, i));
                 }
             }
             pairs[start..].sort_unstable_by(|x, y| still.boxes[x.1].0.x.total_cmp(&still.boxes[y.1].0.x).then(x.1.cmp(&y.1)));

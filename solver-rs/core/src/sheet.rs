@@ -484,12 +484,17 @@ impl Sheet {
             } else {
                 // The still faces do not move while the flap turns: indexed once for this step.
                 let still = crate::contact::StillFaces::new(&self.paper, &rotation.still);
+                let mut turns = vec![false; self.paper.vertex_count()];
+                for &(v, _) in rotation.base.iter().chain(&rotation.flap) {
+                    turns[v] = true;
+                }
                 let turn = crate::contact::first_contact(
                     &self.paper,
                     &rotation.moving,
                     &still,
                     (rotation.origin, rotation.axis),
                     &rotation.before,
+                    &turns,
                     (previous, angle),
                     CONTACT_STEP,
                 );
