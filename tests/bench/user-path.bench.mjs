@@ -15,7 +15,9 @@
 //                record, its layers solved), the model posted, the snapshot
 //   crease_ms    a line through every layer across the model's middle
 //                committed, posted, snapshot (the flap beyond it is then turned)
-//   undo_ms      the state before both loaded from its snapshot and posted
+//   (each of these the median of three: the model folded in half that way
+//   across x, then y, then x)
+//   undo_ms      the state before them loaded from its snapshot and posted
 //   replay100_ms a 100-step log (the model's own first steps) replayed
 // The flap turn: every layer on the pressed side of that line turned with
 // it, by a half turn in 18 frames.
@@ -140,7 +142,8 @@ function crease(paper, a, b) {
 
 const next = random(7);
 const pathRows = [];
-for (const faces of SIZES) {
+// The first size again, unmeasured: the engine's code compiled and warm before anything is timed.
+for (const [run, faces] of [SIZES[0], ...SIZES].entries()) {
   // Built with the engine's commits, so that its log is real.
   const paper = new Paper();
   const log = [];
@@ -160,12 +163,22 @@ for (const faces of SIZES) {
     if (recorded) log.push(...readLog(recorded));
     paper.settleFinish();
   }
-  const box = extent(paper);
   const before = paper.snapshot();
-  // A line through every layer across the model's middle, then the flap beyond it turned over.
-  const middle = 0.5 * (box.x0 + box.x1);
-  const crease_ms = crease(paper, [middle, box.y0 - 0.1], [middle, box.y1 + 0.1]);
-  const turn = turnFlap(paper, [0.5 * (middle + box.x1), 0.5 * (box.y0 + box.y1)], middle, true);
+  // A line through every layer across the model's middle, then the flap beyond it turned over: three
+  // times (across x, y, x), each timed, the medians kept.
+  const runs = [];
+  for (let k = 0; k < 3; k++) {
+    const box = extent(paper);
+    const alongX = k % 2 === 0;
+    const middle = alongX ? 0.5 * (box.x0 + box.x1) : 0.5 * (box.y0 + box.y1);
+    const [a, b] = alongX ? [[middle, box.y0 - 0.1], [middle, box.y1 + 0.1]] : [[box.x0 - 0.1, middle], [box.x1 + 0.1, middle]];
+    const press = alongX ? [0.5 * (middle + box.x1), 0.5 * (box.y0 + box.y1)] : [0.5 * (box.x0 + box.x1), 0.5 * (middle + box.y1)];
+    const crease_ms = crease(paper, a, b);
+    runs.push({ crease_ms, ...turnFlap(paper, press, middle, alongX) });
+  }
+  const pick = (key) => median(runs.map((r) => r[key]));
+  const turn = { press_ms: pick('press_ms'), frame_ms: pick('frame_ms'), commit_ms: pick('commit_ms') };
+  const crease_ms = pick('crease_ms');
   const [undo_ms] = time(() => {
     const restored = Paper.fromSnapshot(before);
     readModelBuffers(restored);
@@ -177,7 +190,7 @@ for (const faces of SIZES) {
     while (replay.step()) replay.snapshot();
     replay.free();
   });
-  pathRows.push({
+  const row = {
     faces: paper.faceCount(),
     model: 'square folded in half twice, then lines through every layer',
     press_ms: round(turn.press_ms),
@@ -187,7 +200,8 @@ for (const faces of SIZES) {
     undo_ms: round(undo_ms),
     replay100_ms: round(replay100_ms),
     replay_steps: steps.length,
-  });
+  };
+  if (run > 0) pathRows.push(row);
   paper.free();
 }
 
