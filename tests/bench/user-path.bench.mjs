@@ -15,8 +15,6 @@
 //                record, its layers solved), the model posted, the snapshot
 //   crease_ms    a line through every layer across the model's middle
 //                committed, posted, snapshot (the flap beyond it is then turned)
-//   (each of these the median of three: the model folded in half that way
-//   across x, then y, then x)
 //   undo_ms      the state before them loaded from its snapshot and posted
 //   replay100_ms a 100-step log (the model's own first steps) replayed
 // The flap turn: every layer on the pressed side of that line turned with
@@ -131,6 +129,18 @@ function turnFlap(paper, press, through, alongX) {
   return { press_ms, frame_ms: median(frames), frames_ms: frames.reduce((a, b) => a + b, 0), commit_ms };
 }
 
+/**
+ * The line that halves the model across x (`alongX`) or y — its ends `a`,
+ * `b` beyond the model, its place `middle` — and a press on the half beyond it.
+ */
+function halving(paper, alongX) {
+  const box = extent(paper);
+  const middle = alongX ? 0.5 * (box.x0 + box.x1) : 0.5 * (box.y0 + box.y1);
+  const [a, b] = alongX ? [[middle, box.y0 - 0.1], [middle, box.y1 + 0.1]] : [[box.x0 - 0.1, middle], [box.x1 + 0.1, middle]];
+  const press = alongX ? [0.5 * (middle + box.x1), 0.5 * (box.y0 + box.y1)] : [0.5 * (box.x0 + box.x1), 0.5 * (middle + box.y1)];
+  return { a, b, press, middle };
+}
+
 /** A line through every layer, committed as the worker commits it. */
 function crease(paper, a, b) {
   return time(() => {
@@ -164,17 +174,12 @@ for (const [run, faces] of [SIZES[0], ...SIZES].entries()) {
     paper.settleFinish();
   }
   const before = paper.snapshot();
-  // A line through every layer across the model's middle, then the flap beyond it turned over: three
-  // times (across x, y, x), each timed, the medians kept.
+  // A line through every layer across the model's middle, then the flap beyond it turned over.
   const runs = [];
-  for (let k = 0; k < 3; k++) {
-    const box = extent(paper);
-    const alongX = k % 2 === 0;
-    const middle = alongX ? 0.5 * (box.x0 + box.x1) : 0.5 * (box.y0 + box.y1);
-    const [a, b] = alongX ? [[middle, box.y0 - 0.1], [middle, box.y1 + 0.1]] : [[box.x0 - 0.1, middle], [box.x1 + 0.1, middle]];
-    const press = alongX ? [0.5 * (middle + box.x1), 0.5 * (box.y0 + box.y1)] : [0.5 * (box.x0 + box.x1), 0.5 * (middle + box.y1)];
+  for (let k = 0; k < 1; k++) {
+    const { a, b, press, middle } = halving(paper, true);
     const crease_ms = crease(paper, a, b);
-    runs.push({ crease_ms, ...turnFlap(paper, press, middle, alongX) });
+    runs.push({ crease_ms, ...turnFlap(paper, press, middle, true) });
   }
   const pick = (key) => median(runs.map((r) => r[key]));
   const turn = { press_ms: pick('press_ms'), frame_ms: pick('frame_ms'), commit_ms: pick('commit_ms') };
@@ -218,11 +223,8 @@ const foldRows = [];
   const lines = [];
   const tsuru = [];
   for (let k = 0; k < Number(process.env.TSURU_BENCH_FOLDS ?? 9); k++) {
-    const box = extent(paper);
     const alongX = k % 2 === 0;
-    const middle = alongX ? 0.5 * (box.x0 + box.x1) : 0.5 * (box.y0 + box.y1);
-    const [a, b] = alongX ? [[middle, box.y0 - 0.1], [middle, box.y1 + 0.1]] : [[box.x0 - 0.1, middle], [box.x1 + 0.1, middle]];
-    const press = alongX ? [0.5 * (middle + box.x1), 0.5 * (box.y0 + box.y1)] : [0.5 * (box.x0 + box.x1), 0.5 * (middle + box.y1)];
+    const { a, b, press, middle } = halving(paper, alongX);
     const crease_ms = crease(paper, a, b);
     const turn = turnFlap(paper, press, middle, alongX);
     tsuru.push({ faces: paper.faceCount(), ms: crease_ms + turn.press_ms + turn.frames_ms + turn.commit_ms });

@@ -272,44 +272,8 @@ fn faces_cross(paper: &Paper, f: FaceId, g: FaceId, origin: DVec3, axis: DVec3) 
 
 /// [`faces_cross`] of two outlines.
 fn outlines_cross(p: &[DVec3], q: &[DVec3], origin: DVec3, axis: DVec3) -> bool {
-    let plane = |pts: &[DVec3]| -> Option<(DVec3, f64)> {
-        let n = (1..pts.len() - 1).map(|k| (pts[k] - pts[0]).cross(pts[k + 1] - pts[0])).sum::<DVec3>().normalize_or_zero();
-        (n != DVec3::ZERO).then(|| (n, n.dot(pts[0])))
-    };
-    let (Some((nf, df)), Some((ng, dg))) = (plane(p), plane(q)) else { return false };
-    let direction = nf.cross(ng);
-    if direction.length() < 1e-9 {
-        return false; // parallel planes: stacked, or apart
-    }
-    let direction = direction.normalize();
-    // The part of each face's outline on the other's plane, as an interval along the planes' line.
-    let span = |pts: &[DVec3], n: DVec3, d: f64| -> Option<(f64, f64)> {
-        let side: Vec<f64> = pts.iter().map(|x| n.dot(*x) - d).collect();
-        if side.iter().all(|&s| s > -TOUCH) || side.iter().all(|&s| s < TOUCH) {
-            return None; // on one side of the plane, or touching it
-        }
-        let mut range = (f64::INFINITY, f64::NEG_INFINITY);
-        for k in 0..pts.len() {
-            let (a, b) = (pts[k], pts[(k + 1) % pts.len()]);
-            let (sa, sb) = (side[k], side[(k + 1) % pts.len()]);
-            let mut take = |x: DVec3| {
-                let t = direction.dot(x);
-                range = (range.0.min(t), range.1.max(t));
-            };
-            if sa.abs() <= TOUCH {
-                take(a);
-            }
-            if (sa > TOUCH && sb < -TOUCH) || (sa < -TOUCH && sb > TOUCH) {
-                take(a.lerp(b, sa / (sa - sb)));
-            }
-        }
-        (range.0 <= range.1).then_some(range)
-    };
-    let (Some(a), Some(b)) = (span(p, ng, dg), span(q, nf, df)) else { return false };
-    let (from, to) = (a.0.max(b.0), a.1.min(b.1));
-    if to - from <= TOUCH {
-        return false;
-    }
+    let Some(meeting) = reach_through(p, q, TOUCH) else { return false };
+    let PlanesMeet { nf, df, ng, dg, direction, from, to } = meeting;
     // Where they cross: a point of the planes' line in the overlap. On the axis, it is where the layers fold round.
     let on_line = {
         // A point on both planes: solve along nf × ng.
@@ -322,6 +286,57 @@ fn outlines_cross(p: &[DVec3], q: &[DVec3], origin: DVec3, axis: DVec3) -> bool 
     let at = |t: f64| on_line + direction * (t - direction.dot(on_line));
     let off_axis = |x: DVec3| (x - origin).reject_from_normalized(axis).length() > 10.0 * TOUCH;
     off_axis(at(from)) || off_axis(at(to)) || off_axis(at(0.5 * (from + to)))
+}
+
+/// Two convex planar outlines that reach through each other: their planes
+/// (unit normals, offsets), the unit direction of the line where the planes
+/// meet, and the stretch of it (`direction · x` from `from` to `to`) inside both.
+struct PlanesMeet {
+    nf: DVec3,
+    df: f64,
+    ng: DVec3,
+    dg: f64,
+    direction: DVec3,
+    from: f64,
+    to: f64,
+}
+
+/// Where outlines `p` and `q` reach through each other's plane, the parts
+/// of the planes' line inside each overlapping by more than `touch`
+/// (distances below it count as touching); None: they do not.
+fn reach_through(p: &[DVec3], q: &[DVec3], touch: f64) -> Option<PlanesMeet> {
+    let ((nf, df), (ng, dg)) = (plane_of(p)?, plane_of(q)?);
+    let direction = nf.cross(ng);
+    if direction.length() < 1e-9 {
+        return None; // parallel planes: stacked, or apart
+    }
+    let direction = direction.normalize();
+    // The part of each outline on the other's plane, as an interval along the planes' line.
+    let span = |pts: &[DVec3], n: DVec3, d: f64| -> Option<(f64, f64)> {
+        let side: Vec<f64> = pts.iter().map(|x| n.dot(*x) - d).collect();
+        if side.iter().all(|&s| s > -touch) || side.iter().all(|&s| s < touch) {
+            return None; // on one side of the plane, or touching it
+        }
+        let mut range = (f64::INFINITY, f64::NEG_INFINITY);
+        for k in 0..pts.len() {
+            let (a, b) = (pts[k], pts[(k + 1) % pts.len()]);
+            let (sa, sb) = (side[k], side[(k + 1) % pts.len()]);
+            let mut take = |x: DVec3| {
+                let t = direction.dot(x);
+                range = (range.0.min(t), range.1.max(t));
+            };
+            if sa.abs() <= touch {
+                take(a);
+            }
+            if (sa > touch && sb < -touch) || (sa < -touch && sb > touch) {
+                take(a.lerp(b, sa / (sa - sb)));
+            }
+        }
+        (range.0 <= range.1).then_some(range)
+    };
+    let (a, b) = (span(p, ng, dg)?, span(q, nf, df)?);
+    let (from, to) = (a.0.max(b.0), a.1.min(b.1));
+    (to - from > touch).then_some(PlanesMeet { nf, df, ng, dg, direction, from, to })
 }
 
 /// Where a planned fold's path first passes one face through another, as
@@ -388,38 +403,5 @@ pub fn polygons_cross(p: &[DVec3], q: &[DVec3]) -> bool {
 
 /// [`polygons_cross`], distances below `touch` counting as touching.
 pub fn polygons_cross_within(p: &[DVec3], q: &[DVec3], touch: f64) -> bool {
-    let plane = |pts: &[DVec3]| -> Option<(DVec3, f64)> {
-        let n = (1..pts.len() - 1).map(|k| (pts[k] - pts[0]).cross(pts[k + 1] - pts[0])).sum::<DVec3>().normalize_or_zero();
-        (n != DVec3::ZERO).then(|| (n, n.dot(pts[0])))
-    };
-    let (Some((nf, df)), Some((ng, dg))) = (plane(p), plane(q)) else { return false };
-    let direction = nf.cross(ng);
-    if direction.length() < 1e-9 {
-        return false;
-    }
-    let direction = direction.normalize();
-    let span = |pts: &[DVec3], n: DVec3, d: f64| -> Option<(f64, f64)> {
-        let side: Vec<f64> = pts.iter().map(|x| n.dot(*x) - d).collect();
-        if side.iter().all(|&s| s > -touch) || side.iter().all(|&s| s < touch) {
-            return None;
-        }
-        let mut range = (f64::INFINITY, f64::NEG_INFINITY);
-        for k in 0..pts.len() {
-            let (a, b) = (pts[k], pts[(k + 1) % pts.len()]);
-            let (sa, sb) = (side[k], side[(k + 1) % pts.len()]);
-            let mut take = |x: DVec3| {
-                let t = direction.dot(x);
-                range = (range.0.min(t), range.1.max(t));
-            };
-            if sa.abs() <= touch {
-                take(a);
-            }
-            if (sa > touch && sb < -touch) || (sa < -touch && sb > touch) {
-                take(a.lerp(b, sa / (sa - sb)));
-            }
-        }
-        (range.0 <= range.1).then_some(range)
-    };
-    let (Some(a), Some(b)) = (span(p, ng, dg), span(q, nf, df)) else { return false };
-    a.1.min(b.1) - a.0.max(b.0) > touch
+    reach_through(p, q, touch).is_some()
 }
