@@ -793,17 +793,25 @@ fn loop_key(points: &[DVec2]) -> u64 {
 
 impl LayerProblem {
     pub fn new(state: &FlatState, def: &LayerDef) -> Self {
-        Self::build(state, def, None)
+        Self::build(state, def, None, true)
     }
 
     /// [`LayerProblem::new`], reusing what `cache` learnt of the faces that
     /// have not moved since it was last used, and leaving in it what this
     /// state's faces teach.
     pub fn new_cached(state: &FlatState, def: &LayerDef, cache: &mut LayerCache) -> Self {
-        Self::build(state, def, Some(cache))
+        Self::build(state, def, Some(cache), true)
     }
 
-    fn build(state: &FlatState, def: &LayerDef, mut cache: Option<&mut LayerCache>) -> Self {
+    /// [`LayerProblem::new_cached`] without the transitivity constraints
+    /// (one per three faces with a common region: cubic in a stack's depth):
+    /// enough to check an order read from heights, which no three faces can
+    /// contradict. What the memo knew of three faces is kept for the next.
+    fn new_without_transitivity(state: &FlatState, def: &LayerDef, cache: &mut LayerCache) -> Self {
+        Self::build(state, def, Some(cache), false)
+    }
+
+    fn build(state: &FlatState, def: &LayerDef, mut cache: Option<&mut LayerCache>, transitivity: bool) -> Self {
         let face_count = state.polygons.len();
         let (lo, hi) = state
             .polygons
@@ -1032,7 +1040,12 @@ impl LayerProblem {
         }
 
         // Transitivity: triples f < g < x with a common region.
-        for (fg, &(f, g)) in pairs.iter().enumerate() {
+        if !transitivity {
+            if let Some(cache) = cache.as_deref_mut() {
+                learnt.meets = std::mem::take(&mut cache.meets);
+            }
+        }
+        for (fg, &(f, g)) in pairs.iter().enumerate().filter(|_| transitivity) {
             let (f, g) = (f as usize, g as usize);
             let third: Vec<(u32, u32, u32)> = common(f, g).into_iter().filter(|&(x, _, _)| x as usize > g).collect();
             if third.is_empty() {
@@ -1613,11 +1626,44 @@ pub fn solved_layers_cached(paper: &Paper, cache: &mut LayerCache) -> Option<Res
     // (Taken before the geometry's memo is rebuilt, which replaces the cache.)
     let before = std::mem::take(&mut cache.order);
     let cut_from = std::mem::take(&mut cache.cut_from);
-    let mut problem = LayerProblem::new_cached(&state, &LayerDef::default(), cache);
+    let def = LayerDef::default();
     let ids = face_identities(paper);
     let key = |f: usize, g: usize| if ids[f] <= ids[g] { (ids[f], ids[g]) } else { (ids[g], ids[f]) };
     // Where a face was at the solve before: itself, or the face it was cut from.
     let was: Vec<u64> = ids.iter().map(|id| cut_from.get(id).copied().unwrap_or(*id)).collect();
+    // The first order tried below is the carried pairs, then the drawn
+    // layers for the rest. When every pair is drawn apart and the carried
+    // ones agree, that order is the drawn heights', which no three faces
+    // can contradict: it is checked without the transitivity constraints
+    // (cubic in a stack's depth), and taken when it holds — the order the
+    // whole problem would take first.
+    {
+        let mut quick = LayerProblem::new_without_transitivity(&state, &def, cache);
+        let drawn = drawn_order(paper, &state, &quick);
+        let agrees = drawn.len() == quick.pairs.len()
+            && drawn.iter().all(|&(upper, lower)| {
+                let (first, second) = if was[upper] <= was[lower] { (upper, lower) } else { (lower, upper) };
+                before.get(&(was[first], was[second])).is_none_or(|&first_above| first_above == (first == upper))
+            });
+        if agrees {
+            if let Ok(order) = quick.solve(&drawn) {
+                let carried = quick
+                    .pairs
+                    .iter()
+                    .filter(|&&(f, g)| {
+                        let (f, g) = (f as usize, g as usize);
+                        let (first, second) = if was[f] <= was[g] { (f, g) } else { (g, f) };
+                        before.contains_key(&(was[first], was[second]))
+                    })
+                    .count();
+                cache.carried = carried;
+                cache.decided = quick.pairs.len() - carried;
+                cache.order = order.above.iter().map(|&(upper, lower)| (key(upper, lower), ids[upper] <= ids[lower])).collect();
+                return Some(Ok(order.layers(&state)));
+            }
+        }
+    }
+    let mut problem = LayerProblem::new_cached(&state, &def, cache);
     let carried: Vec<(usize, usize)> = problem
         .pairs
         .iter()
