@@ -276,3 +276,32 @@ fn after_a_fold_only_the_pairs_with_a_face_that_moved_are_decided_anew() {
     assert!(memo.decided > 0, "{memo:?}");
     assert_eq!(bands(paper), before, "the middle band's stack unchanged");
 }
+
+/// The layer solve checks an order read from the drawn heights without the
+/// transitivity constraints (no three faces can contradict heights): the
+/// order it takes must hold under the whole problem all the same. At every flat state of the
+/// page's bird base (four precreases, the collapse, the petal's lines, the
+/// petal fold, a turn over).
+#[test]
+fn an_order_taken_from_the_heights_holds_under_the_whole_problem() {
+    use tsuru_core::layer_order::{order_of_layers, LayerDef, LayerProblem};
+    let bytes = std::fs::read(concat!(env!("CARGO_MANIFEST_DIR"), "/tests/fixtures/bird-base-e2e.bin")).unwrap();
+    let mut folding = Folding::default();
+    let mut flat_states = 0;
+    for op in tsuru_core::operation::decode_log(&bytes).unwrap() {
+        folding.commit(&Gesture::Recorded(op)).unwrap();
+        folding.settle_finish();
+        let paper = &folding.sheet.paper;
+        let Some(state) = flat_state_of(paper) else { continue };
+        flat_states += 1;
+        let mut whole = LayerProblem::new(&state, &LayerDef::default());
+        let drawn = order_of_layers(paper);
+        assert_eq!(drawn.len(), whole.pairs.len(), "every overlapping pair drawn apart");
+        let order = whole.solve(&drawn).expect("the whole problem holds the order the solve took");
+        let (mut taken, mut given) = (order.above.clone(), drawn.clone());
+        taken.sort_unstable();
+        given.sort_unstable();
+        assert_eq!(taken, given);
+    }
+    assert!(flat_states >= 5, "{flat_states}");
+}
