@@ -27,6 +27,8 @@
 // each fold's milliseconds and their ratio.
 //
 // exponents: the slope of log(ms) against log(faces) over the path's sizes.
+// The first size is made once more before them, unmeasured: the engine's
+// code compiled and warm before anything is timed.
 
 import { readFileSync } from 'node:fs';
 import { createRequire } from 'node:module';
@@ -152,7 +154,6 @@ function crease(paper, a, b) {
 
 const next = random(7);
 const pathRows = [];
-// The first size again, unmeasured: the engine's code compiled and warm before anything is timed.
 for (const [run, faces] of [SIZES[0], ...SIZES].entries()) {
   // Built with the engine's commits, so that its log is real.
   const paper = new Paper();
@@ -175,15 +176,9 @@ for (const [run, faces] of [SIZES[0], ...SIZES].entries()) {
   }
   const before = paper.snapshot();
   // A line through every layer across the model's middle, then the flap beyond it turned over.
-  const runs = [];
-  for (let k = 0; k < 1; k++) {
-    const { a, b, press, middle } = halving(paper, true);
-    const crease_ms = crease(paper, a, b);
-    runs.push({ crease_ms, ...turnFlap(paper, press, middle, true) });
-  }
-  const pick = (key) => median(runs.map((r) => r[key]));
-  const turn = { press_ms: pick('press_ms'), frame_ms: pick('frame_ms'), commit_ms: pick('commit_ms') };
-  const crease_ms = pick('crease_ms');
+  const { a, b, press, middle } = halving(paper, true);
+  const crease_ms = crease(paper, a, b);
+  const turn = turnFlap(paper, press, middle, true);
   const [undo_ms] = time(() => {
     const restored = Paper.fromSnapshot(before);
     readModelBuffers(restored);
