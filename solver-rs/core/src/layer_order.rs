@@ -1631,6 +1631,11 @@ pub fn solved_layers_cached(paper: &Paper, cache: &mut LayerCache) -> Option<Res
     let key = |f: usize, g: usize| if ids[f] <= ids[g] { (ids[f], ids[g]) } else { (ids[g], ids[f]) };
     // Where a face was at the solve before: itself, or the face it was cut from.
     let was: Vec<u64> = ids.iter().map(|id| cut_from.get(id).copied().unwrap_or(*id)).collect();
+    // Whether face f was above face g at the solve before (None: not known).
+    let carried_above = |f: usize, g: usize| -> Option<bool> {
+        let (first, second) = if was[f] <= was[g] { (f, g) } else { (g, f) };
+        before.get(&(was[first], was[second])).map(|&first_above| first_above == (first == f))
+    };
     // The first order tried below is the carried pairs, then the drawn
     // layers for the rest. When every pair is drawn apart and the carried
     // ones agree, that order is the drawn heights', which no three faces
@@ -1641,21 +1646,10 @@ pub fn solved_layers_cached(paper: &Paper, cache: &mut LayerCache) -> Option<Res
         let mut quick = LayerProblem::new_without_transitivity(&state, &def, cache);
         let drawn = drawn_order(paper, &state, &quick);
         let agrees = drawn.len() == quick.pairs.len()
-            && drawn.iter().all(|&(upper, lower)| {
-                let (first, second) = if was[upper] <= was[lower] { (upper, lower) } else { (lower, upper) };
-                before.get(&(was[first], was[second])).is_none_or(|&first_above| first_above == (first == upper))
-            });
+            && drawn.iter().all(|&(upper, lower)| carried_above(upper, lower) != Some(false));
         if agrees {
             if let Ok(order) = quick.solve(&drawn) {
-                let carried = quick
-                    .pairs
-                    .iter()
-                    .filter(|&&(f, g)| {
-                        let (f, g) = (f as usize, g as usize);
-                        let (first, second) = if was[f] <= was[g] { (f, g) } else { (g, f) };
-                        before.contains_key(&(was[first], was[second]))
-                    })
-                    .count();
+                let carried = quick.pairs.iter().filter(|&&(f, g)| carried_above(f as usize, g as usize).is_some()).count();
                 cache.carried = carried;
                 cache.decided = quick.pairs.len() - carried;
                 cache.order = order.above.iter().map(|&(upper, lower)| (key(upper, lower), ids[upper] <= ids[lower])).collect();
@@ -1669,9 +1663,7 @@ pub fn solved_layers_cached(paper: &Paper, cache: &mut LayerCache) -> Option<Res
         .iter()
         .filter_map(|&(f, g)| {
             let (f, g) = (f as usize, g as usize);
-            let (first, second) = if was[f] <= was[g] { (f, g) } else { (g, f) };
-            let first_above = *before.get(&(was[first], was[second]))?;
-            Some(if first_above { (first, second) } else { (second, first) })
+            carried_above(f, g).map(|f_above| if f_above { (f, g) } else { (g, f) })
         })
         .collect();
     // The carried pairs, then the motion's layers for the others.

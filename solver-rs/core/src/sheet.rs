@@ -110,6 +110,8 @@ struct Rotation {
     flap: Vec<(usize, DVec3)>,
     /// Every vertex position when the rotation began.
     before: Vec<DVec3>,
+    /// Per vertex, whether it turns (in `base` or `flap`).
+    turns: Vec<bool>,
     /// Every crease's fold angle and sense when the rotation began (the
     /// springs update them on the way), for a refused end.
     angles_before: Vec<(f64, i8)>,
@@ -402,6 +404,7 @@ impl Sheet {
             base: base.iter().map(at).collect(),
             flap: flap.iter().map(at).collect(),
             before: self.paper.pos.clone(),
+            turns: turning,
             angles_before: self.paper.edges.iter().map(|e| (e.fold_angle, e.sense)).collect(),
             rigid,
             angle: 0.0,
@@ -484,17 +487,13 @@ impl Sheet {
             } else {
                 // The still faces do not move while the flap turns: indexed once for this step.
                 let still = crate::contact::StillFaces::new(&self.paper, &rotation.still);
-                let mut turns = vec![false; self.paper.vertex_count()];
-                for &(v, _) in rotation.base.iter().chain(&rotation.flap) {
-                    turns[v] = true;
-                }
                 let turn = crate::contact::first_contact(
                     &self.paper,
                     &rotation.moving,
                     &still,
                     (rotation.origin, rotation.axis),
                     &rotation.before,
-                    &turns,
+                    &rotation.turns,
                     (previous, angle),
                     CONTACT_STEP,
                 );
