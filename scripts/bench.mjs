@@ -93,6 +93,46 @@ function solverBenchmarks() {
   return results;
 }
 
+/** Least-squares slope of log(value) on log(faces) over the rows that have both. */
+function exponent(rows, key) {
+  const points = rows.filter((r) => r[key] > 0 && r.faces > 0).map((r) => [Math.log(r.faces), Math.log(r[key])]);
+  if (points.length < 2) return null;
+  const mx = points.reduce((s, p) => s + p[0], 0) / points.length;
+  const my = points.reduce((s, p) => s + p[1], 0) / points.length;
+  const sxy = points.reduce((s, p) => s + (p[0] - mx) * (p[1] - my), 0);
+  const sxx = points.reduce((s, p) => s + (p[0] - mx) ** 2, 0);
+  return Math.round((sxy / sxx) * 100) / 100;
+}
+
+/**
+ * The user's path at the top of the results, as issue 13 asks: `path` (the
+ * worker's calls per size, from user-path), `folds` (folding in half through
+ * every layer, against Rabbit Ear's flatFold on the same folds: the only
+ * sequence both tools make), `springs` (the springs alone from the same
+ * unpredicted start as the paper's integrator, from solver) and `exponents`
+ * (fits over the sizes).
+ */
+function userPathSummary(benchmarks) {
+  const userPath = benchmarks['user-path'];
+  const settle = benchmarks.solver?.['solver.settle'];
+  if (!userPath?.path || !settle) return {};
+  const springs = settle.map((row) => ({
+    faces: row.faces,
+    tsuru_ms: row.wasm_springs_only_ms,
+    tsuru_settled: row.wasm_springs_only_settled,
+    tsuru_error: row.wasm_springs_only_error,
+    reference_ms: row.reference_ms,
+    reference_settled: row.reference_settled,
+    reference_error: row.reference_error,
+  }));
+  return {
+    path: userPath.path,
+    folds: userPath.folds,
+    springs,
+    exponents: { ...userPath.exponents, springs: exponent(springs, 'tsuru_ms') },
+  };
+}
+
 // Always measure the current sources.
 const build = spawnSync(process.execPath, [join(repoRoot, 'node_modules', 'vite', 'bin', 'vite.js'), 'build'], {
   cwd: repoRoot,
@@ -114,6 +154,7 @@ const results = {
     firstPaperFrame: frame.firstPaperFrameMs <= goals.firstPaperFrameMs,
   },
   benchmarks,
+  ...userPathSummary(benchmarks),
 };
 writeFileSync(join(repoRoot, 'bench-results.json'), `${JSON.stringify(results, null, 2)}\n`);
 

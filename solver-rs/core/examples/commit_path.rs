@@ -55,13 +55,30 @@ fn main() {
         folding.sheet.crease(&Wedge::Orthographic { a: DVec3::new(x - 3.0 * a.cos(), y - 3.0 * a.sin(), 5.0), b: DVec3::new(x + 3.0 * a.cos(), y + 3.0 * a.sin(), 5.0), view: DVec3::NEG_Z }).unwrap();
     }
     folding.settle_finish();
+    // The layers of the model as it stands solved (as the turns that made a
+    // model in the app would have left them), so that the turn measured
+    // finds what a user's next turn finds.
+    folding.sheet.solve_layers().expect("an order");
     let n = folding.sheet.paper.faces.len();
     let cache_before = folding.sheet.layer_cache().clone();
+    let ids_before = tsuru_core::layer_order::face_identities(&folding.sheet.paper);
     let (press_ms, frames_ms, end_ms) = turn(&mut folding, [0.4, 0.4], Layers::Lifted);
     // Of the release, the layer solve's part: the state after it solved again from the memo the turn started with.
     let t = Instant::now();
     let _ = tsuru_core::layer_order::solved_layers_cached(&folding.sheet.paper, &mut cache_before.clone());
+    for _ in 0..std::env::var("TSURU_REPEAT").ok().and_then(|s| s.parse().ok()).unwrap_or(0) {
+        let _ = tsuru_core::layer_order::solved_layers_cached(&folding.sheet.paper, &mut cache_before.clone());
+    }
     let layers_ms = t.elapsed().as_secs_f64() * 1e3;
+    if std::env::var("TSURU_EACH").is_ok() {
+        let mut c = cache_before.clone();
+        let _ = tsuru_core::layer_order::solved_layers_cached(&folding.sheet.paper, &mut c);
+        eprintln!("{c:?}");
+        eprintln!("in the turn's end: {:?}", folding.sheet.layer_cache());
+        let ids_after = tsuru_core::layer_order::face_identities(&folding.sheet.paper);
+        let moved = ids_before.iter().zip(&ids_after).filter(|(a, b)| a != b).count();
+        eprintln!("moved {moved} of {}", ids_after.len());
+    }
     // A line through every layer, across the whole model.
     let t = Instant::now();
     folding.commit(&line([-1.0, 0.13], [2.0, 0.37])).unwrap();

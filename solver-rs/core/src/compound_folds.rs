@@ -36,7 +36,7 @@ const SAME: f64 = crate::hinges::LINE_TOLERANCE;
 /// along a crease drawn by hand overlap by up to about 1e-6 (the grid the
 /// creases end on), so overlaps and crossings are read to 1e-5 of the
 /// model's size — above that noise, far below any flap a person folds.
-const LAYERS: crate::layer_order::LayerDef = crate::layer_order::LayerDef { tolerance: 1e-5, max_guesses: 1_000_000 };
+const LAYERS: crate::layer_order::LayerDef = crate::layer_order::LayerDef { tolerance: 1e-5, scale: None, max_guesses: 1_000_000 };
 /// The search gives up after visiting this many partial choices.
 const MAX_NODES: usize = 200_000;
 

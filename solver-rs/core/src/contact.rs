@@ -26,7 +26,29 @@ pub struct StillFaces {
     /// Each face's outline and plane (unit normal, offset; none: degenerate), as it lies.
     outlines: Vec<Vec<DVec3>>,
     planes: Vec<Option<(DVec3, f64)>>,
+    /// Many faces in one plane (a flat stack), each such plane's faces in an
+    /// index of their own: a turning face that does not reach through the
+    /// plane cannot cross any of them, and none is looked at.
+    groups: Vec<PlaneGroup>,
+    /// The faces in no group, in an index of their own (ids: their place in `faces`).
+    loose: Vec<u32>,
+    loose_index: crate::spatial::BoxIndex,
 }
+
+/// Still faces lying in one plane ([`StillFaces`]).
+struct PlaneGroup {
+    /// The plane (unit normal, offset), one member's.
+    plane: (DVec3, f64),
+    /// How far the members' planes are from it: the most |Δnormal| and |Δoffset|.
+    normal_spread: f64,
+    offset_spread: f64,
+    /// Their places in `StillFaces::faces`.
+    members: Vec<u32>,
+    index: crate::spatial::BoxIndex,
+}
+
+/// The fewest faces in one plane that get a [`PlaneGroup`].
+const GROUP_FACES: usize = 8;
 
 impl StillFaces {
     pub fn new(paper: &Paper, faces: &[FaceId]) -> Self {
@@ -36,8 +58,46 @@ impl StillFaces {
             .iter()
             .map(|&f| paper.faces[f as usize].vertices.iter().map(|&v| paper.pos[v as usize]).collect())
             .collect();
-        let planes = outlines.iter().map(|o| plane_of(o)).collect();
-        StillFaces { faces: faces.to_vec(), boxes, index, outlines, planes }
+        let planes: Vec<Option<(DVec3, f64)>> = outlines.iter().map(|o| plane_of(o)).collect();
+        // Planes one way round (the larger part of the normal positive), to 10⁻⁹.
+        let canonical = |(n, d): (DVec3, f64)| {
+            let a = n.abs();
+            let k = if a.x >= a.y && a.x >= a.z { 0 } else if a.y >= a.z { 1 } else { 2 };
+            if n[k] < 0.0 {
+                (-n, -d)
+            } else {
+                (n, d)
+            }
+        };
+        let key = |(n, d): (DVec3, f64)| [n.x, n.y, n.z, d].map(|x| (x * 1e9).round() as i64);
+        let mut by_plane: std::collections::HashMap<[i64; 4], Vec<u32>> = std::collections::HashMap::new();
+        for (i, plane) in planes.iter().enumerate() {
+            if let Some(plane) = plane {
+                by_plane.entry(key(canonical(*plane))).or_default().push(i as u32);
+            }
+        }
+        let mut in_group = vec![false; faces.len()];
+        let mut groups: Vec<PlaneGroup> = by_plane
+            .into_values()
+            .filter(|members| members.len() >= GROUP_FACES)
+            .map(|members| {
+                let plane = canonical(planes[members[0] as usize].expect("grouped by its plane"));
+                let (mut normal_spread, mut offset_spread) = (0.0f64, 0.0f64);
+                for &i in &members {
+                    in_group[i as usize] = true;
+                    let (n, d) = canonical(planes[i as usize].expect("grouped by its plane"));
+                    normal_spread = normal_spread.max((n - plane.0).length());
+                    offset_spread = offset_spread.max((d - plane.1).abs());
+                }
+                let index = crate::spatial::BoxIndex::new(members.iter().map(|&i| boxes[i as usize]));
+                PlaneGroup { plane, normal_spread, offset_spread, members, index }
+            })
+            .collect();
+        // In a fixed order (the hash map's is not).
+        groups.sort_unstable_by_key(|g| g.members[0]);
+        let loose: Vec<u32> = (0..faces.len() as u32).filter(|&i| !in_group[i as usize]).collect();
+        let loose_index = crate::spatial::BoxIndex::new(loose.iter().map(|&i| boxes[i as usize]));
+        StillFaces { faces: faces.to_vec(), boxes, index, outlines, planes, groups, loose, loose_index }
     }
 }
 
@@ -154,8 +214,10 @@ pub fn first_contact(
             .fold(0.0, f64::max)
     };
     let radius: Vec<f64> = turning.iter().map(|&f| radius_of(f)).collect();
-    // Still faces holding a vertex that turns: where they are changes with the angle.
-    let moves = |f: FaceId| paper.faces[f as usize].vertices.iter().any(|&v| turns[v as usize]);
+    // Still faces holding a vertex that turns off the axis: where they are
+    // changes with the angle (a vertex on the axis stays where it is).
+    let off_axis = |v: u32| (before[v as usize] - origin).reject_from_normalized(axis).length() > TOUCH;
+    let moves = |f: FaceId| paper.faces[f as usize].vertices.iter().any(|&v| turns[v as usize] && off_axis(v));
     let dynamic: Vec<bool> = still.faces.iter().map(|&s| moves(s)).collect();
     let dynamic_faces: Vec<usize> = (0..still.faces.len()).filter(|&i| dynamic[i]).collect();
     let still_at = |i: usize, angle: f64| -> Vec<DVec3> {
@@ -190,21 +252,39 @@ pub fn first_contact(
     // through still face i's plane (a crossing needs it): each vertex's
     // distance to the plane is a sinusoid of the angle, whose range on the
     // stretch is known exactly.
-    let reaches_through = |m: FaceId, i: usize, a: f64, b: f64| -> bool {
-        let Some((n, d)) = still.planes[i] else { return false };
+    let reaches_plane = |m: FaceId, (n, d): (DVec3, f64), a: f64, b: f64, touch: f64| -> bool {
         let (mut below, mut above) = (false, false);
         for &v in &paper.faces[m as usize].vertices {
             let q = before[v as usize] - origin;
             let along = axis * axis.dot(q);
             let across = q - along;
             let (lo, hi) = sinusoid_range(n.dot(origin + along) - d, n.dot(across), n.dot(axis.cross(across)), a, b);
-            below |= lo < -TOUCH;
-            above |= hi > TOUCH;
+            below |= lo < -touch;
+            above |= hi > touch;
             if below && above {
                 return true;
             }
         }
         false
+    };
+    let reaches_through = |m: FaceId, i: usize, a: f64, b: f64| -> bool {
+        still.planes[i].is_some_and(|plane| reaches_plane(m, plane, a, b, TOUCH))
+    };
+    // How far a turning vertex can be from the world's origin: a bound on
+    // how far a member's plane is from its group's where the turn goes.
+    let reach = 2.0 * origin.length()
+        + turning
+            .iter()
+            .flat_map(|&m| paper.faces[m as usize].vertices.iter())
+            .map(|&v| before[v as usize].length())
+            .fold(0.0, f64::max);
+    // Whether turning face m reaches through a group's plane on a stretch
+    // as any member's plane would see it: the test loosened by how far
+    // the members' planes stray from it (a group whose members stray by
+    // half the touch distance or more is looked at face by face).
+    let reaches_group = |m: FaceId, group: &PlaneGroup, a: f64, b: f64| -> bool {
+        let stray = group.normal_spread * reach + group.offset_spread;
+        stray >= 0.5 * TOUCH || reaches_plane(m, group.plane, a, b, TOUCH - stray)
     };
     let steps = ((to - from).abs() / step).ceil().max(1.0) as u32;
     let at = |k: u32| from + (to - from) * f64::from(k) / f64::from(steps);
@@ -224,10 +304,17 @@ pub fn first_contact(
             let (lo, hi) = swept_box(&|angle| outline_at(m, angle), a, b, radius[k] * stray + TOUCH);
             let start = pairs.len();
             let joined = |s: FaceId| paper.faces[m as usize].vertices.iter().any(|v| paper.faces[s as usize].vertices.contains(v));
-            for i in still.index.meeting(lo, hi) {
-                let i = i as usize;
+            let mut look = |i: usize| {
                 if !dynamic[i] && !joined(still.faces[i]) && reaches_through(m, i, a, b) {
                     pairs.push((k, i));
+                }
+            };
+            for i in still.loose_index.meeting(lo, hi) {
+                look(still.loose[i as usize] as usize);
+            }
+            for group in still.groups.iter().filter(|group| reaches_group(m, group, a, b)) {
+                for i in group.index.meeting(lo, hi) {
+                    look(group.members[i as usize] as usize);
                 }
             }
             for (&i, &(dlo, dhi)) in dynamic_faces.iter().zip(&dynamic_boxes) {

@@ -110,6 +110,14 @@ pub struct LayerDef {
     /// 4·10⁻⁷ apart that it holds distinct, needs 10⁻⁷, at which three
     /// others with coarser imprecision fail).
     pub tolerance: f64,
+    /// What `tolerance` is a fraction of (world units): None, the larger
+    /// side of the state's bounding box; Some(side), a fixed length. Tsuru
+    /// gives its sheet's side ([`solved_layers_cached`]): its noise is a
+    /// fraction of the sheet, not of the folded model (a square folded in
+    /// half eight times is 1/16 across), and a tolerance that does not
+    /// change as a fold moves the model's outline lets the memo
+    /// ([`LayerCache`]) keep what it knows of the faces that did not move.
+    pub scale: Option<f64>,
     /// The most guesses (branching decisions, count) one solve or count may
     /// make before it gives up with [`LayerError::TooHard`].
     pub max_guesses: u64,
@@ -117,7 +125,7 @@ pub struct LayerDef {
 
 impl Default for LayerDef {
     fn default() -> Self {
-        LayerDef { tolerance: 1e-5, max_guesses: 1_000_000 }
+        LayerDef { tolerance: 1e-5, scale: None, max_guesses: 1_000_000 }
     }
 }
 
@@ -727,10 +735,19 @@ pub struct LayerCache {
     /// moved since keeps it: paper that does not move does not pass through
     /// itself.
     order: MixMap<(u64, u64), bool>,
-    /// Faces made by creases since that solve (a crease cuts a face in two:
-    /// each half keeps its place in the order), by identity: the identity
-    /// of the face they were cut from, at the solve.
-    cut_from: MixMap<u64, u64>,
+    /// Faces made or moved since that solve, by identity: what they were
+    /// at the solve ([`Was`]). A crease cuts a face in two, and each half
+    /// keeps the place of the face in the order; a flap turned rigidly
+    /// keeps its own order, reversed when it turned over.
+    was: MixMap<u64, Was>,
+    /// Rigid turns noted since the cache was made ([`LayerCache::note_turn`]):
+    /// each names the group of faces it moved.
+    turns: u64,
+    /// Whether two faces overlap, per candidate pair of the latest build, by
+    /// the faces' identities (smaller first) — with [`Was`], the memo of a
+    /// flap that turned rigidly: two faces moved by one isometry overlap as
+    /// they did.
+    overlaps_by_identity: MixMap<(u64, u64), bool>,
     /// Look-ups answered from the memo and worked out, in the latest build.
     pub hits: u64,
     pub misses: u64,
@@ -747,13 +764,40 @@ impl std::fmt::Debug for LayerCache {
             .field("overlaps", &self.overlaps.len())
             .field("meets", &self.meets.len())
             .field("order", &self.order.len())
-            .field("cut_from", &self.cut_from.len())
+            .field("was", &self.was.len())
             .field("hits", &self.hits)
             .field("misses", &self.misses)
             .field("carried", &self.carried)
             .field("decided", &self.decided)
             .finish()
     }
+}
+
+/// What a face was at the last solve ([`LayerCache`]).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+struct Was {
+    /// Its identity then, or that of the face it was cut from.
+    id: u64,
+    /// Which rigid motion since moved it: 0 none, else a mix of the turns
+    /// (two faces of one group moved together).
+    group: u64,
+    /// Whether that motion turned it over.
+    flipped: bool,
+    /// The same polygon as then (not a half cut from it).
+    whole: bool,
+}
+
+impl Was {
+    fn unchanged(id: u64) -> Self {
+        Was { id, group: 0, flipped: false, whole: true }
+    }
+}
+
+/// Per face, what the memo by identity knows it as: its identity now and
+/// what it was ([`LayerProblem::build`]).
+struct Identities<'a> {
+    now: &'a [u64],
+    was: &'a [Was],
 }
 
 /// Common regions of two faces, with their boxes.
@@ -793,32 +837,46 @@ fn loop_key(points: &[DVec2]) -> u64 {
 
 impl LayerProblem {
     pub fn new(state: &FlatState, def: &LayerDef) -> Self {
-        Self::build(state, def, None, true)
+        Self::build(state, def, None, true, None)
     }
 
     /// [`LayerProblem::new`], reusing what `cache` learnt of the faces that
     /// have not moved since it was last used, and leaving in it what this
     /// state's faces teach.
     pub fn new_cached(state: &FlatState, def: &LayerDef, cache: &mut LayerCache) -> Self {
-        Self::build(state, def, Some(cache), true)
+        Self::build(state, def, Some(cache), true, None)
     }
 
     /// [`LayerProblem::new_cached`] without the transitivity constraints
     /// (one per three faces with a common region: cubic in a stack's depth):
     /// enough to check an order read from heights, which no three faces can
     /// contradict. What the memo knew of three faces is kept for the next.
-    fn new_without_transitivity(state: &FlatState, def: &LayerDef, cache: &mut LayerCache) -> Self {
-        Self::build(state, def, Some(cache), false)
+    fn new_without_transitivity(state: &FlatState, def: &LayerDef, cache: &mut LayerCache, identities: &Identities) -> Self {
+        Self::build(state, def, Some(cache), false, Some(identities))
     }
 
-    fn build(state: &FlatState, def: &LayerDef, mut cache: Option<&mut LayerCache>, transitivity: bool) -> Self {
+    /// The whole problem, its overlaps memoised by the faces' identities.
+    fn new_with_identities(state: &FlatState, def: &LayerDef, cache: &mut LayerCache, identities: &Identities) -> Self {
+        Self::build(state, def, Some(cache), true, Some(identities))
+    }
+
+    /// With `identities`, whether two faces overlap is memoised by them (a
+    /// pair of faces that did not move, or moved together, overlaps as it
+    /// did), else by their polygons.
+    fn build(
+        state: &FlatState,
+        def: &LayerDef,
+        mut cache: Option<&mut LayerCache>,
+        transitivity: bool,
+        identities: Option<&Identities>,
+    ) -> Self {
         let face_count = state.polygons.len();
         let (lo, hi) = state
             .polygons
             .iter()
             .flatten()
             .fold((DVec2::INFINITY, DVec2::NEG_INFINITY), |(lo, hi), &p| (lo.min(p), hi.max(p)));
-        let size = (hi - lo).max_element();
+        let size = def.scale.unwrap_or((hi - lo).max_element());
         let tol = def.tolerance * if size.is_finite() && size > 0.0 { size } else { 1.0 };
 
         // Stage 0: points closer than the tolerance made one (faces' corners
@@ -843,7 +901,9 @@ impl LayerProblem {
         if let Some(cache) = cache.as_deref() {
             learnt.overlaps.reserve(cache.overlaps.len());
             learnt.meets.reserve(cache.meets.len());
+            learnt.overlaps_by_identity.reserve(cache.overlaps_by_identity.len());
         }
+        let ordered = |a: u64, b: u64| if a <= b { (a, b) } else { (b, a) };
         // The two faces in the order their geometry is worked in: by key, so
         // that the answer is the same whichever way round they come (and
         // with a cache or without).
@@ -865,9 +925,29 @@ impl LayerProblem {
                     continue;
                 }
                 let (a, b) = canonical(f, g);
-                let overlap = match cache.as_deref_mut() {
-                    None => !common_regions(&pieces[a], &pieces[b], tol, &mut clipper).is_empty(),
-                    Some(cache) => {
+                let overlap = match (cache.as_deref_mut(), identities) {
+                    (None, _) => !common_regions(&pieces[a], &pieces[b], tol, &mut clipper).is_empty(),
+                    (Some(cache), Some(Identities { now, was })) => {
+                        let (wa, wb) = (was[a], was[b]);
+                        let known = if wa.group == wb.group && wa.whole && wb.whole {
+                            cache.overlaps_by_identity.get(&ordered(wa.id, wb.id)).copied()
+                        } else {
+                            None
+                        };
+                        let overlap = match known {
+                            Some(known) => {
+                                learnt.hits += 1;
+                                known
+                            }
+                            None => {
+                                learnt.misses += 1;
+                                !common_regions(&pieces[a], &pieces[b], tol, &mut clipper).is_empty()
+                            }
+                        };
+                        learnt.overlaps_by_identity.insert(ordered(now[a], now[b]), overlap);
+                        overlap
+                    }
+                    (Some(cache), None) => {
                         let key = (keys[a], keys[b]);
                         let overlap = match cache.overlaps.get(&key) {
                             Some(&known) => {
@@ -1040,10 +1120,18 @@ impl LayerProblem {
         }
 
         // Transitivity: triples f < g < x with a common region.
-        if !transitivity {
-            if let Some(cache) = cache.as_deref_mut() {
+        if let Some(cache) = cache.as_deref_mut() {
+            if !transitivity {
                 learnt.meets = std::mem::take(&mut cache.meets);
             }
+            // The memo not consulted is kept for the next build that does.
+            if identities.is_some() {
+                learnt.overlaps = std::mem::take(&mut cache.overlaps);
+            } else {
+                learnt.overlaps_by_identity = std::mem::take(&mut cache.overlaps_by_identity);
+            }
+            learnt.was = std::mem::take(&mut cache.was);
+            learnt.turns = cache.turns;
         }
         for (fg, &(f, g)) in pairs.iter().enumerate().filter(|_| transitivity) {
             let (f, g) = (f as usize, g as usize);
@@ -1560,8 +1648,15 @@ pub fn flat_state_of(paper: &Paper) -> Option<FlatState> {
 /// when the paper is not flat.
 pub fn order_of_layers(paper: &Paper) -> Vec<(usize, usize)> {
     let Some(state) = flat_state_of(paper) else { return Vec::new() };
-    let problem = LayerProblem::new(&state, &LayerDef::default());
+    let problem = LayerProblem::new(&state, &def_of(paper));
     drawn_order(paper, &state, &problem)
+}
+
+/// The solver's settings for a paper: the tolerance a fraction of its
+/// sheet's side (the crease pattern's larger extent).
+fn def_of(paper: &Paper) -> LayerDef {
+    let (lo, hi) = bounds(&paper.cp);
+    LayerDef { scale: Some((hi - lo).max_element()), ..LayerDef::default() }
 }
 
 /// [`order_of_layers`] on a problem already built for the paper's flat state.
@@ -1625,16 +1720,25 @@ pub fn solved_layers_cached(paper: &Paper, cache: &mut LayerCache) -> Option<Res
     let state = flat_state_of(paper)?;
     // (Taken before the geometry's memo is rebuilt, which replaces the cache.)
     let before = std::mem::take(&mut cache.order);
-    let cut_from = std::mem::take(&mut cache.cut_from);
-    let def = LayerDef::default();
+    let was_map = std::mem::take(&mut cache.was);
+    let def = def_of(paper);
     let ids = face_identities(paper);
     let key = |f: usize, g: usize| if ids[f] <= ids[g] { (ids[f], ids[g]) } else { (ids[g], ids[f]) };
-    // Where a face was at the solve before: itself, or the face it was cut from.
-    let was: Vec<u64> = ids.iter().map(|id| cut_from.get(id).copied().unwrap_or(*id)).collect();
-    // Whether face f was above face g at the solve before (None: not known).
+    // What a face was at the solve before: itself; the face it was cut
+    // from; where it lay before a rigid turn.
+    let was: Vec<Was> = ids.iter().map(|&id| was_map.get(&id).copied().unwrap_or(Was::unchanged(id))).collect();
+    let identities = Identities { now: &ids, was: &was };
+    // Whether face f was above face g at the solve before (None: not known):
+    // two faces that did not move, or moved together (the other way up
+    // when their turn turned them over).
     let carried_above = |f: usize, g: usize| -> Option<bool> {
-        let (first, second) = if was[f] <= was[g] { (f, g) } else { (g, f) };
-        before.get(&(was[first], was[second])).map(|&first_above| first_above == (first == f))
+        let (wf, wg) = (was[f], was[g]);
+        if wf.group != wg.group {
+            return None;
+        }
+        let f_first = wf.id <= wg.id;
+        let pair = if f_first { (wf.id, wg.id) } else { (wg.id, wf.id) };
+        before.get(&pair).map(|&first_above| (first_above == f_first) != wf.flipped)
     };
     // The first order tried below is the carried pairs, then the drawn
     // layers for the rest. When every pair is drawn apart and the carried
@@ -1643,7 +1747,7 @@ pub fn solved_layers_cached(paper: &Paper, cache: &mut LayerCache) -> Option<Res
     // (cubic in a stack's depth), and taken when it holds — the order the
     // whole problem would take first.
     {
-        let mut quick = LayerProblem::new_without_transitivity(&state, &def, cache);
+        let mut quick = LayerProblem::new_without_transitivity(&state, &def, cache, &identities);
         let drawn = drawn_order(paper, &state, &quick);
         let agrees = drawn.len() == quick.pairs.len()
             && drawn.iter().all(|&(upper, lower)| carried_above(upper, lower) != Some(false));
@@ -1657,7 +1761,7 @@ pub fn solved_layers_cached(paper: &Paper, cache: &mut LayerCache) -> Option<Res
             }
         }
     }
-    let mut problem = LayerProblem::new_cached(&state, &def, cache);
+    let mut problem = LayerProblem::new_with_identities(&state, &def, cache, &identities);
     let carried: Vec<(usize, usize)> = problem
         .pairs
         .iter()
@@ -1687,7 +1791,7 @@ pub fn solved_layers_cached(paper: &Paper, cache: &mut LayerCache) -> Option<Res
     cache.order = match &order {
         Ok(order) => order.above.iter().map(|&(upper, lower)| (key(upper, lower), ids[upper] <= ids[lower])).collect(),
         Err(_) => {
-            cache.cut_from = cut_from;
+            cache.was = was_map;
             before
         }
     };
@@ -1703,6 +1807,11 @@ pub fn solved_layers_cached(paper: &Paper, cache: &mut LayerCache) -> Option<Res
 const IDENTITY_GRID: f64 = (1u64 << 28) as f64;
 
 pub fn face_identities(paper: &Paper) -> Vec<u64> {
+    face_identities_at(paper, &paper.pos)
+}
+
+/// [`face_identities`] with the vertices at `pos` (where they were).
+pub fn face_identities_at(paper: &Paper, pos: &[glam::DVec3]) -> Vec<u64> {
     use std::hash::{Hash, Hasher};
     paper
         .faces
@@ -1711,7 +1820,7 @@ pub fn face_identities(paper: &Paper) -> Vec<u64> {
             let mut hasher = std::collections::hash_map::DefaultHasher::new();
             face.vertices.len().hash(&mut hasher);
             for &v in &face.vertices {
-                let (c, p) = (paper.cp[v as usize], paper.pos[v as usize]);
+                let (c, p) = (paper.cp[v as usize], pos[v as usize]);
                 for x in [c.x, c.y, p.x, p.y, p.z] {
                     ((x * IDENTITY_GRID).round() as i64).hash(&mut hasher);
                 }
@@ -1758,9 +1867,33 @@ impl LayerCache {
             let r = find(&mut root, f);
             let Some(&old) = before.get(r) else { continue };
             if id != old {
-                let at_solve = self.cut_from.get(&old).copied().unwrap_or(old);
-                self.cut_from.insert(id, at_solve);
+                let at_solve = self.was.get(&old).copied().unwrap_or(Was::unchanged(old));
+                self.was.insert(id, Was { whole: false, ..at_solve });
             }
+        }
+    }
+
+    /// After a rigid turn of `moved` faces from a flat state (every vertex
+    /// of each turned by one isometry; `before` is every face's identity
+    /// when it began, `turned_over` whether the turn reversed the normal
+    /// to the folding plane): the faces it moved are noted as one group,
+    /// which keeps its own order (reversed when it turned over) and the
+    /// overlaps among its faces. Nothing to note when there is no order to
+    /// carry.
+    pub fn note_turn(&mut self, paper: &Paper, before: &[u64], moved: &[u32], turned_over: bool) {
+        if self.order.is_empty() || moved.is_empty() {
+            return;
+        }
+        self.turns += 1;
+        let now = face_identities(paper);
+        for &f in moved {
+            let (Some(&old), Some(&id)) = (before.get(f as usize), now.get(f as usize)) else { continue };
+            if id == old {
+                continue;
+            }
+            let then = self.was.get(&old).copied().unwrap_or(Was::unchanged(old));
+            let group = (then.group.rotate_left(29) ^ self.turns).wrapping_mul(0x9e37_79b9_7f4a_7c15) | 1;
+            self.was.insert(id, Was { group, flipped: then.flipped != turned_over, ..then });
         }
     }
 }

@@ -637,6 +637,7 @@ impl Sheet {
         layers::stack_moved_faces(&mut self.paper, &rotation.before, rotation.face, landing_direction);
         self.inverse_mass.iter_mut().for_each(|w| *w = 1.0);
         self.network.order_canonically();
+        self.note_rigid_turn(&rotation);
         if let Err(error) = self.solve_layers() {
             if !rotation.rigid {
                 return Ok(());
@@ -650,6 +651,23 @@ impl Sheet {
             return Err(error);
         }
         Ok(())
+    }
+
+    /// Tells the layer solver's memo that a rigid turn from flat to flat
+    /// moved its faces by one isometry: they keep their own order (reversed
+    /// when turned over) and their overlaps, so that only the pairs of a
+    /// turned face and a still one are decided anew.
+    fn note_rigid_turn(&mut self, rotation: &Rotation) {
+        let flat = |pos: &[DVec3]| {
+            let z0 = pos.first().map_or(0.0, |p| p.z);
+            pos.iter().all(|p| (p.z - z0).abs() <= crate::layer_order::FLAT_PLANE_TOLERANCE)
+        };
+        if !rotation.rigid || !self.layer_cache.has_order() || !flat(&rotation.before) || !flat(&self.paper.pos) {
+            return;
+        }
+        let before = crate::layer_order::face_identities_at(&self.paper, &rotation.before);
+        let turned_over = (DQuat::from_axis_angle(rotation.axis, rotation.angle) * DVec3::Z).z < 0.0;
+        self.layer_cache.note_turn(&self.paper, &before, &rotation.moving, turned_over);
     }
 
     /// When the paper lies flat, sets every face's layer from the exact

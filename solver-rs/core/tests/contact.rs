@@ -141,14 +141,17 @@ fn plain_stop(
 
 proptest::proptest! {
     #![proptest_config(proptest::prelude::ProptestConfig {
-        cases: common::fuzz_cases(24),
+        cases: common::fuzz_cases(64),
         rng_seed: proptest::test_runner::RngSeed::Fixed(11),
         ..proptest::prelude::ProptestConfig::default()
     })]
 
     /// The turn's contact search looks only at the pairs of faces whose boxes
-    /// meet on the way and that reach through each other's plane: it stops
-    /// where, and names the pair that, checking every pair at every step does.
+    /// meet on the way and that reach through each other's plane (a plane
+    /// many still faces share asked once for them all): it stops where, and
+    /// names the pair that, checking every pair at every step does — turned
+    /// past the half turn, through the flat part of the sheet cut into
+    /// strips (one plane), as well.
     #[test]
     fn a_turn_stops_where_checking_every_pair_at_every_step_stops_it(
         hinge in 0.3f64..0.5,
@@ -156,6 +159,8 @@ proptest::proptest! {
         standing in 30f64..150.0,
         cuts in proptest::collection::vec((0.05f64..0.95, -0.5f64..0.5), 0..4),
         stride in 7f64..61.0,
+        strips in proptest::collection::vec((0.0f64..1.0, -0.05f64..0.05), 0..12),
+        past in 0f64..30.0,
     ) {
         // The wall stands within the flap's reach (reach < 1), or beyond it.
         let wall = (hinge + 0.03 + reach * (hinge - 0.03)).min(0.95);
@@ -164,6 +169,14 @@ proptest::proptest! {
         crease_and_turn(&mut folding, [wall, -0.01], [wall, 1.01], [0.97, 0.5], standing.to_radians());
         for &(y, slope) in &cuts {
             folding.commit(&Gesture::Crease(top_line([-0.01, y - slope * 0.5], [hinge - 0.02, y + slope * 0.5]))).unwrap();
+        }
+        // The flat part between the hinge and the wall in strips.
+        let (left, right) = (hinge + 0.08, wall - 0.08);
+        if right > left {
+            for &(t, slope) in &strips {
+                let x = left + t * (right - left);
+                folding.commit(&Gesture::Crease(top_line([x - slope, -0.01], [x + slope, 1.01]))).unwrap();
+            }
         }
         folding.commit(&Gesture::Crease(top_line([hinge, -0.01], [hinge, 1.01]))).unwrap();
         folding.settle_finish();
@@ -180,8 +193,9 @@ proptest::proptest! {
         let sign = towards_viewer_sign(&folding.sheet.paper, edge, press);
         let mut previous = 0.0;
         let mut degrees = 0.0;
-        while degrees < 180.0 {
-            degrees = (degrees + stride).min(180.0);
+        let end = 180.0 + past;
+        while degrees < end {
+            degrees = (degrees + stride).min(end);
             let angle = sign * f64::from(degrees).to_radians();
             let want = plain_stop(&paper, &moving, &before, (origin, axis), (previous, angle));
             folding.set_rotation(angle).unwrap();

@@ -263,6 +263,12 @@ fn after_a_fold_only_the_pairs_with_a_face_that_moved_are_decided_anew() {
     let f = common::top_face_at(&folding.sheet.paper, press.truncate());
     let (hinges, _) = folding.hinges(f, press, false);
     let edge = hinges.iter().find(|h| h.line.direction.y.abs() < 1e-9).expect("the line y = 0.2").edge;
+    // The strip's stack, bottom first, before it turns.
+    let strip = |paper: &tsuru_core::model::Paper, at: [f64; 2]| -> Vec<u32> {
+        common::stack_at(paper, glam::DVec2::new(at[0], at[1])).into_iter().filter(|&g| paper.face_cp_centroid(g).y < 0.2).collect()
+    };
+    let strip_before = strip(&folding.sheet.paper, [0.5, 0.1]);
+    assert_eq!(strip_before.len(), 3);
     // Turned on the sheet alone (a commit would make the fold again from its
     // record, with every pair known from this first time).
     turn_on_the_sheet(&mut folding, f, edge, press);
@@ -271,9 +277,13 @@ fn after_a_fold_only_the_pairs_with_a_face_that_moved_are_decided_anew() {
     layers_valid(paper).unwrap();
     let memo = sheet.layer_cache();
     // Above the strip: each flap over the base, and over each other, 3
-    // pairs; the strip's three faces moved, each now over or under the rest.
-    assert_eq!(memo.carried, 3, "{memo:?}");
+    // pairs; the strip's three faces turned over together, their 3 pairs
+    // carried the other way up; each of them now over or under the rest.
+    assert_eq!(memo.carried, 6, "{memo:?}");
     assert!(memo.decided > 0, "{memo:?}");
+    let mut strip_after = strip(paper, [0.5, 0.3]);
+    strip_after.reverse();
+    assert_eq!(strip_after, strip_before, "the strip's own stack turned over");
     assert_eq!(bands(paper), before, "the middle band's stack unchanged");
 }
 
