@@ -45,7 +45,7 @@ fn main() {
         let Some(row) = published.iter().find(|r| r.number == number) else { continue };
         let name = path.file_name().unwrap().to_string_lossy().to_string();
         let tolerance = if per_pattern { corpus::flat_folder_tolerance(&path, row.eps) } else { fixed.unwrap_or(default) };
-        let def = LayerDef { max_guesses: 200_000_000, tolerance, scale: None };
+        let def = LayerDef { max_guesses: 200_000_000, tolerance, scale: None, max_pairs: None };
         let t0 = Instant::now();
         let state = corpus::flat_state_of_fold(&path);
         let mut problem = LayerProblem::new(&state, &def);

@@ -71,7 +71,10 @@ fn main() {
         }
         let frame_ms = t.elapsed().as_secs_f64() * 1e3 / 6.0;
         let t = Instant::now();
-        folding.end_rotation().expect("ends");
+        if let Err(error) = folding.end_rotation() {
+            println!("{{\"fold\":{},\"refused\":\"{error}\",\"end_ms\":{:.2}}}", k + 1, t.elapsed().as_secs_f64() * 1e3);
+            break;
+        }
         let end_ms = t.elapsed().as_secs_f64() * 1e3;
         folding.settle_finish();
         let c = folding.sheet.layer_cache();

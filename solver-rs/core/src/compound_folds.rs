@@ -36,7 +36,7 @@ const SAME: f64 = crate::hinges::LINE_TOLERANCE;
 /// along a crease drawn by hand overlap by up to about 1e-6 (the grid the
 /// creases end on), so overlaps and crossings are read to 1e-5 of the
 /// model's size — above that noise, far below any flap a person folds.
-const LAYERS: crate::layer_order::LayerDef = crate::layer_order::LayerDef { tolerance: 1e-5, scale: None, max_guesses: 1_000_000 };
+const LAYERS: crate::layer_order::LayerDef = crate::layer_order::LayerDef { tolerance: 1e-5, scale: None, max_guesses: 1_000_000, max_pairs: None };
 /// The search gives up after visiting this many partial choices.
 const MAX_NODES: usize = 200_000;
 
@@ -450,7 +450,7 @@ pub fn targets(paper: &Paper, plan: &CompoundFold, f: FaceId, e: EdgeId, layerin
 fn blocked(error: crate::layer_order::LayerError) -> CompoundError {
     match error {
         crate::layer_order::LayerError::NoOrder { faces } => CompoundError::Blocked { faces: (faces.0 as FaceId, faces.1 as FaceId) },
-        crate::layer_order::LayerError::TooHard => CompoundError::TooComplex,
+        crate::layer_order::LayerError::TooHard | crate::layer_order::LayerError::TooLarge { .. } => CompoundError::TooComplex,
     }
 }
 

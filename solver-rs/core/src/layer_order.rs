@@ -90,6 +90,9 @@ pub enum LayerError {
     NoOrder { faces: (usize, usize) },
     /// The search ran past [`LayerDef::max_guesses`].
     TooHard,
+    /// More faces overlap than [`LayerDef::max_pairs`] allows (at least
+    /// `pairs` candidate pairs, of at most `budget`): not worked out.
+    TooLarge { pairs: usize, budget: usize },
 }
 
 /// The solver's settings.
@@ -121,11 +124,23 @@ pub struct LayerDef {
     /// The most guesses (branching decisions, count) one solve or count may
     /// make before it gives up with [`LayerError::TooHard`].
     pub max_guesses: u64,
+    /// The most pairs of faces whose boxes meet (candidates for an overlap:
+    /// the problem's size) a build works out; past it the problem is not
+    /// built and every solve says [`LayerError::TooLarge`]. None: no limit.
+    /// Tsuru's paper gives [`PAIRS_PER_FACE`] per face ([`solved_layers_cached`]).
+    pub max_pairs: Option<usize>,
 }
+
+/// The layer solve's budget for Tsuru's paper, per face of the model: as
+/// many candidate pairs as 256 layers over every face. The square folded in
+/// half 9 times through every layer (512 faces, every pair overlapping) is
+/// within it, the 10th fold is not; of Flat-Folder's 156 designer patterns
+/// the densest has 246 overlapping pairs per face.
+pub const PAIRS_PER_FACE: usize = 256;
 
 impl Default for LayerDef {
     fn default() -> Self {
-        LayerDef { tolerance: 1e-5, scale: None, max_guesses: 1_000_000 }
+        LayerDef { tolerance: 1e-5, scale: None, max_guesses: 1_000_000, max_pairs: None }
     }
 }
 
@@ -712,6 +727,9 @@ pub struct LayerProblem {
     forced: Vec<Lit>,
     pub stats: LayerStats,
     max_guesses: u64,
+    /// Past [`LayerDef::max_pairs`]: the candidates counted when the build
+    /// stopped, and the budget. Every solve then fails with `TooLarge`.
+    too_large: Option<(usize, usize)>,
 }
 
 /// What one [`LayerProblem::new_cached`] learnt of its faces' geometry, for
@@ -914,6 +932,8 @@ impl LayerProblem {
         let mut by_low_x: Vec<usize> = (0..face_count).filter(|&f| !pieces[f].is_empty()).collect();
         by_low_x.sort_by(|&a, &b| boxes[a].0.x.total_cmp(&boxes[b].0.x).then(a.cmp(&b)));
         let mut pairs: Vec<(u32, u32)> = Vec::new();
+        let budget = def.max_pairs.unwrap_or(usize::MAX);
+        let mut candidates = 0usize;
         for (k, &f) in by_low_x.iter().enumerate() {
             let (flo, fhi) = boxes[f];
             for &g in &by_low_x[k + 1..] {
@@ -923,6 +943,22 @@ impl LayerProblem {
                 }
                 if glo.y >= fhi.y - tol || flo.y >= ghi.y - tol {
                     continue;
+                }
+                candidates += 1;
+                if candidates > budget {
+                    // Too large to work out: nothing learnt, the memo left as it was.
+                    let empty = LayerProblem {
+                        pairs: Vec::new(),
+                        neighbours: Vec::new(),
+                        constraints: Vec::new(),
+                        watch_start: vec![0],
+                        watch: Vec::new(),
+                        forced: Vec::new(),
+                        stats: LayerStats { faces: face_count, ..LayerStats::default() },
+                        max_guesses: def.max_guesses,
+                        too_large: Some((candidates, budget)),
+                    };
+                    return empty;
                 }
                 let (a, b) = canonical(f, g);
                 let overlap = match (cache.as_deref_mut(), identities) {
@@ -1214,7 +1250,7 @@ impl LayerProblem {
         if let Some(cache) = cache {
             *cache = learnt;
         }
-        LayerProblem { pairs, neighbours, constraints, watch_start, watch, forced, stats, max_guesses: def.max_guesses }
+        LayerProblem { pairs, neighbours, constraints, watch_start, watch, forced, stats, max_guesses: def.max_guesses, too_large: None }
     }
 
     /// The variable of faces f and g, if they overlap.
@@ -1225,6 +1261,9 @@ impl LayerProblem {
 
     /// An order in which every known (upper, lower) pair holds.
     pub fn solve(&mut self, known: &[(usize, usize)]) -> Result<LayerOrder, LayerError> {
+        if let Some((pairs, budget)) = self.too_large {
+            return Err(LayerError::TooLarge { pairs, budget });
+        }
         let mut search = Search::new(self);
         search.start(known)?;
         let components = search.components();
@@ -1251,6 +1290,9 @@ impl LayerProblem {
     /// orders; an empty list means exactly one (everything forced), a 0 in
     /// it none.
     pub fn component_counts(&mut self, limit: u64) -> Result<Vec<u64>, LayerError> {
+        if let Some((pairs, budget)) = self.too_large {
+            return Err(LayerError::TooLarge { pairs, budget });
+        }
         let mut search = Search::new(self);
         match search.start(&[]) {
             Ok(()) => {}
@@ -1656,7 +1698,11 @@ pub fn order_of_layers(paper: &Paper) -> Vec<(usize, usize)> {
 /// sheet's side (the crease pattern's larger extent).
 fn def_of(paper: &Paper) -> LayerDef {
     let (lo, hi) = bounds(&paper.cp);
-    LayerDef { scale: Some((hi - lo).max_element()), ..LayerDef::default() }
+    LayerDef {
+        scale: Some((hi - lo).max_element()),
+        max_pairs: Some(PAIRS_PER_FACE * paper.faces.len().max(1)),
+        ..LayerDef::default()
+    }
 }
 
 /// [`order_of_layers`] on a problem already built for the paper's flat state.
@@ -1748,6 +1794,11 @@ pub fn solved_layers_cached(paper: &Paper, cache: &mut LayerCache) -> Option<Res
     // whole problem would take first.
     {
         let mut quick = LayerProblem::new_without_transitivity(&state, &def, cache, &identities);
+        if let Some((pairs, budget)) = quick.too_large {
+            cache.order = before;
+            cache.was = was_map;
+            return Some(Err(LayerError::TooLarge { pairs, budget }));
+        }
         let drawn = drawn_order(paper, &state, &quick);
         let agrees = drawn.len() == quick.pairs.len()
             && drawn.iter().all(|&(upper, lower)| carried_above(upper, lower) != Some(false));

@@ -28,6 +28,11 @@ pub enum SheetError {
     Blocked { faces: (FaceId, FaceId) },
     /// One crease given two different angles at once.
     Contradictory { edge: EdgeId },
+    /// The fold would stack more layers over one another than the layer
+    /// solve's budget for a model of this size works out
+    /// (`layer_order::PAIRS_PER_FACE`): `pairs` candidate pairs of faces, of
+    /// at most `budget`.
+    TooThick { pairs: usize, budget: usize },
     /// The springs could not follow the fold within its budget: the paper
     /// would have to stretch (a face turned against the creases that hold it).
     Stretches,
@@ -43,6 +48,7 @@ impl SheetError {
             SheetError::NotFinite => "not-finite",
             SheetError::Blocked { .. } => "blocked",
             SheetError::Contradictory { .. } => "contradictory",
+            SheetError::TooThick { .. } => "too-thick",
             SheetError::Stretches => "stretches",
         }
     }
@@ -72,6 +78,13 @@ impl std::fmt::Display for SheetError {
             SheetError::NotFinite => "an argument is not a finite number",
             SheetError::Stretches => "the paper cannot follow that fold without stretching",
             SheetError::Contradictory { edge } => return write!(f, "crease {edge} is given two different angles"),
+            SheetError::TooThick { budget, .. } => {
+                return write!(
+                    f,
+                    "the paper is too thick to fold there: more than {budget} pairs of layers would lie over one another (at most {} for each face of the model); fold fewer layers",
+                    crate::layer_order::PAIRS_PER_FACE
+                )
+            }
             SheetError::Blocked { faces } => {
                 return write!(
                     f,
@@ -678,6 +691,8 @@ impl Sheet {
         use crate::layer_order::{solved_layers_cached, LayerError};
         match solved_layers_cached(&self.paper, &mut self.layer_cache) {
             None | Some(Err(LayerError::TooHard)) => Ok(()),
+            Some(Err(LayerError::TooLarge { pairs, budget })) if self.refuse_blocked => Err(SheetError::TooThick { pairs, budget }),
+            Some(Err(LayerError::TooLarge { .. })) => Ok(()),
             Some(Err(LayerError::NoOrder { faces })) if self.refuse_blocked => Err(SheetError::Blocked { faces: (faces.0 as FaceId, faces.1 as FaceId) }),
             Some(Err(LayerError::NoOrder { .. })) => Ok(()),
             Some(Ok(layers)) => {

@@ -315,3 +315,66 @@ fn an_order_taken_from_the_heights_holds_under_the_whole_problem() {
     }
     assert!(flat_states >= 5, "{flat_states}");
 }
+
+/// The square folded in half through every layer, again and again (the
+/// stack doubling each time): every fold up to the 9th (512 faces, every
+/// pair of them overlapping) gets exact layers; the 10th would stack more
+/// pairs of layers than the layer solve's budget for the model's size
+/// (`PAIRS_PER_FACE` per face) and is refused with a message, the paper left
+/// as it was — at once, not after working out a problem it cannot afford.
+#[test]
+fn a_fold_through_more_layers_than_the_budget_allows_is_refused_and_the_paper_stays() {
+    use tsuru_core::layer_order::PAIRS_PER_FACE;
+    use tsuru_core::SheetError;
+    let mut folding = Folding::default();
+    for k in 0..10 {
+        let paper = &folding.sheet.paper;
+        let (lo, hi) = paper.pos.iter().fold((glam::DVec2::INFINITY, glam::DVec2::NEG_INFINITY), |(lo, hi), p| {
+            (lo.min(p.truncate()), hi.max(p.truncate()))
+        });
+        let middle = 0.5 * (lo + hi);
+        let along_x = k % 2 == 0;
+        let (a, b, at) = if along_x {
+            ([middle.x, lo.y - 0.1], [middle.x, hi.y + 0.1], [0.5 * (middle.x + hi.x), middle.y])
+        } else {
+            ([lo.x - 0.1, middle.y], [hi.x + 0.1, middle.y], [middle.x, 0.5 * (middle.y + hi.y)])
+        };
+        folding.commit(&Gesture::Crease(top_line(a, b))).unwrap();
+        folding.settle_finish();
+        let press = DVec3::new(at[0], at[1], folding.sheet.paper.pos[0].z);
+        let f = common::top_face_at(&folding.sheet.paper, press.truncate());
+        let (hinges, _) = folding.hinges(f, press, false);
+        let on_line = |p: DVec3| (if along_x { p.x - middle.x } else { p.y - middle.y }).abs() < 1e-9;
+        let paper = &folding.sheet.paper;
+        let edge = hinges
+            .iter()
+            .map(|h| h.edge)
+            .find(|&e| on_line(paper.pos[paper.edges[e as usize].a as usize]) && on_line(paper.pos[paper.edges[e as usize].b as usize]))
+            .expect("a hinge on the middle line");
+        let faces = paper.faces.len();
+        let before = paper.clone();
+        folding.begin_hinge_rotation(f, edge, Layers::All, true).unwrap();
+        let sign = tsuru_core::hinges::towards_viewer_sign(&folding.sheet.paper, edge, press);
+        folding.set_rotation(sign * PI).unwrap();
+        match folding.end_rotation() {
+            Ok(_) => {
+                folding.settle_finish();
+                assert!(k < 9, "the 10th fold is beyond the budget");
+                assert_eq!(faces, 2 << k, "every layer creased");
+                // Checked against the whole problem (transitivity: cubic in the stack) while it is small.
+                if faces <= 64 {
+                    layers_valid(&folding.sheet.paper).unwrap();
+                }
+            }
+            Err(error) => {
+                assert_eq!(k, 9, "fold {} refused: {error}", k + 1);
+                assert_eq!(error.reason, SheetError::TooThick { pairs: 0, budget: 0 }.reason());
+                assert!(error.message.contains("too thick"), "{}", error.message);
+                assert!(error.message.contains(&(PAIRS_PER_FACE * faces).to_string()), "{}", error.message);
+                // The paper as it was before the turn.
+                assert_eq!(folding.sheet.paper.pos, before.pos);
+                assert_eq!(folding.sheet.paper.faces, before.faces);
+            }
+        }
+    }
+}
