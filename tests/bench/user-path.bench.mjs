@@ -6,6 +6,7 @@
 // Chromium, at one size).
 //
 // path: models of about 128 … 16,384 faces that are real folded states —
+// flat, and 3D (the same with a strip at each end stood up square) —
 // the square folded in half twice (four layers), then lines through every
 // layer until it has that many faces — and on each:
 //   press_ms     a flap pressed: its hinges, the turn begun (the model posted)
@@ -101,8 +102,9 @@ function topFaceAt(model, [x, y]) {
  * snapshot). The hinge: the line through `through` along `direction`.
  */
 function turnFlap(paper, press, through, alongX) {
-  const t0 = performance.now();
+  // The face under the cursor, picked from the model the page already holds (not timed: the page picks it on screen).
   const face = topFaceAt(readModelBuffers(paper), press);
+  const t0 = performance.now();
   const { hinges } = paper.hinges(face, [press[0], press[1], 0]);
   const onLine = (p) => (alongX ? Math.abs(p[0] - through) : Math.abs(p[1] - through)) < 1e-6;
   const hinge = hinges.find((h) => onLine(h.ends[0]) && onLine(h.ends[1]));
@@ -122,13 +124,14 @@ function turnFlap(paper, press, through, alongX) {
     });
     frames.push(ms);
   }
+  const stopped = paper.rotationStopped();
   const [commit_ms] = time(() => {
     paper.endRotation();
     readModelBuffers(paper);
     paper.snapshot();
   });
   paper.settleFinish();
-  return { press_ms, frame_ms: median(frames), frames_ms: frames.reduce((a, b) => a + b, 0), commit_ms };
+  return { press_ms, frame_ms: median(frames), frames_ms: frames.reduce((a, b) => a + b, 0), commit_ms, stopped };
 }
 
 /**
@@ -152,9 +155,13 @@ function crease(paper, a, b) {
   })[0];
 }
 
-const next = random(7);
+const MODELS = {
+  flat: 'square folded in half twice, then lines through every layer',
+  '3d': 'the same, then a strip at each end stood up square (a 3D state of three flaps)',
+};
 const pathRows = [];
-for (const [run, faces] of [SIZES[0], ...SIZES].entries()) {
+for (const [run, faces, kind] of [[SIZES[0], 'flat'], ...SIZES.flatMap((n) => [[n, 'flat'], [n, '3d']])].map(([n, k], i) => [i, n, k])) {
+  const next = random(7 + faces);
   // Built with the engine's commits, so that its log is real.
   const paper = new Paper();
   const log = [];
@@ -174,6 +181,16 @@ for (const [run, faces] of [SIZES[0], ...SIZES].entries()) {
     if (recorded) log.push(...readLog(recorded));
     paper.settleFinish();
   }
+  if (kind === '3d') {
+    // A strip at each end of the model (x < 0.05, x > 0.45) stood up towards the viewer, every layer.
+    for (const x of [0.05, 0.45]) {
+      const { recorded } = paper.commitOrthographic([x, -1, 5], [x, 2, 5], [0, 0, -1]);
+      if (recorded) log.push(...readLog(recorded));
+      paper.settleFinish();
+    }
+    commit({ kind: 'hingeFold', face: [0.48, 0.25], axis: [0.45, 0.25], angle: 9000, layers: 'all' });
+    commit({ kind: 'hingeFold', face: [0.02, 0.25], axis: [0.05, 0.25], angle: -9000, layers: 'all' });
+  }
   const before = paper.snapshot();
   // A line through every layer across the model's middle, then the flap beyond it turned over.
   const { a, b, press, middle } = halving(paper, true);
@@ -192,7 +209,8 @@ for (const [run, faces] of [SIZES[0], ...SIZES].entries()) {
   });
   const row = {
     faces: paper.faceCount(),
-    model: 'square folded in half twice, then lines through every layer',
+    model: MODELS[kind],
+    stopped_on_contact: turn.stopped,
     press_ms: round(turn.press_ms),
     frame_ms: round(turn.frame_ms),
     commit_ms: round(turn.commit_ms),
