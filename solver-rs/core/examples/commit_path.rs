@@ -22,6 +22,9 @@ fn turn(folding: &mut Folding, at: [f64; 2], layers: Layers) -> (f64, f64, f64) 
     let edge = hinges[preferred.unwrap_or(0)].edge;
     if std::env::var("TSURU_EACH").is_ok() {
         eprintln!("hinges {:.2} ms", t.elapsed().as_secs_f64() * 1e3);
+        let t = Instant::now();
+        let lines = tsuru_core::hinges::crease_lines(&folding.sheet.paper);
+        eprintln!("  of which crease lines ({}) {:.2} ms", lines.len(), t.elapsed().as_secs_f64() * 1e3);
     }
     folding.begin_hinge_rotation(face, edge, layers, true).expect("begins");
     let press_ms = t.elapsed().as_secs_f64() * 1e3;

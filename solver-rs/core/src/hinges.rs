@@ -11,7 +11,6 @@
 //! the end of the line, or wraps across it, the flap would take both sides
 //! of some crease of the line with it and nothing can turn.
 
-use std::collections::HashMap;
 
 use glam::DVec3;
 
@@ -98,9 +97,17 @@ pub fn crease_lines(paper: &Paper) -> Vec<CreaseLine> {
         let q = |x: f64| (x / CELL).floor() as i64;
         [q(d.x), q(d.y), q(d.z), q(point.x), q(point.y), q(point.z)]
     };
-    let mut cells: HashMap<[i64; 6], Vec<usize>> = HashMap::new();
+    let mut cells: crate::fast_hash::FastMap<[i64; 6], Vec<usize>> = Default::default();
     for (i, &line) in lines.iter().enumerate() {
         cells.entry(key(line)).or_default().push(i);
+    }
+    // The cells by their direction's part (the first three keys): each
+    // cell's neighbours are found among the cells of the 27 neighbouring
+    // directions whose points' part is within one step, not by asking for
+    // all 728 neighbouring keys.
+    let mut by_direction: crate::fast_hash::FastMap<[i64; 3], Vec<[i64; 3]>> = Default::default();
+    for cell in cells.keys() {
+        by_direction.entry([cell[0], cell[1], cell[2]]).or_default().push([cell[3], cell[4], cell[5]]);
     }
     let on_line = |i: usize, j: usize| {
         let (point, d) = lines[i];
@@ -116,7 +123,7 @@ pub fn crease_lines(paper: &Paper) -> Vec<CreaseLine> {
     for cell in keys {
         let members = &cells[cell];
         let first = members[0];
-        for neighbour in neighbours(cell) {
+        for neighbour in neighbours(cell, &by_direction) {
             let Some(others) = cells.get(&neighbour) else { continue };
             for &j in others {
                 if sets.find(j) != sets.find(first) && on_line(first, j) {
@@ -126,7 +133,7 @@ pub fn crease_lines(paper: &Paper) -> Vec<CreaseLine> {
         }
     }
     let mut groups: Vec<Vec<usize>> = Vec::new();
-    let mut group_of: HashMap<usize, usize> = HashMap::new();
+    let mut group_of: crate::fast_hash::FastMap<usize, usize> = Default::default();
     for i in 0..creases.len() {
         let root = sets.find(i);
         let g = *group_of.entry(root).or_insert_with(|| {
@@ -152,15 +159,19 @@ pub fn crease_lines(paper: &Paper) -> Vec<CreaseLine> {
         .collect()
 }
 
-/// The cell and its 728 neighbours (each of the six keys one step either way).
-fn neighbours(cell: &[i64; 6]) -> impl Iterator<Item = [i64; 6]> + '_ {
-    (0..729).map(move |mut n| {
-        let mut out = *cell;
-        for k in &mut out {
+/// The cells present among `cell` and its 728 neighbours (each of the six
+/// keys one step either way), from the present cells' point keys by direction key.
+fn neighbours<'a>(cell: &'a [i64; 6], by_direction: &'a crate::fast_hash::FastMap<[i64; 3], Vec<[i64; 3]>>) -> impl Iterator<Item = [i64; 6]> + 'a {
+    (0..27).flat_map(move |mut n| {
+        let mut direction = [cell[0], cell[1], cell[2]];
+        for k in &mut direction {
             *k += n % 3 - 1;
             n /= 3;
         }
-        out
+        by_direction.get(&direction).into_iter().flatten().filter_map(move |point| {
+            let near = (0..3).all(|k| (point[k] - cell[3 + k]).abs() <= 1);
+            near.then(|| [direction[0], direction[1], direction[2], point[0], point[1], point[2]])
+        })
     })
 }
 

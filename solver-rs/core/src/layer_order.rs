@@ -843,14 +843,8 @@ type MixMap<K, V> = std::collections::HashMap<K, V, std::hash::BuildHasherDefaul
 
 /// A face's key in the memo: a hash of its loop's coordinates, bit for bit.
 fn loop_key(points: &[DVec2]) -> u64 {
-    use std::hash::{Hash, Hasher};
-    let mut hasher = std::collections::hash_map::DefaultHasher::new();
-    points.len().hash(&mut hasher);
-    for p in points {
-        p.x.to_bits().hash(&mut hasher);
-        p.y.to_bits().hash(&mut hasher);
-    }
-    hasher.finish()
+    use crate::fast_hash::hash_in;
+    points.iter().fold(points.len() as u64, |h, p| hash_in(hash_in(h, p.x.to_bits()), p.y.to_bits()))
 }
 
 impl LayerProblem {
@@ -1863,20 +1857,16 @@ pub fn face_identities(paper: &Paper) -> Vec<u64> {
 
 /// [`face_identities`] with the vertices at `pos` (where they were).
 pub fn face_identities_at(paper: &Paper, pos: &[glam::DVec3]) -> Vec<u64> {
-    use std::hash::{Hash, Hasher};
+    use crate::fast_hash::hash_in;
     paper
         .faces
         .iter()
         .map(|face| {
-            let mut hasher = std::collections::hash_map::DefaultHasher::new();
-            face.vertices.len().hash(&mut hasher);
-            for &v in &face.vertices {
+            face.vertices.iter().fold(face.vertices.len() as u64, |h, &v| {
                 let (c, p) = (paper.cp[v as usize], pos[v as usize]);
-                for x in [c.x, c.y, p.x, p.y, p.z] {
-                    ((x * IDENTITY_GRID).round() as i64).hash(&mut hasher);
-                }
-            }
-            hasher.finish()
+                // (Ties to even: one instruction in WebAssembly, where `round` is a call.)
+                [c.x, c.y, p.x, p.y, p.z].into_iter().fold(h, |h, x| hash_in(h, (x * IDENTITY_GRID).round_ties_even() as i64 as u64))
+            })
         })
         .collect()
 }

@@ -7,6 +7,7 @@
 pub mod collapses;
 pub mod compound_folds;
 pub mod contact;
+pub mod fast_hash;
 pub mod hinges;
 pub mod import;
 pub mod kinematics;

@@ -450,6 +450,11 @@ pub struct Folding {
     /// planning it (a search over the faces, the layer solver) need not be
     /// done again for each.
     preview: Option<PreviewPlan>,
+    /// The paper a snapshot taken for a gesture was taken of (a snapshot
+    /// decodes to the paper it was made of, bit for bit: see
+    /// `tests/determinism.rs`): the gesture's commit goes back to it
+    /// without decoding it again, twice, on every commit.
+    encoded: Option<(Vec<u8>, Paper)>,
 }
 
 /// A located compound or reverse fold, and the paper it was located on.
@@ -473,7 +478,7 @@ impl Folding {
     /// A sheet that starts settling.
     pub fn new(sheet: Sheet) -> Self {
         let settling = Settling::start(SETTLE, sheet.max_spring_error());
-        Folding { sheet, last_creases: Vec::new(), rotation: None, settling, preview: None }
+        Folding { sheet, last_creases: Vec::new(), rotation: None, settling, preview: None, encoded: None }
     }
 
     pub fn from_snapshot(bytes: &[u8]) -> Result<Self, OperationError> {
@@ -494,12 +499,28 @@ impl Folding {
     }
 
     /// Goes back to snapshot bytes (taken by this paper: they decode).
+    /// The live paper's snapshot, remembered with the paper (`decoded`).
+    fn encode_live(&mut self) -> Vec<u8> {
+        let bytes = snapshot::encode(&self.sheet.paper);
+        self.encoded = Some((bytes.clone(), self.sheet.paper.clone()));
+        bytes
+    }
+
+    /// The paper of a snapshot: the one it was taken of when it is the one
+    /// remembered (`encode_live`), else decoded.
+    fn decoded(&self, bytes: &[u8]) -> Result<Paper, OperationError> {
+        match &self.encoded {
+            Some((remembered, paper)) if remembered.as_slice() == bytes => Ok(paper.clone()),
+            _ => decode_snapshot(bytes),
+        }
+    }
+
     fn restore(&mut self, before: &[u8]) -> Result<(), OperationError> {
         let def = self.sheet.def;
         // What the layer solver knows carries over: the paper goes back to the
         // state before a gesture, to apply its record (or to refuse it).
         let cache = self.sheet.take_layer_cache();
-        self.sheet = Sheet::new(decode_snapshot(before)?);
+        self.sheet = Sheet::new(self.decoded(before)?);
         self.sheet.def = def;
         self.sheet.set_layer_cache(cache);
         self.rotation = None;
@@ -607,7 +628,7 @@ impl Folding {
     /// paper back to its state before, the recorded operation applied.
     pub fn commit(&mut self, gesture: &Gesture) -> Result<Commit, OperationError> {
         self.settle_finish();
-        let before = snapshot::encode(&self.sheet.paper);
+        let before = self.encode_live();
         let Some(recorded) = self.record(gesture)? else {
             return Ok(Commit { faces_split: 0, recorded: None });
         };
@@ -630,7 +651,7 @@ impl Folding {
     /// Opens a rotation gesture of face `face` about its crease `edge`.
     pub fn begin_rotation(&mut self, face: FaceId, edge: EdgeId) -> Result<(), OperationError> {
         self.settle_finish();
-        let before = snapshot::encode(&self.sheet.paper);
+        let before = self.encode_live();
         self.sheet.begin_rotation(face, edge)?;
         self.rotation = Some(OpenRotation { before, face, edge, hinge: None });
         Ok(())
@@ -665,7 +686,7 @@ impl Folding {
     pub fn begin_hinge_rotation(&mut self, face: FaceId, edge: EdgeId, layers: Layers, upward: bool) -> Result<(), OperationError> {
         self.settle_finish();
         let moving = self.moving_faces(face, edge, layers, upward)?;
-        let before = snapshot::encode(&self.sheet.paper);
+        let before = self.encode_live();
         self.sheet.begin_flap_rotation(face, edge, &moving)?;
         self.sheet.stop_at_contact();
         self.rotation = Some(OpenRotation { before, face, edge, hinge: Some(layers) });
@@ -678,7 +699,7 @@ impl Folding {
         if let &Operation::HingeFold { face, axis, angle, layers } = op {
             self.settle_finish();
             let hinge = locate_hinge_fold(&self.sheet.paper, face, axis, angle, layers)?;
-            let before = snapshot::encode(&self.sheet.paper);
+            let before = self.encode_live();
             self.sheet.begin_flap_rotation(hinge.face, hinge.edge, &hinge.moving)?;
             let layers = Layers::from_code(layers).unwrap_or(Layers::Lifted);
             self.rotation = Some(OpenRotation { before, face: hinge.face, edge: hinge.edge, hinge: Some(layers) });
@@ -731,7 +752,7 @@ impl Folding {
             .ok_or_else(|| OperationError::new("no-gesture", "no rotation to end"))?;
         let recorded = match open.hinge {
             // Which way is towards the viewer is read from the paper before the turn.
-            Some(layers) => decode_snapshot(&open.before).and_then(|before| record_hinge_fold(&before, open.face, open.edge, angle, layers)),
+            Some(layers) => self.decoded(&open.before).and_then(|before| record_hinge_fold(&before, open.face, open.edge, angle, layers)),
             None => record_fold(&self.sheet.paper, open.face, open.edge, angle),
         };
         // A turn that cannot be recorded is not kept: the log is the paper's whole story.

@@ -65,3 +65,29 @@ fn a_model_restored_from_its_snapshot_continues_bit_identically() {
 }
 
 const PINNED: u64 = 0xe103c11f80464eb9;
+
+/// A snapshot decodes to the paper it was taken of, every field, bit for
+/// bit (a commit goes back to the paper before its gesture without decoding
+/// its snapshot: `Folding::decoded`), at every state of the page's bird
+/// base and of the sequence above.
+#[test]
+fn every_state_decodes_from_its_snapshot_to_itself() {
+    use tsuru_core::recording::{Folding, Gesture};
+    let bytes = std::fs::read(concat!(env!("CARGO_MANIFEST_DIR"), "/tests/fixtures/bird-base-e2e.bin")).unwrap();
+    let mut folding = Folding::default();
+    let mut states = vec![folding.sheet.paper.clone()];
+    for op in tsuru_core::operation::decode_log(&bytes).unwrap() {
+        folding.commit(&Gesture::Recorded(op)).unwrap();
+        states.push(folding.sheet.paper.clone());
+        folding.settle_finish();
+        states.push(folding.sheet.paper.clone());
+    }
+    states.push(fixed_sequence().paper);
+    for (k, paper) in states.iter().enumerate() {
+        let decoded = tsuru_core::snapshot::decode(&tsuru_core::snapshot::encode(paper)).unwrap();
+        assert_eq!(&decoded, paper, "state {k}");
+        // Bit for bit: the signs of zeros too.
+        let bits = |p: &tsuru_core::Paper| p.pos.iter().flat_map(|v| [v.x, v.y, v.z]).chain(p.edges.iter().map(|e| e.fold_angle)).map(f64::to_bits).collect::<Vec<_>>();
+        assert_eq!(bits(&decoded), bits(paper), "state {k}");
+    }
+}
