@@ -68,26 +68,27 @@ async function firstPaperFrame() {
   return { firstPaperFrameMs: Math.round(times[Math.floor(times.length / 2)]), samplesMs: times.map(Math.round) };
 }
 
-function solverBenchmarks() {
+function solverBenchmarks({ wasmDir = wasmOutDir, only = null, suffix = '' } = {}) {
   const dir = join(repoRoot, 'tests', 'bench');
   if (!existsSync(dir)) return {};
   const results = {};
   for (const file of readdirSync(dir).filter((f) => f.endsWith('.bench.mjs')).sort()) {
     const name = basename(file, '.bench.mjs');
-    console.log(`[bench] ${name}`);
+    if (only && !only.includes(name)) continue;
+    console.log(`[bench] ${name}${suffix}`);
     const run = spawnSync(process.execPath, [join(dir, file)], {
       cwd: repoRoot,
       encoding: 'utf8',
-      env: { ...process.env, TSURU_WASM_DIR: wasmOutDir },
+      env: { ...process.env, TSURU_WASM_DIR: wasmDir },
       stdio: ['ignore', 'pipe', 'inherit'],
       maxBuffer: 64 * 1024 * 1024,
     });
     const lastLine = (run.stdout ?? '').trim().split('\n').at(-1) ?? '';
     try {
       if (run.status !== 0) throw new Error(`exited with ${run.status}`);
-      results[name] = JSON.parse(lastLine);
+      results[name + suffix] = JSON.parse(lastLine);
     } catch (error) {
-      results[name] = { error: `${error.message}`, output: (run.stdout ?? '').slice(-2000) };
+      results[name + suffix] = { error: `${error.message}`, output: (run.stdout ?? '').slice(-2000) };
     }
   }
   return results;
@@ -125,11 +126,26 @@ function userPathSummary(benchmarks) {
     reference_settled: row.reference_settled,
     reference_error: row.reference_error,
   }));
+  const simdPath = benchmarks['user-path+simd128']?.path;
+  // Per row of the path, the SIMD build's time over the shipped one's (below 1: SIMD is faster).
+  const simd = simdPath
+    ? userPath.path.map((row, k) => ({
+        faces: row.faces,
+        model: row.model,
+        ...Object.fromEntries(
+          ['press_ms', 'frame_ms', 'commit_ms', 'crease_ms', 'undo_ms', 'replay100_ms'].map((key) => [
+            key.replace('_ms', '_ratio'),
+            simdPath[k] && row[key] > 0 ? Math.round((simdPath[k][key] / row[key]) * 100) / 100 : null,
+          ]),
+        ),
+      }))
+    : undefined;
   return {
     path: userPath.path,
     folds: userPath.folds,
     springs,
     exponents: { ...userPath.exponents, springs: exponent(springs, 'tsuru_ms') },
+    ...(simd ? { simd } : {}),
   };
 }
 
@@ -143,6 +159,14 @@ if (build.status !== 0) process.exit(1);
 const sizes = buildSizes();
 const frame = await firstPaperFrame();
 const benchmarks = solverBenchmarks();
+// The same solver built with WebAssembly SIMD (simd128), its user path
+// measured beside the shipped build's in this run (issue 13: SIMD where it
+// pays; `simd` at the top: the ratios). Skipped with TSURU_BENCH_SIMD=0.
+if (process.env.TSURU_BENCH_SIMD !== '0') {
+  const { buildSimdVariant } = await import('./setup.mjs');
+  const simdDir = buildSimdVariant();
+  Object.assign(benchmarks, solverBenchmarks({ wasmDir: simdDir, only: ['user-path'], suffix: '+simd128' }));
+}
 const results = {
   date: new Date().toISOString(),
   machine: { cpus: (await import('node:os')).cpus().length, node: process.version },

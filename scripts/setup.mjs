@@ -13,7 +13,7 @@ import { spawnSync } from 'node:child_process';
 import { createHash } from 'node:crypto';
 import { existsSync, mkdirSync, readdirSync, readFileSync, statSync, writeFileSync } from 'node:fs';
 import { homedir } from 'node:os';
-import { dirname, join, relative, resolve } from 'node:path';
+import { basename, dirname, join, relative, resolve } from 'node:path';
 import { fileURLToPath } from 'node:url';
 
 export const repoRoot = resolve(dirname(fileURLToPath(import.meta.url)), '..');
@@ -214,6 +214,27 @@ function ensureWasmBuilt(bindgenVersion) {
   writeFileSync(stampFile, fingerprint);
   const size = statSync(join(wasmOutDir, `${wasmOutName}_bg.wasm`)).size;
   log(`solver WASM built: ${relative(repoRoot, wasmOutDir)}/ (${(size / 1024).toFixed(0)} KiB)`);
+}
+
+/**
+ * The solver built a second time with WebAssembly's 128-bit SIMD
+ * (`-C target-feature=+simd128`), for `npm run bench` to measure beside the
+ * shipped build (same sources, same glue: only the code generation
+ * differs). Its own cargo target directory and output directory
+ * (`web/solver-wasm-simd/`, git-ignored); returns that directory.
+ */
+export function buildSimdVariant() {
+  const { wasmFile, packageName } = cdylibArtifact();
+  const targetDir = join(solverDir, 'target-simd');
+  run('cargo', ['build', '--release', '--target', 'wasm32-unknown-unknown', '--lib', '-p', packageName, '--target-dir', targetDir], {
+    cwd: solverDir,
+    env: { ...toolEnv, RUSTFLAGS: `${process.env.RUSTFLAGS ?? ''} -C target-feature=+simd128`.trim() },
+  });
+  const outDir = join(repoRoot, 'web', 'solver-wasm-simd');
+  mkdirSync(outDir, { recursive: true });
+  const built = join(targetDir, 'wasm32-unknown-unknown', 'release', basename(wasmFile));
+  run('wasm-bindgen', ['--target', 'web', '--out-dir', outDir, '--out-name', wasmOutName, built]);
+  return outDir;
 }
 
 // ---------------------------------------------------------------- Chromium
