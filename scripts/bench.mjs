@@ -144,7 +144,8 @@ function userPathSummary(benchmarks) {
     path: userPath.path,
     folds: userPath.folds,
     springs,
-    exponents: { ...userPath.exponents, springs: exponent(springs, 'tsuru_ms') },
+    // Over the sizes the springs settled at (a row out of time says nothing of growth).
+    exponents: { ...userPath.exponents, springs: exponent(springs.filter((row) => row.tsuru_settled), 'tsuru_ms') },
     ...(simd ? { simd } : {}),
   };
 }
