@@ -61,7 +61,10 @@ fn main() {
     // The layers of the model as it stands solved (as the turns that made a
     // model in the app would have left them), so that the turn measured
     // finds what a user's next turn finds.
-    folding.sheet.solve_layers().expect("an order");
+    // (TSURU_COLD: not solved since the lines were creased, as a model made by creasing alone.)
+    if std::env::var("TSURU_COLD").is_err() {
+        folding.sheet.solve_layers().expect("an order");
+    }
     let n = folding.sheet.paper.faces.len();
     let cache_before = folding.sheet.layer_cache().clone();
     let ids_before = tsuru_core::layer_order::face_identities(&folding.sheet.paper);

@@ -959,10 +959,17 @@ impl LayerProblem {
                     (None, _) => !common_regions(&pieces[a], &pieces[b], tol, &mut clipper).is_empty(),
                     (Some(cache), Some(Identities { now, was })) => {
                         let (wa, wb) = (was[a], was[b]);
-                        let known = if wa.group == wb.group && wa.whole && wb.whole {
-                            cache.overlaps_by_identity.get(&ordered(wa.id, wb.id)).copied()
-                        } else {
+                        // Two faces as they were (not moved, or moved together) overlap as they did;
+                        // pieces cut from faces that did not overlap do not either (a piece lies within
+                        // its face), nor do two pieces of one face (side by side).
+                        let known = if wa.group != wb.group {
                             None
+                        } else if wa.whole && wb.whole {
+                            cache.overlaps_by_identity.get(&ordered(wa.id, wb.id)).copied()
+                        } else if wa.id == wb.id {
+                            Some(false)
+                        } else {
+                            cache.overlaps_by_identity.get(&ordered(wa.id, wb.id)).copied().filter(|&overlap| !overlap)
                         };
                         let overlap = match known {
                             Some(known) => {
