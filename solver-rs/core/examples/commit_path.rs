@@ -21,7 +21,15 @@ fn turn(folding: &mut Folding, at: [f64; 2], layers: Layers) -> (f64, f64, f64) 
     let (hinges, preferred) = folding.hinges(face, press, false);
     let edge = hinges[preferred.unwrap_or(0)].edge;
     if std::env::var("TSURU_EACH").is_ok() {
-        eprintln!("hinges {:.2} ms", t.elapsed().as_secs_f64() * 1e3);
+        eprintln!("hinges {:.2} ms ({} hinges, {} flap faces)", t.elapsed().as_secs_f64() * 1e3, hinges.len(), hinges.iter().map(|h| h.flap.len()).sum::<usize>());
+        let best = (0..15)
+            .map(|_| {
+                let t = Instant::now();
+                let _ = folding.hinges(face, press, false);
+                t.elapsed().as_secs_f64() * 1e3
+            })
+            .fold(f64::INFINITY, f64::min);
+        eprintln!("  hinges, best of 15: {best:.2} ms");
         let t = Instant::now();
         let lines = tsuru_core::hinges::crease_lines(&folding.sheet.paper);
         eprintln!("  of which crease lines ({}) {:.2} ms", lines.len(), t.elapsed().as_secs_f64() * 1e3);

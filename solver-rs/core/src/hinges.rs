@@ -206,32 +206,68 @@ pub fn flat_region(paper: &Paper, f: FaceId) -> Vec<FaceId> {
 /// of its sides): the paper goes round the line's end or wraps over it, and
 /// no flap can turn about it. The faces come sorted.
 pub fn flap_about(paper: &Paper, f: FaceId, line: &CreaseLine) -> Option<Vec<FaceId>> {
-    let mut on_line = vec![false; paper.edges.len()];
-    for &e in &line.creases {
-        on_line[e as usize] = true;
+    FlapFinder::new(paper).flap(paper, f, line)
+}
+
+/// [`flap_about`] for many lines of one paper: its marks kept between calls
+/// (stamped, never cleared), so that each flap costs its own faces and
+/// the line's creases, not the whole paper.
+pub struct FlapFinder {
+    /// Per face, the call that reached it; per edge, the call whose line holds it.
+    reached: Vec<u32>,
+    on_line: Vec<u32>,
+    call: u32,
+    stack: Vec<FaceId>,
+}
+
+impl FlapFinder {
+    pub fn new(paper: &Paper) -> Self {
+        FlapFinder { reached: vec![0; paper.faces.len()], on_line: vec![0; paper.edges.len()], call: 0, stack: Vec::new() }
     }
-    let mut reached = vec![false; paper.faces.len()];
-    reached[f as usize] = true;
-    let mut stack = vec![f];
-    while let Some(g) = stack.pop() {
-        for &e in &paper.faces[g as usize].edges {
-            let edge = &paper.edges[e as usize];
-            if !edge.is_crease() || on_line[e as usize] {
-                continue;
-            }
-            let h = if edge.faces[0] == g { edge.faces[1] } else { edge.faces[0] };
-            if h != NO_FACE && !reached[h as usize] {
-                reached[h as usize] = true;
-                stack.push(h);
+
+    pub fn flap(&mut self, paper: &Paper, f: FaceId, line: &CreaseLine) -> Option<Vec<FaceId>> {
+        self.call += 1;
+        let call = self.call;
+        for &e in &line.creases {
+            self.on_line[e as usize] = call;
+        }
+        let mut flap = vec![f];
+        self.reached[f as usize] = call;
+        self.stack.clear();
+        self.stack.push(f);
+        while let Some(g) = self.stack.pop() {
+            for &e in &paper.faces[g as usize].edges {
+                let edge = &paper.edges[e as usize];
+                if !edge.is_crease() || self.on_line[e as usize] == call {
+                    continue;
+                }
+                let h = if edge.faces[0] == g { edge.faces[1] } else { edge.faces[0] };
+                if h != NO_FACE && self.reached[h as usize] != call {
+                    self.reached[h as usize] = call;
+                    flap.push(h);
+                    self.stack.push(h);
+                }
             }
         }
+        let reached = |g: FaceId| g != NO_FACE && self.reached[g as usize] == call;
+        let bounded = line.creases.iter().all(|&e| {
+            let [a, b] = paper.edges[e as usize].faces;
+            !(reached(a) && reached(b))
+        });
+        let touches = line.creases.iter().any(|&e| paper.edges[e as usize].faces.iter().any(|&g| reached(g)));
+        if !(bounded && touches) {
+            return None;
+        }
+        // In order: a large flap read off the marks (a pass over the faces
+        // costs less than sorting it), a small one sorted.
+        if flap.len() * 8 > self.reached.len() {
+            flap.clear();
+            flap.extend((0..self.reached.len() as FaceId).filter(|&g| self.reached[g as usize] == call));
+        } else {
+            flap.sort_unstable();
+        }
+        Some(flap)
     }
-    let bounded = line.creases.iter().all(|&e| {
-        let [a, b] = paper.edges[e as usize].faces;
-        !(reached[a as usize] && reached[b as usize])
-    });
-    let touches = line.creases.iter().any(|&e| paper.edges[e as usize].faces.iter().any(|&g| reached[g as usize]));
-    (bounded && touches).then(|| (0..paper.faces.len() as FaceId).filter(|&g| reached[g as usize]).collect())
 }
 
 /// A line face `f` can turn about, with its flap.
@@ -251,11 +287,12 @@ pub fn hinges_of(paper: &Paper, f: FaceId, press: DVec3) -> Vec<Hinge> {
     if f as usize >= paper.faces.len() {
         return Vec::new();
     }
+    let mut finder = FlapFinder::new(paper);
     crease_lines(paper)
         .into_iter()
         .filter(|line| line.distance(press) > LINE_TOLERANCE * 10.0)
         .filter_map(|line| {
-            let flap = flap_about(paper, f, &line)?;
+            let flap = finder.flap(paper, f, &line)?;
             let edge = *line
                 .creases
                 .iter()
@@ -349,7 +386,8 @@ impl std::fmt::Display for HingeError {
 /// layers go along (sorted). Each face taken along brings its own flap, and
 /// every such flap must stop at the line.
 pub fn moving_faces(paper: &Paper, f: FaceId, line: &CreaseLine, layers: Layers, upward: bool) -> Result<Vec<FaceId>, HingeError> {
-    let mut moving = flap_about(paper, f, line).ok_or(HingeError::NotAHinge)?;
+    let mut finder = FlapFinder::new(paper);
+    let mut moving = finder.flap(paper, f, line).ok_or(HingeError::NotAHinge)?;
     if layers == Layers::Flap {
         return Ok(moving);
     }
@@ -390,7 +428,7 @@ pub fn moving_faces(paper: &Paper, f: FaceId, line: &CreaseLine, layers: Layers,
             if !in_the_way {
                 continue;
             }
-            let flap = flap_about(paper, g, line).ok_or(HingeError::Held(g))?;
+            let flap = finder.flap(paper, g, line).ok_or(HingeError::Held(g))?;
             for h in flap {
                 if !taken[h as usize] {
                     taken[h as usize] = true;
