@@ -19,6 +19,7 @@ const TOUCH: f64 = 1e-6;
 /// The faces that stay while a flap turns, indexed by their boxes (an
 /// R-tree, `crate::spatial`): made once for a step of the turn, during
 /// which they do not move, and asked about every turning face.
+#[derive(Clone, Debug)]
 pub struct StillFaces {
     faces: Vec<FaceId>,
     boxes: Vec<(DVec3, DVec3)>,
@@ -36,6 +37,7 @@ pub struct StillFaces {
 }
 
 /// Still faces lying in one plane ([`StillFaces`]).
+#[derive(Clone, Debug)]
 struct PlaneGroup {
     /// The plane (unit normal, offset), one member's.
     plane: (DVec3, f64),

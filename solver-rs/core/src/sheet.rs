@@ -150,6 +150,10 @@ struct Rotation {
     /// Whether it stops at contact: a turn by hand (`stop_at_contact`),
     /// not a recorded fold made again (its angle was reached clear once).
     stops: bool,
+    /// The still faces indexed for contact, made at the first step of a
+    /// turn that stops (they do not move while the flap turns: made once,
+    /// not every frame).
+    still_faces: Option<std::sync::Arc<crate::contact::StillFaces>>,
 }
 
 #[derive(Clone, Debug)]
@@ -427,6 +431,7 @@ impl Sheet {
             landing: false,
             contact: None,
             stops: false,
+            still_faces: None,
         });
     }
 
@@ -498,8 +503,19 @@ impl Sheet {
                 rotation.angle = 0.0;
                 rotation.contact = Some(pair);
             } else {
-                // The still faces do not move while the flap turns: indexed once for this step.
-                let still = crate::contact::StillFaces::new(&self.paper, &rotation.still);
+                // The still faces do not move while the flap turns: indexed once, as they lie where it
+                // starts (a still face holding a vertex on the turning side, which does move, is
+                // followed by the contact search itself).
+                let still = match &rotation.still_faces {
+                    Some(still) => still.clone(),
+                    None => {
+                        let mut at_start = self.paper.clone();
+                        at_start.pos.clone_from(&rotation.before);
+                        let still = std::sync::Arc::new(crate::contact::StillFaces::new(&at_start, &rotation.still));
+                        rotation.still_faces = Some(still.clone());
+                        still
+                    }
+                };
                 let turn = crate::contact::first_contact(
                     &self.paper,
                     &rotation.moving,
