@@ -17,8 +17,9 @@ use crate::model::{FaceId, Paper};
 const TOUCH: f64 = 1e-6;
 
 /// The faces that stay while a flap turns, indexed by their boxes (an
-/// R-tree, `crate::spatial`): made once for a step of the turn, during
-/// which they do not move, and asked about every turning face.
+/// R-tree, `crate::spatial`): made once for a turn, during which they do
+/// not move (`Sheet::set_rotation` keeps it), and asked about every turning
+/// face at every step.
 #[derive(Clone, Debug)]
 pub struct StillFaces {
     faces: Vec<FaceId>,
