@@ -55,11 +55,16 @@ const GROUP_FACES: usize = 8;
 
 impl StillFaces {
     pub fn new(paper: &Paper, faces: &[FaceId]) -> Self {
-        let boxes = boxes_of(paper, faces);
+        Self::new_at(paper, &paper.pos, faces)
+    }
+
+    /// [`StillFaces::new`] with the vertices at `pos` (where they lay when a turn began).
+    pub fn new_at(paper: &Paper, pos: &[DVec3], faces: &[FaceId]) -> Self {
+        let boxes = boxes_of(paper, pos, faces);
         let index = crate::spatial::BoxIndex::new(boxes.iter().copied());
         let outlines: Vec<Vec<DVec3>> = faces
             .iter()
-            .map(|&f| paper.faces[f as usize].vertices.iter().map(|&v| paper.pos[v as usize]).collect())
+            .map(|&f| paper.faces[f as usize].vertices.iter().map(|&v| pos[v as usize]).collect())
             .collect();
         let planes: Vec<Option<(DVec3, f64)>> = outlines.iter().map(|o| plane_of(o)).collect();
         // Planes one way round (the larger part of the normal positive), to 10⁻⁹.
@@ -73,7 +78,7 @@ impl StillFaces {
             }
         };
         let key = |(n, d): (DVec3, f64)| [n.x, n.y, n.z, d].map(|x| (x * 1e9).round() as i64);
-        let mut by_plane: std::collections::HashMap<[i64; 4], Vec<u32>> = std::collections::HashMap::new();
+        let mut by_plane: crate::fast_hash::FastMap<[i64; 4], Vec<u32>> = Default::default();
         for (i, plane) in planes.iter().enumerate() {
             if let Some(plane) = plane {
                 by_plane.entry(key(canonical(*plane))).or_default().push(i as u32);
@@ -131,13 +136,13 @@ fn sinusoid_range(c: f64, a: f64, b: f64, from: f64, to: f64) -> (f64, f64) {
 }
 
 /// Each face's box, `TOUCH` larger all round.
-fn boxes_of(paper: &Paper, faces: &[FaceId]) -> Vec<(DVec3, DVec3)> {
+fn boxes_of(paper: &Paper, pos: &[DVec3], faces: &[FaceId]) -> Vec<(DVec3, DVec3)> {
     faces
         .iter()
         .map(|&f| {
             let vertices = &paper.faces[f as usize].vertices;
             vertices.iter().fold((DVec3::INFINITY, DVec3::NEG_INFINITY), |(lo, hi), &v| {
-                let p = paper.pos[v as usize];
+                let p = pos[v as usize];
                 (lo.min(p - TOUCH), hi.max(p + TOUCH))
             })
         })
@@ -151,7 +156,7 @@ fn boxes_of(paper: &Paper, faces: &[FaceId]) -> Vec<(DVec3, DVec3)> {
 /// faces near each turning face are looked at by their boxes' lowest x
 /// (then their place in the list): the order a sweep along x gives.
 pub fn crossing(paper: &Paper, turning: &[FaceId], still: &StillFaces, origin: DVec3, axis: DVec3) -> Option<(FaceId, FaceId)> {
-    let turning_boxes = boxes_of(paper, turning);
+    let turning_boxes = boxes_of(paper, &paper.pos, turning);
     let mut near: Vec<usize> = Vec::new();
     for (k, &m) in turning.iter().enumerate() {
         let (lo, hi) = turning_boxes[k];

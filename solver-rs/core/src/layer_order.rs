@@ -821,25 +821,8 @@ struct Identities<'a> {
 /// Common regions of two faces, with their boxes.
 type Regions = (Vec<Vec<DVec2>>, Vec<(DVec2, DVec2)>);
 
-/// A cheap hasher for keys that are already hashes.
-#[derive(Clone, Copy, Default)]
-struct Mix(u64);
-
-impl std::hash::Hasher for Mix {
-    fn finish(&self) -> u64 {
-        self.0
-    }
-    fn write(&mut self, bytes: &[u8]) {
-        for &b in bytes {
-            self.write_u64(u64::from(b));
-        }
-    }
-    fn write_u64(&mut self, x: u64) {
-        self.0 = (self.0.rotate_left(26) ^ x).wrapping_mul(0x517c_c1b7_2722_0a95);
-    }
-}
-
-type MixMap<K, V> = std::collections::HashMap<K, V, std::hash::BuildHasherDefault<Mix>>;
+/// The memo's maps: keys that are already hashes, in `crate::fast_hash`'s map.
+type MixMap<K, V> = crate::fast_hash::FastMap<K, V>;
 
 /// A face's key in the memo: a hash of its loop's coordinates, bit for bit.
 fn loop_key(points: &[DVec2]) -> u64 {

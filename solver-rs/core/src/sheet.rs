@@ -153,7 +153,7 @@ struct Rotation {
     /// The still faces indexed for contact, made at the first step of a
     /// turn that stops (they do not move while the flap turns: made once,
     /// not every frame).
-    still_faces: Option<std::sync::Arc<crate::contact::StillFaces>>,
+    still_faces: Option<crate::contact::StillFaces>,
 }
 
 #[derive(Clone, Debug)]
@@ -506,20 +506,13 @@ impl Sheet {
                 // The still faces do not move while the flap turns: indexed once, as they lie where it
                 // starts (a still face holding a vertex on the turning side, which does move, is
                 // followed by the contact search itself).
-                let still = match &rotation.still_faces {
-                    Some(still) => still.clone(),
-                    None => {
-                        let mut at_start = self.paper.clone();
-                        at_start.pos.clone_from(&rotation.before);
-                        let still = std::sync::Arc::new(crate::contact::StillFaces::new(&at_start, &rotation.still));
-                        rotation.still_faces = Some(still.clone());
-                        still
-                    }
-                };
+                let still = rotation
+                    .still_faces
+                    .get_or_insert_with(|| crate::contact::StillFaces::new_at(&self.paper, &rotation.before, &rotation.still));
                 let turn = crate::contact::first_contact(
                     &self.paper,
                     &rotation.moving,
-                    &still,
+                    still,
                     (rotation.origin, rotation.axis),
                     &rotation.before,
                     &rotation.turns,
