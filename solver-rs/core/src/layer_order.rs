@@ -256,6 +256,24 @@ impl LayerOrder {
 struct Piece {
     points: Vec<DVec2>,
     border: Vec<bool>,
+    /// The piece eroded by the tolerance (its box clipped by its own
+    /// half-planes, [`Clipper::clip_by`]), and that polygon's box: worked
+    /// out once, not once per pair it is tested against. Empty when the
+    /// erosion leaves nothing.
+    eroded: Vec<DVec2>,
+    eroded_box: (DVec2, DVec2),
+}
+
+impl Piece {
+    fn new(points: Vec<DVec2>, border: Vec<bool>, tol: f64, clipper: &mut Clipper) -> Self {
+        let mut piece = Piece { points, border, eroded: Vec::new(), eroded_box: (DVec2::INFINITY, DVec2::NEG_INFINITY) };
+        clipper.start(&piece, tol);
+        if clipper.clip_by(&piece, tol) {
+            piece.eroded = clipper.a.clone();
+            piece.eroded_box = bounds(&piece.eroded);
+        }
+        piece
+    }
 }
 
 fn signed_area(points: &[DVec2]) -> f64 {
@@ -338,6 +356,7 @@ fn normalised_loop(polygon: &[DVec2], tol: f64) -> Vec<DVec2> {
 /// A counter-clockwise loop cut into convex pieces: itself when convex,
 /// else triangles by ear clipping.
 fn convex_pieces(points: &[DVec2], tol: f64) -> Vec<Piece> {
+    let clipper = &mut Clipper::default();
     let n = points.len();
     if n < 3 {
         return Vec::new();
@@ -348,7 +367,7 @@ fn convex_pieces(points: &[DVec2], tol: f64) -> Vec<Piece> {
         turn(a, b, c) >= -tol * (b - a).length().max((c - b).length())
     });
     if convex {
-        return vec![Piece { points: points.to_vec(), border: vec![true; n] }];
+        return vec![Piece::new(points.to_vec(), vec![true; n], tol, clipper)];
     }
     let mut ring: Vec<usize> = (0..n).collect();
     let mut triangles: Vec<[DVec2; 3]> = Vec::new();
@@ -399,7 +418,7 @@ fn convex_pieces(points: &[DVec2], tol: f64) -> Vec<Piece> {
     triangles
         .into_iter()
         .filter(|t| signed_area(t) > tol * tol)
-        .map(|t| Piece { border: (0..3).map(|i| on_border(t[i], t[(i + 1) % 3])).collect(), points: t.to_vec() })
+        .map(|t| Piece::new(t.to_vec(), (0..3).map(|i| on_border(t[i], t[(i + 1) % 3])).collect(), tol, clipper))
         .collect()
 }
 
@@ -474,6 +493,19 @@ impl Clipper {
     fn has_area(&self, tol: f64) -> bool {
         self.a.len() >= 3 && signed_area(&self.a) > tol * tol
     }
+
+    /// Whether the eroded pieces `p` and `q` have a common region (left in
+    /// `self.a`): `p`'s eroded polygon clipped by `q`'s half-planes. The
+    /// same polygon as clipping `p`'s box by both pieces' half-planes.
+    fn meet(&mut self, p: &Piece, q: &Piece, tol: f64) -> bool {
+        let ((plo, phi), (qlo, qhi)) = (p.eroded_box, q.eroded_box);
+        if p.eroded.is_empty() || q.eroded.is_empty() || plo.x > qhi.x || qlo.x > phi.x || plo.y > qhi.y || qlo.y > phi.y {
+            return false;
+        }
+        self.a.clear();
+        self.a.extend_from_slice(&p.eroded);
+        self.clip_by(q, tol) && self.has_area(tol)
+    }
 }
 
 fn bounds(points: &[DVec2]) -> (DVec2, DVec2) {
@@ -487,13 +519,17 @@ fn common_regions(pf: &[Piece], pg: &[Piece], tol: f64, clipper: &mut Clipper) -
     let mut regions = Vec::new();
     for p in pf {
         for q in pg {
-            clipper.start(p, tol);
-            if clipper.clip_by(p, tol) && clipper.clip_by(q, tol) && clipper.has_area(tol) {
+            if clipper.meet(p, q, tol) {
                 regions.push(clipper.a.clone());
             }
         }
     }
     regions
+}
+
+/// Whether [`common_regions`] has any: stops at the first.
+fn have_common_region(pf: &[Piece], pg: &[Piece], tol: f64, clipper: &mut Clipper) -> bool {
+    pf.iter().any(|p| pg.iter().any(|q| clipper.meet(p, q, tol)))
 }
 
 /// Does one of `regions` (eroded common regions, with their boxes) reach
@@ -904,27 +940,100 @@ impl LayerProblem {
         // with a cache or without).
         let canonical = |f: usize, g: usize| if (keys[f], f) <= (keys[g], g) { (f, g) } else { (g, f) };
 
-        // Stage 2: overlapping pairs, by a sweep over the boxes' low x.
+        // Stage 2: overlapping pairs, by a sweep over the boxes' low x — of
+        // shapes: faces lying exactly over one another (one loop: the layers
+        // of a flap folded together) are one shape, tested once for all of
+        // its faces, and every pair of its faces overlaps as the shape does
+        // with itself.
         let mut clipper = Clipper::default();
-        let mut by_low_x: Vec<usize> = (0..face_count).filter(|&f| !pieces[f].is_empty()).collect();
-        by_low_x.sort_by(|&a, &b| boxes[a].0.x.total_cmp(&boxes[b].0.x).then(a.cmp(&b)));
+        let mut shape_members: Vec<Vec<usize>> = Vec::new();
+        {
+            let mut shapes_of_key: MixMap<u64, Vec<u32>> = MixMap::default();
+            for f in (0..face_count).filter(|&f| !pieces[f].is_empty()) {
+                let shapes = shapes_of_key.entry(keys[f]).or_default();
+                // One key is one loop but for a collision of the hash: compared.
+                match shapes.iter().find(|&&s| loops[shape_members[s as usize][0]] == loops[f]) {
+                    Some(&s) => shape_members[s as usize].push(f),
+                    None => {
+                        shapes.push(shape_members.len() as u32);
+                        shape_members.push(vec![f]);
+                    }
+                }
+            }
+        }
+        let mut by_low_x: Vec<usize> = (0..shape_members.len()).collect();
+        let first = |s: usize| shape_members[s][0];
+        by_low_x.sort_by(|&a, &b| boxes[first(a)].0.x.total_cmp(&boxes[first(b)].0.x).then(first(a).cmp(&first(b))));
         let mut pairs: Vec<(u32, u32)> = Vec::new();
         let budget = def.max_pairs.unwrap_or(usize::MAX);
         let mut candidates = 0usize;
-        for (k, &f) in by_low_x.iter().enumerate() {
-            let (flo, fhi) = boxes[f];
-            for &g in &by_low_x[k + 1..] {
-                let (glo, ghi) = boxes[g];
-                if glo.x >= fhi.x - tol {
-                    break;
+        // Whether faces f and g (of two shapes, or two of one shape) overlap:
+        // from the memo when it knows, else from their pieces.
+        let mut overlap_of = |f: usize, g: usize, learnt: &mut LayerCache, clipper: &mut Clipper| -> bool {
+            let (a, b) = canonical(f, g);
+            match (cache.as_deref_mut(), identities) {
+                (None, _) => have_common_region(&pieces[a], &pieces[b], tol, clipper),
+                (Some(cache), Some(Identities { now, was })) => {
+                    let (wa, wb) = (was[a], was[b]);
+                    // Two faces as they were (not moved, or moved together) overlap as they did;
+                    // pieces cut from faces that did not overlap do not either (a piece lies within
+                    // its face), nor do two pieces of one face (side by side).
+                    let known = if wa.group != wb.group {
+                        None
+                    } else if wa.whole && wb.whole {
+                        cache.overlaps_by_identity.get(&ordered(wa.id, wb.id)).copied()
+                    } else if wa.id == wb.id {
+                        Some(false)
+                    } else {
+                        cache.overlaps_by_identity.get(&ordered(wa.id, wb.id)).copied().filter(|&overlap| !overlap)
+                    };
+                    let overlap = match known {
+                        Some(known) => {
+                            learnt.hits += 1;
+                            known
+                        }
+                        None => {
+                            learnt.misses += 1;
+                            have_common_region(&pieces[a], &pieces[b], tol, clipper)
+                        }
+                    };
+                    learnt.overlaps_by_identity.insert(ordered(now[a], now[b]), overlap);
+                    overlap
                 }
-                if glo.y >= fhi.y - tol || flo.y >= ghi.y - tol {
+                (Some(cache), None) => {
+                    let key = (keys[a], keys[b]);
+                    let overlap = match cache.overlaps.get(&key) {
+                        Some(&known) => {
+                            learnt.hits += 1;
+                            known
+                        }
+                        None => {
+                            learnt.misses += 1;
+                            have_common_region(&pieces[a], &pieces[b], tol, clipper)
+                        }
+                    };
+                    learnt.overlaps.insert(key, overlap);
+                    overlap
+                }
+            }
+        };
+        for (k, &s) in by_low_x.iter().enumerate() {
+            let members = &shape_members[s];
+            let (flo, fhi) = boxes[members[0]];
+            let thin = |lo: DVec2, hi: DVec2| lo.x >= fhi.x - tol || lo.y >= fhi.y - tol || flo.y >= hi.y - tol;
+            // The shape's own faces (over one another), then the shapes after it whose boxes meet its box.
+            let own = members.len() > 1 && !thin(flo, fhi);
+            let others = by_low_x[k + 1..].iter().take_while(|&&t| boxes[first(t)].0.x < fhi.x - tol);
+            for t in own.then_some(s).into_iter().chain(others.copied()) {
+                let (glo, ghi) = boxes[first(t)];
+                if t != s && (glo.y >= fhi.y - tol || flo.y >= ghi.y - tol) {
                     continue;
                 }
-                candidates += 1;
+                let others = &shape_members[t];
+                candidates += if t == s { members.len() * (members.len() - 1) / 2 } else { members.len() * others.len() };
                 if candidates > budget {
                     // Too large to work out: nothing learnt, the memo left as it was.
-                    let empty = LayerProblem {
+                    return LayerProblem {
                         pairs: Vec::new(),
                         neighbours: Vec::new(),
                         constraints: Vec::new(),
@@ -935,56 +1044,15 @@ impl LayerProblem {
                         max_guesses: def.max_guesses,
                         too_large: Some((candidates, budget)),
                     };
-                    return empty;
                 }
-                let (a, b) = canonical(f, g);
-                let overlap = match (cache.as_deref_mut(), identities) {
-                    (None, _) => !common_regions(&pieces[a], &pieces[b], tol, &mut clipper).is_empty(),
-                    (Some(cache), Some(Identities { now, was })) => {
-                        let (wa, wb) = (was[a], was[b]);
-                        // Two faces as they were (not moved, or moved together) overlap as they did;
-                        // pieces cut from faces that did not overlap do not either (a piece lies within
-                        // its face), nor do two pieces of one face (side by side).
-                        let known = if wa.group != wb.group {
-                            None
-                        } else if wa.whole && wb.whole {
-                            cache.overlaps_by_identity.get(&ordered(wa.id, wb.id)).copied()
-                        } else if wa.id == wb.id {
-                            Some(false)
-                        } else {
-                            cache.overlaps_by_identity.get(&ordered(wa.id, wb.id)).copied().filter(|&overlap| !overlap)
-                        };
-                        let overlap = match known {
-                            Some(known) => {
-                                learnt.hits += 1;
-                                known
-                            }
-                            None => {
-                                learnt.misses += 1;
-                                !common_regions(&pieces[a], &pieces[b], tol, &mut clipper).is_empty()
-                            }
-                        };
-                        learnt.overlaps_by_identity.insert(ordered(now[a], now[b]), overlap);
-                        overlap
-                    }
-                    (Some(cache), None) => {
-                        let key = (keys[a], keys[b]);
-                        let overlap = match cache.overlaps.get(&key) {
-                            Some(&known) => {
-                                learnt.hits += 1;
-                                known
-                            }
-                            None => {
-                                learnt.misses += 1;
-                                !common_regions(&pieces[a], &pieces[b], tol, &mut clipper).is_empty()
-                            }
-                        };
-                        learnt.overlaps.insert(key, overlap);
-                        overlap
-                    }
-                };
+                let overlap = overlap_of(members[0], others[if t == s { 1 } else { 0 }], &mut learnt, &mut clipper);
                 if overlap {
-                    pairs.push((f.min(g) as u32, f.max(g) as u32));
+                    for (i, &f) in members.iter().enumerate() {
+                        let from = if t == s { i + 1 } else { 0 };
+                        for &g in &others[from..] {
+                            pairs.push((f.min(g) as u32, f.max(g) as u32));
+                        }
+                    }
                 }
             }
         }

@@ -222,3 +222,48 @@ fn flat_folder_s_corpus_has_the_published_number_of_orders() {
     }
     assert_eq!(checked, FAST_PATTERNS.len());
 }
+
+proptest::proptest! {
+    #![proptest_config(proptest::prelude::ProptestConfig { cases: 64, ..Default::default() })]
+    /// Faces lying exactly over one another (the layers of a flap folded
+    /// together) are tested once for them all (one shape): the overlapping
+    /// pairs of a state are still exactly those of each two faces alone.
+    #[test]
+    fn the_pairs_of_a_stack_are_those_of_each_two_faces_alone(
+        shapes in proptest::collection::vec((0u8..8, 0u8..8, 1u8..5, 1u8..5, 1usize..4, proptest::bool::ANY, proptest::bool::ANY), 1..10)
+    ) {
+        let mut polygons: Vec<Vec<DVec2>> = Vec::new();
+        for (x, y, w, h, copies, triangle, reversed) in shapes {
+            let (x0, y0) = (f64::from(x) / 8.0, f64::from(y) / 8.0);
+            let (x1, y1) = (x0 + f64::from(w) / 8.0, y0 + f64::from(h) / 8.0);
+            let mut polygon = rect(x0, y0, x1, y1);
+            if triangle {
+                polygon.remove(2);
+            }
+            for copy in 0..copies {
+                let mut p = polygon.clone();
+                if reversed && copy % 2 == 1 {
+                    p.reverse();
+                }
+                polygons.push(p);
+            }
+        }
+        let def = LayerDef { scale: Some(1.0), ..LayerDef::default() };
+        let faces = polygons.len();
+        let state = FlatState { flipped: vec![false; faces], polygons, hinges: Vec::new() };
+        let problem = LayerProblem::new(&state, &def);
+        let mut alone = Vec::new();
+        for f in 0..faces {
+            for g in f + 1..faces {
+                // The second loop started at its next corner: never one shape with the first.
+                let mut other = state.polygons[g].clone();
+                other.rotate_left(1);
+                let two = FlatState { polygons: vec![state.polygons[f].clone(), other], flipped: vec![false; 2], hinges: Vec::new() };
+                if !LayerProblem::new(&two, &def).pairs.is_empty() {
+                    alone.push((f as u32, g as u32));
+                }
+            }
+        }
+        proptest::prop_assert_eq!(problem.pairs, alone);
+    }
+}
