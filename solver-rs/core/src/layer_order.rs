@@ -1105,9 +1105,10 @@ impl LayerProblem {
         }
         // The faces x that overlap both f and g, with the variables of (f, x)
         // and (g, x): a merge of the two sorted neighbour lists.
-        let common = |f: usize, g: usize| -> Vec<(u32, u32, u32)> {
+        let common_into = |f: usize, g: usize, out: &mut Vec<(u32, u32, u32)>| {
+            out.clear();
             let (a, b) = (&neighbours[f], &neighbours[g]);
-            let (mut i, mut j, mut out) = (0, 0, Vec::new());
+            let (mut i, mut j) = (0, 0);
             while i < a.len() && j < b.len() {
                 match a[i].0.cmp(&b[j].0) {
                     std::cmp::Ordering::Less => i += 1,
@@ -1119,6 +1120,10 @@ impl LayerProblem {
                     }
                 }
             }
+        };
+        let common = |f: usize, g: usize| -> Vec<(u32, u32, u32)> {
+            let mut out = Vec::new();
+            common_into(f, g, &mut out);
             out
         };
         // The literal "x above y" of their variable v.
@@ -1127,11 +1132,32 @@ impl LayerProblem {
         // A hinge through a face's interior: that face is above both of the
         // hinge's faces or below both (taco-tortilla when the hinge is folded,
         // tortilla-tortilla when flat).
+        // A segment crosses a face as it crosses the face's shape: worked out
+        // once per segment (the layers of a fold share theirs) and shape.
+        let mut shape_of = vec![u32::MAX; face_count];
+        for (s, members) in shape_members.iter().enumerate() {
+            for &f in members {
+                shape_of[f] = s as u32;
+            }
+        }
+        let mut segments: MixMap<[u64; 4], u64> = MixMap::default();
+        let segment_of: Vec<u64> = hinges
+            .iter()
+            .map(|(_, h)| {
+                let next = segments.len() as u64;
+                *segments.entry([h.a.x.to_bits(), h.a.y.to_bits(), h.b.x.to_bits(), h.b.y.to_bits()]).or_insert(next)
+            })
+            .collect();
+        let mut crossings: MixMap<u64, bool> = MixMap::default();
+        let mut shared: Vec<(u32, u32, u32)> = Vec::new();
         for (k, (_, h)) in hinges.iter().enumerate() {
             let taco = sides[k].0 == sides[k].1;
-            for (x, fx, gx) in common(h.f, h.g) {
+            common_into(h.f, h.g, &mut shared);
+            for &(x, fx, gx) in &shared {
                 let x = x as usize;
-                if crosses_interior(h.a, h.b, &pieces[x], tol)
+                let crosses =
+                    *crossings.entry(segment_of[k] << 32 | u64::from(shape_of[x])).or_insert_with(|| crosses_interior(h.a, h.b, &pieces[x], tol));
+                if crosses
                     && push(Kind::Equal, &[literal(h.f, x, fx), literal(h.g, x, gx)])
                 {
                     if taco {
@@ -1143,23 +1169,77 @@ impl LayerProblem {
             }
         }
 
-        // Two hinges along one segment. Candidates: the hinges of the faces
-        // that overlap the first hinge's faces (a face on either side of the
-        // shared segment overlaps one of them).
-        let mut seen_with = vec![u32::MAX; hinges.len()];
-        for (k1, (_, h1)) in hinges.iter().enumerate() {
-            let mut candidates: Vec<u32> = Vec::new();
-            for &face in &[h1.f, h1.g] {
-                for &(x, _) in neighbours[face].iter() {
-                    candidates.extend(face_hinges[x as usize].iter().copied().filter(|&k2| k2 as usize > k1));
+        // Two hinges along one segment. Candidates: the segments (hinges of
+        // the layers of one fold share theirs) whose boxes meet, by a sweep,
+        // then on one line; their pairs of hinges are looked at in the order
+        // the hinges of the faces that overlap the first hinge's faces list
+        // them (a face on either side of the shared segment overlaps one of
+        // them) — the constraints' order, which the search follows.
+        let mut segment_members: Vec<Vec<u32>> = vec![Vec::new(); segments.len()];
+        for (k, &segment) in segment_of.iter().enumerate() {
+            segment_members[segment as usize].push(k as u32);
+        }
+        let segment_box = |segment: usize| {
+            let h = hinges[segment_members[segment][0] as usize].1;
+            (h.a.min(h.b) - 2.0 * tol, h.a.max(h.b) + 2.0 * tol)
+        };
+        let mut by_low_x: Vec<usize> = (0..segment_members.len()).collect();
+        by_low_x.sort_by(|&a, &b| segment_box(a).0.x.total_cmp(&segment_box(b).0.x).then(a.cmp(&b)));
+        // Where the first hinge's faces' neighbours list the second: (which face, the neighbour, its place among the neighbour's hinges).
+        let rank = |k1: usize, k2: usize| -> Option<u64> {
+            let (h1, h2) = (hinges[k1].1, hinges[k2].1);
+            let mut best: Option<u64> = None;
+            for (which, face) in [h1.f, h1.g].into_iter().enumerate() {
+                for x in [h2.f, h2.g] {
+                    if x != face && var_of(face, x).is_some() {
+                        let place = face_hinges[x].binary_search(&(k2 as u32)).expect("a hinge of its face") as u64;
+                        let key = (which as u64) << 62 | (x as u64) << 31 | place;
+                        best = Some(best.map_or(key, |b| b.min(key)));
+                    }
                 }
             }
-            for k2 in candidates {
-                let k2 = k2 as usize;
-                if seen_with[k2] == k1 as u32 {
-                    continue;
+            best
+        };
+        let mut along: Vec<(u32, u64, u32)> = Vec::new();
+        let pair_up = |one: usize, other: usize, along: &mut Vec<(u32, u64, u32)>| {
+            let (r1, r2) = (hinges[segment_members[one][0] as usize].1, hinges[segment_members[other][0] as usize].1);
+            let forwards = collinear_overlap(r1.a, r1.b, r2.a, r2.b, tol);
+            let backwards = if one == other { forwards } else { collinear_overlap(r2.a, r2.b, r1.a, r1.b, tol) };
+            if !forwards && !backwards {
+                return;
+            }
+            for &k1 in &segment_members[one] {
+                for &k2 in &segment_members[other] {
+                    if one == other && k2 <= k1 {
+                        continue;
+                    }
+                    let (k1, k2, on_line) = if k1 < k2 { (k1, k2, forwards) } else { (k2, k1, backwards) };
+                    if let Some(rank) = on_line.then(|| rank(k1 as usize, k2 as usize)).flatten() {
+                        along.push((k1, rank, k2));
+                    }
                 }
-                seen_with[k2] = k1 as u32;
+            }
+        };
+        for (i, &one) in by_low_x.iter().enumerate() {
+            let (lo, hi) = segment_box(one);
+            if segment_members[one].len() > 1 {
+                pair_up(one, one, &mut along);
+            }
+            for &other in &by_low_x[i + 1..] {
+                let (olo, ohi) = segment_box(other);
+                if olo.x > hi.x {
+                    break;
+                }
+                if olo.y <= hi.y && lo.y <= ohi.y {
+                    pair_up(one, other, &mut along);
+                }
+            }
+        }
+        along.sort_unstable();
+        for &(k1, _, k2) in &along {
+            let (k1, k2) = (k1 as usize, k2 as usize);
+            let h1 = hinges[k1].1;
+            {
                 let h2 = hinges[k2].1;
                 let faces = [h1.f, h1.g, h2.f, h2.g];
                 if (0..4).any(|i| (0..i).any(|j| faces[i] == faces[j])) {
