@@ -291,7 +291,6 @@ fn distance_to_segment(p: DVec2, a: DVec2, b: DVec2) -> f64 {
 /// vertex share it exactly and a face's corner on a hinge's end is on it.
 /// A grid of cells `tol` wide finds the neighbours.
 fn snap_points(state: &FlatState, tol: f64) -> FlatState {
-    use std::collections::HashMap;
     let mut points: Vec<DVec2> = state.polygons.iter().flatten().copied().collect();
     for h in &state.hinges {
         points.push(h.a);
@@ -300,14 +299,22 @@ fn snap_points(state: &FlatState, tol: f64) -> FlatState {
     let mut order: Vec<usize> = (0..points.len()).collect();
     order.sort_by(|&i, &j| points[i].x.total_cmp(&points[j].x).then(points[i].y.total_cmp(&points[j].y)));
     let cell_of = |p: DVec2| ((p.x / tol).floor() as i64, (p.y / tol).floor() as i64);
-    let mut representatives: HashMap<(i64, i64), Vec<DVec2>> = HashMap::new();
+    let mut representatives: MixMap<(i64, i64), Vec<DVec2>> = MixMap::default();
     let mut snapped = points.clone();
     if tol > 0.0 && tol.is_finite() {
+        let mut previous: Option<usize> = None;
         for &i in &order {
             let p = points[i];
             if !p.is_finite() {
                 continue;
             }
+            // A point met again (a vertex of several faces, or of layers over one
+            // another) goes where it went the first time: nothing since was nearer.
+            if let Some(j) = previous.filter(|&j| points[j] == p) {
+                snapped[i] = snapped[j];
+                continue;
+            }
+            previous = Some(i);
             let (cx, cy) = cell_of(p);
             let mut found: Option<DVec2> = None;
             'cells: for dx in -1..=1 {
@@ -1140,23 +1147,31 @@ impl LayerProblem {
                 shape_of[f] = s as u32;
             }
         }
-        let mut segments: MixMap<[u64; 4], u64> = MixMap::default();
-        let segment_of: Vec<u64> = hinges
+        let mut segments: MixMap<[u64; 4], u32> = MixMap::default();
+        let segment_of: Vec<u32> = hinges
             .iter()
             .map(|(_, h)| {
-                let next = segments.len() as u64;
+                let next = segments.len() as u32;
                 *segments.entry([h.a.x.to_bits(), h.a.y.to_bits(), h.b.x.to_bits(), h.b.y.to_bits()]).or_insert(next)
             })
             .collect();
-        let mut crossings: MixMap<u64, bool> = MixMap::default();
+        // Per segment, the shapes it was tested against (few: a segment's faces' neighbours).
+        let mut crossings: Vec<Vec<(u32, bool)>> = vec![Vec::new(); segments.len()];
         let mut shared: Vec<(u32, u32, u32)> = Vec::new();
         for (k, (_, h)) in hinges.iter().enumerate() {
             let taco = sides[k].0 == sides[k].1;
             common_into(h.f, h.g, &mut shared);
             for &(x, fx, gx) in &shared {
                 let x = x as usize;
-                let crosses =
-                    *crossings.entry(segment_of[k] << 32 | u64::from(shape_of[x])).or_insert_with(|| crosses_interior(h.a, h.b, &pieces[x], tol));
+                let tested = &mut crossings[segment_of[k] as usize];
+                let crosses = match tested.iter().find(|&&(shape, _)| shape == shape_of[x]) {
+                    Some(&(_, crosses)) => crosses,
+                    None => {
+                        let crosses = crosses_interior(h.a, h.b, &pieces[x], tol);
+                        tested.push((shape_of[x], crosses));
+                        crosses
+                    }
+                };
                 if crosses
                     && push(Kind::Equal, &[literal(h.f, x, fx), literal(h.g, x, gx)])
                 {
@@ -1179,12 +1194,16 @@ impl LayerProblem {
         for (k, &segment) in segment_of.iter().enumerate() {
             segment_members[segment as usize].push(k as u32);
         }
-        let segment_box = |segment: usize| {
-            let h = hinges[segment_members[segment][0] as usize].1;
-            (h.a.min(h.b) - 2.0 * tol, h.a.max(h.b) + 2.0 * tol)
-        };
-        let mut by_low_x: Vec<usize> = (0..segment_members.len()).collect();
-        by_low_x.sort_by(|&a, &b| segment_box(a).0.x.total_cmp(&segment_box(b).0.x).then(a.cmp(&b)));
+        // Each segment's box (grown by twice the tolerance), by low x.
+        let mut by_low_x: Vec<(DVec2, DVec2, usize)> = segment_members
+            .iter()
+            .enumerate()
+            .map(|(segment, members)| {
+                let h = hinges[members[0] as usize].1;
+                (h.a.min(h.b) - 2.0 * tol, h.a.max(h.b) + 2.0 * tol, segment)
+            })
+            .collect();
+        by_low_x.sort_by(|a, b| a.0.x.total_cmp(&b.0.x).then(a.2.cmp(&b.2)));
         // Where the first hinge's faces' neighbours list the second: (which face, the neighbour, its place among the neighbour's hinges).
         let rank = |k1: usize, k2: usize| -> Option<u64> {
             let (h1, h2) = (hinges[k1].1, hinges[k2].1);
@@ -1220,13 +1239,11 @@ impl LayerProblem {
                 }
             }
         };
-        for (i, &one) in by_low_x.iter().enumerate() {
-            let (lo, hi) = segment_box(one);
+        for (i, &(lo, hi, one)) in by_low_x.iter().enumerate() {
             if segment_members[one].len() > 1 {
                 pair_up(one, one, &mut along);
             }
-            for &other in &by_low_x[i + 1..] {
-                let (olo, ohi) = segment_box(other);
+            for &(olo, ohi, other) in &by_low_x[i + 1..] {
                 if olo.x > hi.x {
                     break;
                 }
