@@ -11,6 +11,7 @@
 use glam::DVec3;
 
 use crate::model::{FaceId, Paper};
+use crate::plain::MinMax;
 
 /// Distances below this (world units) count as touching, not crossing:
 /// above the springs' noise on a rigid turn (some 1e-9), far below a layer.
@@ -94,8 +95,8 @@ impl StillFaces {
                 for &i in &members {
                     in_group[i as usize] = true;
                     let (n, d) = canonical(planes[i as usize].expect("grouped by its plane"));
-                    normal_spread = normal_spread.max((n - plane.0).length());
-                    offset_spread = offset_spread.max((d - plane.1).abs());
+                    normal_spread = normal_spread.most((n - plane.0).length());
+                    offset_spread = offset_spread.most((d - plane.1).abs());
                 }
                 let index = crate::spatial::BoxIndex::new(members.iter().map(|&i| boxes[i as usize]));
                 PlaneGroup { plane, normal_spread, offset_spread, members, index }
@@ -120,16 +121,16 @@ fn plane_of(points: &[DVec3]) -> Option<(DVec3, f64)> {
 
 /// The least and greatest of `c + a cos θ + b sin θ` for θ between `from` and `to`.
 fn sinusoid_range(c: f64, a: f64, b: f64, from: f64, to: f64) -> (f64, f64) {
-    let (lo, hi) = (from.min(to), from.max(to));
+    let (lo, hi) = (from.least(to), from.most(to));
     let value = |t: f64| c + a * t.cos() + b * t.sin();
-    let mut range = (value(lo).min(value(hi)), value(lo).max(value(hi)));
+    let mut range = (value(lo).least(value(hi)), value(lo).most(value(hi)));
     // Where it turns: θ = atan2(b, a) + kπ.
     let turn = b.atan2(a);
     let pi = std::f64::consts::PI;
     let mut t = turn + ((lo - turn) / pi).ceil() * pi;
     while t <= hi {
         let v = value(t);
-        range = (range.0.min(v), range.1.max(v));
+        range = (range.0.least(v), range.1.most(v));
         t += pi;
     }
     range
@@ -143,7 +144,7 @@ fn boxes_of(paper: &Paper, pos: &[DVec3], faces: &[FaceId]) -> Vec<(DVec3, DVec3
             let vertices = &paper.faces[f as usize].vertices;
             vertices.iter().fold((DVec3::INFINITY, DVec3::NEG_INFINITY), |(lo, hi), &v| {
                 let p = pos[v as usize];
-                (lo.min(p - TOUCH), hi.max(p + TOUCH))
+                (lo.least(p - TOUCH), hi.most(p + TOUCH))
             })
         })
         .collect()
@@ -219,7 +220,7 @@ pub fn first_contact(
             .iter()
             .filter(|&&v| turns[v as usize])
             .map(|&v| (before[v as usize] - origin).reject_from_normalized(axis).length())
-            .fold(0.0, f64::max)
+            .fold(0.0, f64::most)
     };
     let radius: Vec<f64> = turning.iter().map(|&f| radius_of(f)).collect();
     // Still faces holding a vertex that turns off the axis: where they are
@@ -240,7 +241,7 @@ pub fn first_contact(
         let (lo, hi) = outline(a)
             .into_iter()
             .chain(outline(b))
-            .fold((DVec3::INFINITY, DVec3::NEG_INFINITY), |(lo, hi), p| (lo.min(p), hi.max(p)));
+            .fold((DVec3::INFINITY, DVec3::NEG_INFINITY), |(lo, hi), p| (lo.least(p), hi.most(p)));
         (lo - grow, hi + grow)
     };
     // The first pair crossing at `angle` among `pairs` (sorted as `crossing` looks at them).
@@ -285,7 +286,7 @@ pub fn first_contact(
             .iter()
             .flat_map(|&m| paper.faces[m as usize].vertices.iter())
             .map(|&v| before[v as usize].length())
-            .fold(0.0, f64::max);
+            .fold(0.0, f64::most);
     // Whether turning face m reaches through a group's plane on a stretch
     // as any member's plane would see it: the test loosened by how far
     // the members' planes stray from it (a group whose members stray by
@@ -418,7 +419,7 @@ fn reach_through(p: &[DVec3], q: &[DVec3], touch: f64) -> Option<PlanesMeet> {
             let (sa, sb) = (side[k], side[(k + 1) % pts.len()]);
             let mut take = |x: DVec3| {
                 let t = direction.dot(x);
-                range = (range.0.min(t), range.1.max(t));
+                range = (range.0.least(t), range.1.most(t));
             };
             if sa.abs() <= touch {
                 take(a);
@@ -430,7 +431,7 @@ fn reach_through(p: &[DVec3], q: &[DVec3], touch: f64) -> Option<PlanesMeet> {
         (range.0 <= range.1).then_some(range)
     };
     let (a, b) = (span(p, ng, dg)?, span(q, nf, df)?);
-    let (from, to) = (a.0.max(b.0), a.1.min(b.1));
+    let (from, to) = (a.0.most(b.0), a.1.least(b.1));
     (to - from > touch).then_some(PlanesMeet { nf, df, ng, dg, direction, from, to })
 }
 

@@ -16,6 +16,7 @@ use glam::DVec3;
 
 use crate::model::{distance_to_segment, EdgeId, FaceId, Paper, NO_FACE, SEGMENT_TOLERANCE};
 use glam::DVec2;
+use crate::plain::MinMax;
 
 /// Creases lie on one line when both ends are this near it (world units):
 /// the spring noise of a settled model is far below, the narrowest flap far above.
@@ -151,7 +152,7 @@ pub fn crease_lines(paper: &Paper) -> Vec<CreaseLine> {
                 let edge = &paper.edges[creases[i] as usize];
                 for v in [edge.a, edge.b] {
                     let t = (paper.pos[v as usize] - point).dot(direction);
-                    extent = (extent.0.min(t), extent.1.max(t));
+                    extent = (extent.0.least(t), extent.1.most(t));
                 }
             }
             CreaseLine { point, direction, creases: members.iter().map(|&i| creases[i]).collect(), extent }

@@ -47,6 +47,7 @@ use std::sync::OnceLock;
 use glam::DVec2;
 
 use crate::model::Paper;
+use crate::plain::MinMax;
 
 /// A flat folded state seen from +z.
 #[derive(Clone, Debug, Default, PartialEq)]
@@ -371,7 +372,7 @@ fn convex_pieces(points: &[DVec2], tol: f64) -> Vec<Piece> {
     let turn = |a: DVec2, b: DVec2, c: DVec2| (b - a).perp_dot(c - b);
     let convex = (0..n).all(|i| {
         let (a, b, c) = (points[i], points[(i + 1) % n], points[(i + 2) % n]);
-        turn(a, b, c) >= -tol * (b - a).length().max((c - b).length())
+        turn(a, b, c) >= -tol * (b - a).length().most((c - b).length())
     });
     if convex {
         return vec![Piece::new(points.to_vec(), vec![true; n], tol, clipper)];
@@ -516,7 +517,7 @@ impl Clipper {
 }
 
 fn bounds(points: &[DVec2]) -> (DVec2, DVec2) {
-    points.iter().fold((DVec2::INFINITY, DVec2::NEG_INFINITY), |(lo, hi), &p| (lo.min(p), hi.max(p)))
+    points.iter().fold((DVec2::INFINITY, DVec2::NEG_INFINITY), |(lo, hi), &p| (lo.least(p), hi.most(p)))
 }
 
 /// The common regions of two faces, eroded by the tolerance: one convex
@@ -580,9 +581,9 @@ fn crosses_interior(a: DVec2, b: DVec2, pieces: &[Piece], tol: f64) -> bool {
                 return false;
             }
             if sa < 0.0 {
-                t0 = t0.max(sa / (sa - sb));
+                t0 = t0.most(sa / (sa - sb));
             } else if sb < 0.0 {
-                t1 = t1.min(sa / (sa - sb));
+                t1 = t1.least(sa / (sa - sb));
             }
         }
         (t1 - t0) * length > tol
@@ -601,8 +602,8 @@ fn collinear_overlap(a: DVec2, b: DVec2, c: DVec2, d: DVec2, tol: f64) -> bool {
         return false;
     }
     let along = |p: DVec2| direction.dot(p - a) / length;
-    let (lo, hi) = (along(c).min(along(d)), along(c).max(along(d)));
-    hi.min(length) - lo.max(0.0) > tol
+    let (lo, hi) = (along(c).least(along(d)), along(c).most(along(d)));
+    hi.least(length) - lo.most(0.0) > tol
 }
 
 /// Which side of the directed line a → b face `loop_` (counter-clockwise)
@@ -913,7 +914,7 @@ impl LayerProblem {
             .polygons
             .iter()
             .flatten()
-            .fold((DVec2::INFINITY, DVec2::NEG_INFINITY), |(lo, hi), &p| (lo.min(p), hi.max(p)));
+            .fold((DVec2::INFINITY, DVec2::NEG_INFINITY), |(lo, hi), &p| (lo.least(p), hi.most(p)));
         let size = def.scale.unwrap_or((hi - lo).max_element());
         let tol = def.tolerance * if size.is_finite() && size > 0.0 { size } else { 1.0 };
 
@@ -1200,7 +1201,7 @@ impl LayerProblem {
             .enumerate()
             .map(|(segment, members)| {
                 let h = hinges[members[0] as usize].1;
-                (h.a.min(h.b) - 2.0 * tol, h.a.max(h.b) + 2.0 * tol, segment)
+                (h.a.least(h.b) - 2.0 * tol, h.a.most(h.b) + 2.0 * tol, segment)
             })
             .collect();
         by_low_x.sort_by(|a, b| a.0.x.total_cmp(&b.0.x).then(a.2.cmp(&b.2)));

@@ -10,6 +10,7 @@ use glam::{DVec2, DVec3};
 
 use crate::model::{FaceId, Paper};
 use crate::spatial::BoxIndex;
+use crate::plain::MinMax;
 
 /// Two faces are coplanar when their normals agree this closely and their
 /// planes are this close (world units): loose enough for a settled model.
@@ -66,11 +67,11 @@ fn convex_overlap_by(a: &[DVec2], b: &[DVec2], tolerance: f64) -> bool {
             let range = |poly: &[DVec2]| {
                 poly.iter()
                     .map(|p| p.dot(axis))
-                    .fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), x| (lo.min(x), hi.max(x)))
+                    .fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), x| (lo.least(x), hi.most(x)))
             };
             let (a_lo, a_hi) = range(a);
             let (b_lo, b_hi) = range(b);
-            if a_hi.min(b_hi) - a_lo.max(b_lo) <= tolerance {
+            if a_hi.least(b_hi) - a_lo.most(b_lo) <= tolerance {
                 return false;
             }
         }
@@ -86,7 +87,7 @@ pub(crate) fn face_boxes(paper: &Paper, margin: f64) -> Vec<(DVec3, DVec3)> {
         .map(|face| {
             face.vertices.iter().fold((DVec3::INFINITY, DVec3::NEG_INFINITY), |(lo, hi), &v| {
                 let p = paper.pos[v as usize];
-                (lo.min(p - margin), hi.max(p + margin))
+                (lo.least(p - margin), hi.most(p + margin))
             })
         })
         .collect()
@@ -219,7 +220,7 @@ pub fn order_by_depth(paper: &mut Paper, view: DVec3) {
     order.sort_by_key(|&f| (std::cmp::Reverse(depth_bins[f as usize]), current[f as usize], f));
     let boxes: Vec<(DVec2, DVec2)> = outlines
         .iter()
-        .map(|o| o.iter().fold((DVec2::INFINITY, DVec2::NEG_INFINITY), |(lo, hi), p| (lo.min(*p), hi.max(*p))))
+        .map(|o| o.iter().fold((DVec2::INFINITY, DVec2::NEG_INFINITY), |(lo, hi), p| (lo.least(*p), hi.most(*p))))
         .collect();
     // Each face above every face before it in that order whose outline it
     // overlaps: those are looked for among the faces whose boxes meet its own.

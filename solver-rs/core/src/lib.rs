@@ -16,6 +16,7 @@ pub mod layers;
 pub mod model;
 pub mod operation;
 pub mod petal_lines;
+pub mod plain;
 pub mod rabbit_ear_lines;
 pub mod recording;
 pub mod settle;

@@ -11,6 +11,7 @@
 use glam::{DVec2, DVec3};
 
 use crate::model::{EdgeId, Face, FaceId, Paper, VertexId, NO_FACE};
+use crate::plain::MinMax;
 
 /// The region swept by a drawn fold line.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -189,7 +190,7 @@ fn cp_box(paper: &Paper, f: FaceId) -> (DVec3, DVec3) {
     let (lo, hi) = paper.faces[f as usize]
         .vertices
         .iter()
-        .fold((DVec2::INFINITY, DVec2::NEG_INFINITY), |(lo, hi), &v| (lo.min(paper.cp[v as usize]), hi.max(paper.cp[v as usize])));
+        .fold((DVec2::INFINITY, DVec2::NEG_INFINITY), |(lo, hi), &v| (lo.least(paper.cp[v as usize]), hi.most(paper.cp[v as usize])));
     ((lo - grow).extend(0.0), (hi + grow).extend(0.0))
 }
 

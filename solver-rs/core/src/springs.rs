@@ -16,6 +16,7 @@
 use glam::DVec3;
 
 use crate::model::Paper;
+use crate::plain::MinMax;
 
 /// The springs as flat arrays (structure of arrays: the hot loop reads
 /// `ends` and `rest` in order and nothing else).
@@ -66,7 +67,7 @@ impl SpringNetwork {
             .iter()
             .zip(&self.rest)
             .map(|(&[i, j], &rest)| relative_error(pos[i as usize].distance(pos[j as usize]), rest))
-            .fold(0.0, f64::max)
+            .fold(0.0, f64::most)
     }
 
     /// Puts the springs back in their canonical order (by vertex pair), the
@@ -124,7 +125,7 @@ impl SpringNetwork {
 }
 
 fn relative_error(length: f64, rest: f64) -> f64 {
-    (length - rest).abs() / rest.max(f64::MIN_POSITIVE)
+    (length - rest).abs() / rest.most(f64::MIN_POSITIVE)
 }
 
 /// Configuration of the production solver.
@@ -335,7 +336,7 @@ pub fn relax_newton(
             let d = pos[i] - pos[j];
             let length = d.length();
             let unit = if length > 1e-12 { d / length } else { DVec3::X };
-            let inverse_rest = 1.0 / rest.max(1e-12);
+            let inverse_rest = 1.0 / rest.most(1e-12);
             s.direction[k] = unit * inverse_rest;
             s.residual[k] = (length - rest) * inverse_rest;
             let g = s.direction[k] * s.residual[k];
@@ -398,7 +399,7 @@ fn spring_energy(network: &SpringNetwork, pos: &[DVec3]) -> f64 {
         .iter()
         .zip(&network.rest)
         .map(|(&[i, j], &rest)| {
-            let r = (pos[i as usize].distance(pos[j as usize]) - rest) / rest.max(1e-12);
+            let r = (pos[i as usize].distance(pos[j as usize]) - rest) / rest.most(1e-12);
             r * r
         })
         .sum()
