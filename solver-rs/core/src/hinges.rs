@@ -83,8 +83,12 @@ impl UnionFind {
 /// and of neighbouring cells, are joined when they truly lie on one line.
 /// So the work grows with the number of creases, not with its square.
 pub fn crease_lines(paper: &Paper) -> Vec<CreaseLine> {
+    crease_lines_among(paper, (0..paper.edges.len() as EdgeId).filter(|&e| paper.edges[e as usize].is_crease()).collect())
+}
+
+/// [`crease_lines`] of the creases `creases` alone (in handle order).
+fn crease_lines_among(paper: &Paper, creases: Vec<EdgeId>) -> Vec<CreaseLine> {
     const CELL: f64 = 1e-3;
-    let creases: Vec<EdgeId> = (0..paper.edges.len() as EdgeId).filter(|&e| paper.edges[e as usize].is_crease()).collect();
     let lines: Vec<(DVec3, DVec3)> = creases
         .iter()
         .map(|&e| {
@@ -553,8 +557,21 @@ pub fn towards_viewer_sign(paper: &Paper, e: EdgeId, pressed: DVec3) -> f64 {
 }
 
 /// The line of creases that holds crease `e`.
+///
+/// Only creases nearly parallel to it can be on it (a line's creases are
+/// joined when they are parallel to within 1e-6, as [`crease_lines`] joins
+/// them): the lines are made of those alone, a hundred times looser.
 pub fn line_of(paper: &Paper, e: EdgeId) -> Option<CreaseLine> {
-    crease_lines(paper).into_iter().find(|line| line.creases.contains(&e))
+    let edge = paper.edges.get(e as usize).filter(|edge| edge.is_crease())?;
+    let direction = |edge: &crate::model::Edge| (paper.pos[edge.b as usize] - paper.pos[edge.a as usize]).normalize_or_zero();
+    let d = direction(edge);
+    let parallel: Vec<EdgeId> = (0..paper.edges.len() as EdgeId)
+        .filter(|&k| {
+            let other = &paper.edges[k as usize];
+            k == e || (other.is_crease() && direction(other).dot(d).abs() >= 1.0 - 1e-4)
+        })
+        .collect();
+    crease_lines_among(paper, parallel).into_iter().find(|line| line.creases.contains(&e))
 }
 
 #[cfg(test)]

@@ -298,7 +298,7 @@ fn snap_points(state: &FlatState, tol: f64) -> FlatState {
         points.push(h.b);
     }
     let mut order: Vec<usize> = (0..points.len()).collect();
-    order.sort_by(|&i, &j| points[i].x.total_cmp(&points[j].x).then(points[i].y.total_cmp(&points[j].y)));
+    order.sort_unstable_by(|&i, &j| points[i].x.total_cmp(&points[j].x).then(points[i].y.total_cmp(&points[j].y)).then(i.cmp(&j)));
     let cell_of = |p: DVec2| ((p.x / tol).floor() as i64, (p.y / tol).floor() as i64);
     let mut representatives: MixMap<(i64, i64), Vec<DVec2>> = MixMap::default();
     let mut snapped = points.clone();
@@ -971,7 +971,7 @@ impl LayerProblem {
         }
         let mut by_low_x: Vec<usize> = (0..shape_members.len()).collect();
         let first = |s: usize| shape_members[s][0];
-        by_low_x.sort_by(|&a, &b| boxes[first(a)].0.x.total_cmp(&boxes[first(b)].0.x).then(first(a).cmp(&first(b))));
+        by_low_x.sort_unstable_by(|&a, &b| boxes[first(a)].0.x.total_cmp(&boxes[first(b)].0.x).then(first(a).cmp(&first(b))));
         let mut pairs: Vec<(u32, u32)> = Vec::new();
         let budget = def.max_pairs.unwrap_or(usize::MAX);
         let mut candidates = 0usize;
@@ -1204,7 +1204,7 @@ impl LayerProblem {
                 (h.a.least(h.b) - 2.0 * tol, h.a.most(h.b) + 2.0 * tol, segment)
             })
             .collect();
-        by_low_x.sort_by(|a, b| a.0.x.total_cmp(&b.0.x).then(a.2.cmp(&b.2)));
+        by_low_x.sort_unstable_by(|a, b| a.0.x.total_cmp(&b.0.x).then(a.2.cmp(&b.2)));
         // Where the first hinge's faces' neighbours list the second: (which face, the neighbour, its place among the neighbour's hinges).
         let rank = |k1: usize, k2: usize| -> Option<u64> {
             let (h1, h2) = (hinges[k1].1, hinges[k2].1);

@@ -86,10 +86,22 @@ impl SpringNetwork {
     /// seeds the order starts from vertex 0. Deterministic.
     pub fn order_outward_from(&mut self, seeds: &[bool]) {
         let n = seeds.len();
-        let mut adjacency: Vec<Vec<u32>> = vec![Vec::new(); n];
+        // Each vertex's neighbours by springs, in one array (`start[v]..start[v + 1]`), in spring order.
+        let mut start = vec![0u32; n + 1];
         for &[i, j] in &self.ends {
-            adjacency[i as usize].push(j);
-            adjacency[j as usize].push(i);
+            start[i as usize + 1] += 1;
+            start[j as usize + 1] += 1;
+        }
+        for v in 0..n {
+            start[v + 1] += start[v];
+        }
+        let mut fill = start.clone();
+        let mut adjacent = vec![0u32; start[n] as usize];
+        for &[i, j] in &self.ends {
+            adjacent[fill[i as usize] as usize] = j;
+            fill[i as usize] += 1;
+            adjacent[fill[j as usize] as usize] = i;
+            fill[j as usize] += 1;
         }
         let mut distance = vec![u32::MAX; n];
         let mut queue = std::collections::VecDeque::new();
@@ -104,23 +116,28 @@ impl SpringNetwork {
             queue.push_back(0);
         }
         while let Some(v) = queue.pop_front() {
-            for &w in &adjacency[v] {
+            for &w in &adjacent[start[v] as usize..start[v + 1] as usize] {
                 if distance[w as usize] == u32::MAX {
                     distance[w as usize] = distance[v] + 1;
                     queue.push_back(w as usize);
                 }
             }
         }
-        let mut order: Vec<usize> = (0..self.ends.len()).collect();
-        let key = |s: usize| {
-            let [i, j] = self.ends[s];
-            let near = distance[i as usize].min(distance[j as usize]);
-            let far = distance[i as usize].max(distance[j as usize]);
-            (near, far, i, j)
-        };
-        order.sort_by_key(|&s| key(s));
-        self.ends = order.iter().map(|&s| self.ends[s]).collect();
-        self.rest = order.iter().map(|&s| self.rest[s]).collect();
+        // By (nearer end's distance, farther end's, ends, place): the keys
+        // worked out once, each spring's place breaking ties as a stable sort would.
+        let mut keyed: Vec<(u32, u32, [u32; 2], u32)> = self
+            .ends
+            .iter()
+            .enumerate()
+            .map(|(s, &[i, j])| {
+                let near = distance[i as usize].min(distance[j as usize]);
+                let far = distance[i as usize].max(distance[j as usize]);
+                (near, far, [i, j], s as u32)
+            })
+            .collect();
+        keyed.sort_unstable();
+        self.ends = keyed.iter().map(|k| self.ends[k.3 as usize]).collect();
+        self.rest = keyed.iter().map(|k| self.rest[k.3 as usize]).collect();
     }
 }
 

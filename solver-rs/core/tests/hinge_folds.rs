@@ -185,3 +185,25 @@ fn a_valley_fold_as_seen_after_turning_over_is_towards_the_viewer() {
     let folded = folding.sheet.paper.edges.iter().find(|e| e.is_crease()).unwrap();
     assert!(folded.fold_angle < 0.0, "a mountain fold of the paper: {}", folded.fold_angle);
 }
+
+/// The line of one crease (`line_of`, made from the creases parallel to it)
+/// is the line `crease_lines` puts it on, for every crease of a layered
+/// model with lines at many angles (a preliminary base, lines through it).
+#[test]
+fn the_line_of_each_crease_is_the_one_all_the_lines_give() {
+    let mut folding = common::preliminary_base();
+    for (a, b) in [([0.1, -1.0], [0.9, 2.0]), ([-1.0, 0.37], [2.0, 0.61]), ([-1.0, 1.3], [1.4, -0.2])] {
+        folding.commit(&Gesture::Crease(top_line(a, b))).unwrap();
+    }
+    folding.settle_finish();
+    let paper = &folding.sheet.paper;
+    let lines = tsuru_core::hinges::crease_lines(paper);
+    let mut checked = 0;
+    for e in (0..paper.edges.len() as u32).filter(|&e| paper.edges[e as usize].is_crease()) {
+        let all = lines.iter().find(|line| line.creases.contains(&e)).expect("every crease on a line");
+        let one = tsuru_core::hinges::line_of(paper, e).expect("its line");
+        assert_eq!((&one.creases, one.point, one.direction, one.extent), (&all.creases, all.point, all.direction, all.extent));
+        checked += 1;
+    }
+    assert!(checked > 50 && lines.len() >= 6, "{checked} creases on {} lines", lines.len());
+}
