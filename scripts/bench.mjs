@@ -111,7 +111,8 @@ function exponent(rows, key) {
  * every layer, against Rabbit Ear's flatFold on the same folds: the only
  * sequence both tools make), `springs` (the springs alone from the same
  * unpredicted start as the paper's integrator, from solver) and `exponents`
- * (fits over the sizes).
+ * (fits over the sizes), `inner_loop` (the solver's spring loop against its
+ * scalar ceiling, from solver).
  */
 function userPathSummary(benchmarks) {
   const userPath = benchmarks['user-path'];
@@ -147,6 +148,8 @@ function userPathSummary(benchmarks) {
     // Over the sizes the springs settled at (a row out of time says nothing of growth).
     exponents: { ...userPath.exponents, springs: exponent(springs.filter((row) => row.tsuru_settled), 'tsuru_ms') },
     ...(simd ? { simd } : {}),
+    // The solver's innermost loop against the same loop over consecutive ends (from solver).
+    ...(benchmarks.solver?.['solver.inner_loop'] ? { inner_loop: benchmarks.solver['solver.inner_loop'] } : {}),
   };
 }
 

@@ -201,7 +201,35 @@ function splitBenchmark(faces, seed) {
   return result;
 }
 
+/**
+ * The solver's innermost loop (ap += JᵀJ p over the springs, once per
+ * conjugate-gradient step) against its scalar ceiling: the same loop and
+ * arithmetic over as many springs whose ends are consecutive vertices (no
+ * scattered reads and writes), in the same WASM module, interleaved:
+ * springs per microsecond, best of five. (A version with each coordinate
+ * in an array of its own was slower than the solver's: not a ceiling.)
+ */
+function innerLoopBenchmark(faces, seed) {
+  const paper = creaseRandomly(new Paper(), faces, seed);
+  const [springs, made] = [paper.springCount(), paper.faceCount()];
+  const rounds = Math.max(10, Math.round(2e6 / springs));
+  const rate = (ceiling) => {
+    const t = performance.now();
+    paper.springLoopProbe(rounds, ceiling);
+    return (springs * rounds) / ((performance.now() - t) * 1000);
+  };
+  rate(false); rate(true); // compiled and warm
+  let solver = 0, ceiling = 0;
+  for (let k = 0; k < 5; k++) {
+    solver = Math.max(solver, rate(false));
+    ceiling = Math.max(ceiling, rate(true));
+  }
+  paper.free();
+  return { faces: made, springs, solver_springs_per_us: round(solver), scalar_ceiling_springs_per_us: round(ceiling), ratio: round(solver / ceiling) };
+}
+
 const settleResults = [32, 512, 2048].map((faces, k) => settleBenchmark(faces, 7 + k));
+const innerLoopResults = [512, 2048].map((faces, k) => innerLoopBenchmark(faces, 8 + k));
 const trackingResults = [32, 512, 2048].flatMap((faces, k) => [trackingBenchmark(faces, 7 + k, true), trackingBenchmark(faces, 7 + k, false)]);
 const splitResult = splitBenchmark(1000, 99);
 
@@ -211,4 +239,6 @@ console.error('solver.tracking (1.5° per frame, error ≤ 1e-3)');
 console.table(trackingResults);
 console.error('split (one line through every layer)');
 console.table([splitResult]);
-console.log(JSON.stringify({ 'solver.settle': settleResults, 'solver.tracking': trackingResults, split: splitResult }));
+console.error('solver.inner_loop (the solver\'s spring loop against a plain scalar loop of the same arithmetic)');
+console.table(innerLoopResults);
+console.log(JSON.stringify({ 'solver.settle': settleResults, 'solver.tracking': trackingResults, 'solver.inner_loop': innerLoopResults, split: splitResult }));

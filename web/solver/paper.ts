@@ -322,6 +322,10 @@ export class Paper {
   springRestLengths(): Float64Array {
     return this.raw.springRestLengths();
   }
+  /** For `npm run bench`: `rounds` passes of the solver's innermost loop over the springs, or (`ceiling`) of the same arithmetic as a plain scalar loop. */
+  springLoopProbe(rounds: number, ceiling: boolean): number {
+    return this.raw.springLoopProbe(rounds, ceiling);
+  }
   maxSpringError(): number {
     return this.raw.maxSpringError();
   }

@@ -223,11 +223,28 @@ pub struct FlapFinder {
     on_line: Vec<u32>,
     call: u32,
     stack: Vec<FaceId>,
+    /// Each face's neighbours across its creases, with the crease, in one
+    /// array (`across[start[g]..start[g + 1]]`): read by every flood, made once.
+    start: Vec<u32>,
+    across: Vec<(FaceId, EdgeId)>,
 }
 
 impl FlapFinder {
     pub fn new(paper: &Paper) -> Self {
-        FlapFinder { reached: vec![0; paper.faces.len()], on_line: vec![0; paper.edges.len()], call: 0, stack: Vec::new() }
+        let mut start = Vec::with_capacity(paper.faces.len() + 1);
+        let mut across = Vec::new();
+        start.push(0);
+        for (g, face) in paper.faces.iter().enumerate() {
+            for &e in &face.edges {
+                let edge = &paper.edges[e as usize];
+                let h = if edge.faces[0] as usize == g { edge.faces[1] } else { edge.faces[0] };
+                if edge.is_crease() && h != NO_FACE {
+                    across.push((h, e));
+                }
+            }
+            start.push(across.len() as u32);
+        }
+        FlapFinder { reached: vec![0; paper.faces.len()], on_line: vec![0; paper.edges.len()], call: 0, stack: Vec::new(), start, across }
     }
 
     pub fn flap(&mut self, paper: &Paper, f: FaceId, line: &CreaseLine) -> Option<Vec<FaceId>> {
@@ -241,13 +258,11 @@ impl FlapFinder {
         self.stack.clear();
         self.stack.push(f);
         while let Some(g) = self.stack.pop() {
-            for &e in &paper.faces[g as usize].edges {
-                let edge = &paper.edges[e as usize];
-                if !edge.is_crease() || self.on_line[e as usize] == call {
+            for &(h, e) in &self.across[self.start[g as usize] as usize..self.start[g as usize + 1] as usize] {
+                if self.on_line[e as usize] == call {
                     continue;
                 }
-                let h = if edge.faces[0] == g { edge.faces[1] } else { edge.faces[0] };
-                if h != NO_FACE && self.reached[h as usize] != call {
+                if self.reached[h as usize] != call {
                     self.reached[h as usize] = call;
                     flap.push(h);
                     self.stack.push(h);

@@ -447,13 +447,7 @@ fn conjugate_gradient(network: &SpringNetwork, free: &[bool], lambda: f64, mu: f
             let p = s.cg_p[v];
             s.cg_ap[v] = (b[0] * p.x + b[1] * p.y + b[2] * p.z) * lambda + p * mu;
         }
-        for (k, &[i, j]) in network.ends.iter().enumerate() {
-            let (i, j) = (i as usize, j as usize);
-            let a = s.direction[k];
-            let w = a.dot(s.cg_p[i] - s.cg_p[j]);
-            s.cg_ap[i] += a * w;
-            s.cg_ap[j] -= a * w;
-        }
+        add_spring_products(&network.ends, &s.direction, &s.cg_p, &mut s.cg_ap);
         let mut pap = 0.0;
         for v in 0..n {
             if !free[v] {
@@ -483,6 +477,46 @@ fn conjugate_gradient(network: &SpringNetwork, free: &[bool], lambda: f64, mu: f
             s.cg_p[v] = s.cg_z[v] + s.cg_p[v] * beta;
         }
     }
+}
+
+/// `ap += JᵀJ p` over the springs (`directions`: each spring's unit
+/// direction): the innermost loop of the solver, once per conjugate
+/// gradient step.
+#[inline]
+fn add_spring_products(ends: &[[u32; 2]], directions: &[DVec3], p: &[DVec3], ap: &mut [DVec3]) {
+    for (&[i, j], &a) in ends.iter().zip(directions) {
+        let (i, j) = (i as usize, j as usize);
+        let w = a.dot(p[i] - p[j]);
+        ap[i] += a * w;
+        ap[j] -= a * w;
+    }
+}
+
+/// A measurement of the solver's innermost loop against a scalar ceiling
+/// (`npm run bench`, issue 13): `rounds` passes of `ap += JᵀJ p` over the
+/// network's springs as the solver makes them ([`add_spring_products`];
+/// `ceiling` false), or the same loop, the same arithmetic per spring, over
+/// as many springs whose ends are consecutive vertices (`ceiling` true: no
+/// scattered reads or writes, the most this scalar loop does on this
+/// machine). The directions are the springs' own (from `pos`), `p` a fixed
+/// vector. Returns a weighted sum of `ap` (its plain sum is zero), so that
+/// the work is not optimised away and can be checked.
+pub fn spring_products_probe(network: &SpringNetwork, pos: &[DVec3], rounds: u32, ceiling: bool) -> f64 {
+    let n = pos.len();
+    let directions: Vec<DVec3> = network.ends.iter().map(|&[i, j]| (pos[i as usize] - pos[j as usize]).normalize_or_zero()).collect();
+    let p: Vec<DVec3> = (0..n).map(|v| DVec3::new(1.0, 0.5, 0.25) * (v as f64 + 1.0).recip()).collect();
+    let consecutive: Vec<[u32; 2]>;
+    let ends = if ceiling && n > 1 {
+        consecutive = (0..network.ends.len()).map(|k| [(k % (n - 1)) as u32, (k % (n - 1) + 1) as u32]).collect();
+        &consecutive
+    } else {
+        &network.ends
+    };
+    let mut ap = vec![DVec3::ZERO; n];
+    for _ in 0..rounds {
+        add_spring_products(ends, &directions, &p, &mut ap);
+    }
+    ap.iter().enumerate().map(|(v, a)| (v as f64 + 1.0) * (a.x + 2.0 * a.y + 3.0 * a.z)).sum()
 }
 
 /// Inverse of a symmetric positive definite 3×3 matrix given by columns;

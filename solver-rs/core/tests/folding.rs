@@ -324,3 +324,31 @@ fn the_literal_reading_of_the_papers_equations_diverges() {
     let error = network.max_relative_error(&pos);
     assert!(!error.is_finite() || error > 1.0, "{error}");
 }
+
+/// The solver's innermost loop as the bench times it
+/// (`springs::spring_products_probe`) computes JᵀJ p: its result is the
+/// sum worked out here spring by spring, and the ceiling loop does as many
+/// springs' worth of the same arithmetic.
+#[test]
+fn the_spring_loop_the_bench_times_computes_the_springs_products() {
+    let mut folding = common::book_fold();
+    for (a, b) in [([0.1, -1.0], [0.4, 2.0]), ([-1.0, 0.3], [2.0, 0.7])] {
+        folding.commit(&tsuru_core::recording::Gesture::Crease(common::top_line(a, b))).unwrap();
+    }
+    folding.settle_finish();
+    let (network, pos) = (folding.sheet.network(), &folding.sheet.paper.pos);
+    assert!(network.len() > 20);
+    let p = |v: usize| DVec3::new(1.0, 0.5, 0.25) / (v as f64 + 1.0);
+    let mut ap = vec![DVec3::ZERO; pos.len()];
+    for &[i, j] in &network.ends {
+        let (i, j) = (i as usize, j as usize);
+        let a = (pos[i] - pos[j]).normalize();
+        let w = a.dot(p(i) - p(j));
+        ap[i] += 2.0 * a * w;
+        ap[j] -= 2.0 * a * w;
+    }
+    let expected: f64 = ap.iter().enumerate().map(|(v, a)| (v as f64 + 1.0) * (a.x + 2.0 * a.y + 3.0 * a.z)).sum();
+    let timed = tsuru_core::springs::spring_products_probe(network, pos, 2, false);
+    assert!(expected.abs() > 1e-3 && (timed - expected).abs() <= 1e-9 * expected.abs(), "{timed} against {expected}");
+    assert!(tsuru_core::springs::spring_products_probe(network, pos, 2, true).is_finite());
+}

@@ -29,6 +29,16 @@ impl PaperHandle {
         self.folding.sheet.max_spring_error()
     }
 
+    /// A measurement for `npm run bench` (issue 13): `rounds` passes of the
+    /// solver's innermost loop over this paper's springs (`ceiling` false),
+    /// or of the same arithmetic as a plain scalar loop (`ceiling` true):
+    /// see `tsuru_core::springs::spring_products_probe`. Time two calls.
+    #[wasm_bindgen(js_name = springLoopProbe)]
+    pub fn spring_loop_probe(&self, rounds: u32, ceiling: bool) -> f64 {
+        let sheet = &self.folding.sheet;
+        tsuru_core::springs::spring_products_probe(sheet.network(), &sheet.paper.pos, rounds.min(100_000), ceiling)
+    }
+
     /// Whether `beginRotation` moves the flap hinged with the face rigidly
     /// along (default true); false leaves all of it to the springs, as in
     /// the paper (benchmarks compare the two).
