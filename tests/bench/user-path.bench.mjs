@@ -9,7 +9,11 @@
 // flat, and 3D (the same with a strip at each end stood up square) —
 // the square folded in half twice (four layers), then lines through every
 // layer until it has that many faces — and on each:
-//   press_ms     a flap pressed: its hinges, the turn begun (the model posted)
+//   press_ms     a flap pressed: its hinges, the turn begun (the model posted),
+//                nothing asked of this paper before (as a touch presses)
+//   press_after_hover_ms  the same press again, as a mouse makes it: the
+//                page's hover asked for the same lines of the same paper,
+//                whose flaps the worker keeps (hinges::FlapMemo)
 //   frame_ms     one drag frame: the turn set, one slice of settling, the
 //                positions and normals posted (median of the gesture's frames)
 //   commit_ms    release: the turn ended and committed (made again from its
@@ -104,14 +108,22 @@ function topFaceAt(model, [x, y]) {
 function turnFlap(paper, press, through, alongX) {
   // The face under the cursor, picked from the model the page already holds (not timed: the page picks it on screen).
   const face = topFaceAt(readModelBuffers(paper), press);
-  const t0 = performance.now();
-  const { hinges } = paper.hinges(face, [press[0], press[1], 0]);
   const onLine = (p) => (alongX ? Math.abs(p[0] - through) : Math.abs(p[1] - through)) < 1e-6;
-  const hinge = hinges.find((h) => onLine(h.ends[0]) && onLine(h.ends[1]));
-  if (!hinge) throw new Error(`no hinge on the line ${alongX ? 'x' : 'y'} = ${through}`);
-  paper.beginHingeRotation(face, hinge.edge, 'all', true);
-  readModelBuffers(paper);
-  const press_ms = performance.now() - t0;
+  const pressOnce = () => {
+    const t0 = performance.now();
+    const { hinges } = paper.hinges(face, [press[0], press[1], 0]);
+    const hinge = hinges.find((h) => onLine(h.ends[0]) && onLine(h.ends[1]));
+    if (!hinge) throw new Error(`no hinge on the line ${alongX ? 'x' : 'y'} = ${through}`);
+    paper.beginHingeRotation(face, hinge.edge, 'all', true);
+    readModelBuffers(paper);
+    return performance.now() - t0;
+  };
+  // First as a touch makes it (nothing asked of this paper before), then
+  // again after letting go unturned, as a mouse makes it: the page's hover
+  // has asked for the same hinges and moving faces of the same paper.
+  const press_ms = pressOnce();
+  paper.cancelRotation();
+  const press_after_hover_ms = pressOnce();
   const frames = [];
   for (let k = 1; k <= FRAMES; k++) {
     const [ms] = time(() => {
@@ -131,7 +143,7 @@ function turnFlap(paper, press, through, alongX) {
     paper.snapshot();
   });
   paper.settleFinish();
-  return { press_ms, frame_ms: median(frames), frames_ms: frames.reduce((a, b) => a + b, 0), commit_ms, stopped };
+  return { press_ms, press_after_hover_ms, frame_ms: median(frames), frames_ms: frames.reduce((a, b) => a + b, 0), commit_ms, stopped };
 }
 
 /**
@@ -212,6 +224,7 @@ for (const [run, faces, kind] of [[SIZES[0], 'flat'], ...SIZES.flatMap((n) => [[
     model: MODELS[kind],
     stopped_on_contact: turn.stopped,
     press_ms: round(turn.press_ms),
+    press_after_hover_ms: round(turn.press_after_hover_ms),
     frame_ms: round(turn.frame_ms),
     commit_ms: round(turn.commit_ms),
     crease_ms: round(crease_ms),

@@ -217,6 +217,7 @@ pub fn flap_about(paper: &Paper, f: FaceId, line: &CreaseLine) -> Option<Vec<Fac
 /// [`flap_about`] for many lines of one paper: its marks kept between calls
 /// (stamped, never cleared), so that each flap costs its own faces and
 /// the line's creases, not the whole paper.
+#[derive(Clone, Debug)]
 pub struct FlapFinder {
     /// Per face, the call that reached it; per edge, the call whose line holds it.
     reached: Vec<u32>,
@@ -248,6 +249,14 @@ impl FlapFinder {
     }
 
     pub fn flap(&mut self, paper: &Paper, f: FaceId, line: &CreaseLine) -> Option<Vec<FaceId>> {
+        let (faces, hinged) = self.part(paper, f, line);
+        hinged.then_some(faces)
+    }
+
+    /// The faces joined to `f` without crossing `line` (in handle order), and
+    /// whether they are a flap hinged on it: the line bounds them (no crease
+    /// of it has both its faces among them) and they touch it.
+    pub fn part(&mut self, paper: &Paper, f: FaceId, line: &CreaseLine) -> (Vec<FaceId>, bool) {
         self.call += 1;
         let call = self.call;
         for &e in &line.creases {
@@ -275,9 +284,6 @@ impl FlapFinder {
             !(reached(a) && reached(b))
         });
         let touches = line.creases.iter().any(|&e| paper.edges[e as usize].faces.iter().any(|&g| reached(g)));
-        if !(bounded && touches) {
-            return None;
-        }
         // In order: a large flap read off the marks (a pass over the faces
         // costs less than sorting it), a small one sorted.
         if flap.len() * 8 > self.reached.len() {
@@ -286,7 +292,7 @@ impl FlapFinder {
         } else {
             flap.sort_unstable();
         }
-        Some(flap)
+        (flap, bounded && touches)
     }
 }
 
@@ -298,6 +304,100 @@ pub struct Hinge {
     /// its first vertex to its second.
     pub edge: EdgeId,
     pub flap: Vec<FaceId>,
+}
+
+/// What the lines of one paper, as it lies, part it into: its lines of
+/// creases and, per line, the parts found so far (a face's part is worked
+/// out once for every face in it). A hover, the press after it and the
+/// turn's moving faces ask about the same lines of the same paper: the live
+/// paper keeps one (`Folding`), made again when the paper changes.
+#[derive(Clone, Debug, Default)]
+pub struct FlapMemo {
+    /// The paper it is of: its positions, and a hash of its faces' and edges' connections.
+    key: Option<(Vec<DVec3>, u64)>,
+    lines: Vec<CreaseLine>,
+    /// Each crease's line (`u32::MAX`: not a crease).
+    line_of_crease: Vec<u32>,
+    /// Per line (made when first asked), per face: which part holds it (`u32::MAX`: not worked out).
+    part_of: Vec<Vec<u32>>,
+    /// Per line, its parts found: the faces, and whether they are a flap hinged on it.
+    parts: Vec<Vec<(Vec<FaceId>, bool)>>,
+    finder: Option<FlapFinder>,
+}
+
+impl FlapMemo {
+    /// Made again unless it is of this paper.
+    fn refresh(&mut self, paper: &Paper) {
+        use crate::fast_hash::hash_in;
+        let connections = paper.edges.iter().fold(hash_in(paper.faces.len() as u64, paper.edges.len() as u64), |h, e| {
+            let h = hash_in(hash_in(h, u64::from(e.a) << 32 | u64::from(e.b)), u64::from(e.faces[0]) << 32 | u64::from(e.faces[1]));
+            hash_in(h, u64::from(e.is_crease()))
+        });
+        if self.key.as_ref().is_some_and(|(pos, h)| *h == connections && *pos == paper.pos) {
+            return;
+        }
+        self.lines = crease_lines(paper);
+        self.line_of_crease = vec![u32::MAX; paper.edges.len()];
+        for (k, line) in self.lines.iter().enumerate() {
+            for &e in &line.creases {
+                self.line_of_crease[e as usize] = k as u32;
+            }
+        }
+        self.part_of = vec![Vec::new(); self.lines.len()];
+        self.parts = vec![Vec::new(); self.lines.len()];
+        self.finder = Some(FlapFinder::new(paper));
+        self.key = Some((paper.pos.clone(), connections));
+    }
+
+    /// Face `f`'s part for line `k` ([`FlapFinder::part`]).
+    fn part(&mut self, paper: &Paper, f: FaceId, k: usize) -> &(Vec<FaceId>, bool) {
+        if self.part_of[k].is_empty() {
+            self.part_of[k] = vec![u32::MAX; paper.faces.len()];
+        }
+        let mut found = self.part_of[k][f as usize];
+        if found == u32::MAX {
+            let finder = self.finder.as_mut().expect("made with the lines");
+            let part = finder.part(paper, f, &self.lines[k]);
+            found = self.parts[k].len() as u32;
+            for &g in &part.0 {
+                self.part_of[k][g as usize] = found;
+            }
+            self.parts[k].push(part);
+        }
+        &self.parts[k][found as usize]
+    }
+
+    /// [`hinges_of`], from what is known of this paper's lines.
+    pub fn hinges_of(&mut self, paper: &Paper, f: FaceId, press: DVec3) -> Vec<Hinge> {
+        if f as usize >= paper.faces.len() {
+            return Vec::new();
+        }
+        self.refresh(paper);
+        let away: Vec<usize> = (0..self.lines.len()).filter(|&k| self.lines[k].distance(press) > LINE_TOLERANCE * 10.0).collect();
+        away.into_iter()
+            .filter_map(|k| {
+                let (flap, hinged) = self.part(paper, f, k).clone();
+                if !hinged {
+                    return None;
+                }
+                let line = &self.lines[k];
+                let edge = *line.creases.iter().find(|&&e| paper.edges[e as usize].faces.iter().any(|g| flap.binary_search(g).is_ok()))?;
+                Some(Hinge { line: line.clone(), edge, flap })
+            })
+            .collect()
+    }
+
+    /// [`moving_faces`], from what is known of this paper's lines.
+    pub fn moving_faces(&mut self, paper: &Paper, f: FaceId, line: &CreaseLine, layers: Layers, upward: bool) -> Result<Vec<FaceId>, HingeError> {
+        self.refresh(paper);
+        let k = line.creases.first().map(|&e| self.line_of_crease[e as usize]).filter(|&k| k != u32::MAX && self.lines[k as usize] == *line);
+        let Some(k) = k else { return moving_faces(paper, f, line, layers, upward) };
+        let k = k as usize;
+        moving_faces_with(paper, f, line, layers, upward, |g| {
+            let (faces, hinged) = self.part(paper, g, k);
+            hinged.then(|| faces.clone())
+        })
+    }
 }
 
 /// Every hinge of face `f`: each line of creases its flap stops at, the
@@ -407,7 +507,19 @@ impl std::fmt::Display for HingeError {
 /// every such flap must stop at the line.
 pub fn moving_faces(paper: &Paper, f: FaceId, line: &CreaseLine, layers: Layers, upward: bool) -> Result<Vec<FaceId>, HingeError> {
     let mut finder = FlapFinder::new(paper);
-    let mut moving = finder.flap(paper, f, line).ok_or(HingeError::NotAHinge)?;
+    moving_faces_with(paper, f, line, layers, upward, |g| finder.flap(paper, g, line))
+}
+
+/// [`moving_faces`], each face's flap about the line from `flap_of`.
+fn moving_faces_with(
+    paper: &Paper,
+    f: FaceId,
+    line: &CreaseLine,
+    layers: Layers,
+    upward: bool,
+    mut flap_of: impl FnMut(FaceId) -> Option<Vec<FaceId>>,
+) -> Result<Vec<FaceId>, HingeError> {
+    let mut moving = flap_of(f).ok_or(HingeError::NotAHinge)?;
     if layers == Layers::Flap {
         return Ok(moving);
     }
@@ -448,7 +560,7 @@ pub fn moving_faces(paper: &Paper, f: FaceId, line: &CreaseLine, layers: Layers,
             if !in_the_way {
                 continue;
             }
-            let flap = finder.flap(paper, g, line).ok_or(HingeError::Held(g))?;
+            let flap = flap_of(g).ok_or(HingeError::Held(g))?;
             for h in flap {
                 if !taken[h as usize] {
                     taken[h as usize] = true;

@@ -13,7 +13,7 @@
 
 use glam::{DVec2, DVec3};
 
-use crate::hinges::{crease_at_cp, face_lines, hinges_of, line_of, moving_faces, reverse_fold_targets, towards_viewer_sign, Hinge, Layers};
+use crate::hinges::{crease_at_cp, face_lines, line_of, moving_faces, reverse_fold_targets, towards_viewer_sign, Hinge, Layers};
 use crate::import::paper_from_crease_pattern;
 use crate::kinematics::creases_on_segment;
 use crate::model::{EdgeId, FaceId, Paper};
@@ -455,6 +455,10 @@ pub struct Folding {
     /// `tests/determinism.rs`): the gesture's commit goes back to it
     /// without decoding it again, twice, on every commit.
     encoded: Option<(Vec<u8>, Paper)>,
+    /// What the paper's lines part it into, as far as asked (`hinges::FlapMemo`):
+    /// a hover, the press after it and the turn's moving faces ask about the
+    /// same lines of the same paper. Made again when the paper changes.
+    flaps: std::cell::RefCell<crate::hinges::FlapMemo>,
 }
 
 /// A located compound or reverse fold, and the paper it was located on.
@@ -478,7 +482,7 @@ impl Folding {
     /// A sheet that starts settling.
     pub fn new(sheet: Sheet) -> Self {
         let settling = Settling::start(SETTLE, sheet.max_spring_error());
-        Folding { sheet, last_creases: Vec::new(), rotation: None, settling, preview: None, encoded: None }
+        Folding { sheet, last_creases: Vec::new(), rotation: None, settling, preview: None, encoded: None, flaps: Default::default() }
     }
 
     pub fn from_snapshot(bytes: &[u8]) -> Result<Self, OperationError> {
@@ -663,7 +667,7 @@ impl Folding {
     /// With `own`, the lines of the face's own creases instead, for a
     /// compound fold (`hinges::face_lines`).
     pub fn hinges(&self, face: FaceId, press: DVec3, own: bool) -> (Vec<Hinge>, Option<usize>) {
-        let hinges = if own { face_lines(&self.sheet.paper, face, press) } else { hinges_of(&self.sheet.paper, face, press) };
+        let hinges = if own { face_lines(&self.sheet.paper, face, press) } else { self.flaps.borrow_mut().hinges_of(&self.sheet.paper, face, press) };
         let axis = self.sheet.axis_for(face, press);
         let preferred = axis.and_then(|e| hinges.iter().position(|h| h.line.creases.contains(&e)));
         (hinges, preferred)
@@ -678,7 +682,7 @@ impl Folding {
             return Err(OperationError::new("not-there", format!("no face {face}")));
         }
         let line = line_of(paper, edge).ok_or_else(|| OperationError::new("not-an-axis", "the edge is not a crease"))?;
-        moving_faces(paper, face, &line, layers, upward).map_err(|e| OperationError::new(e.reason(), e.to_string()))
+        self.flaps.borrow_mut().moving_faces(paper, face, &line, layers, upward).map_err(|e| OperationError::new(e.reason(), e.to_string()))
     }
 
     /// Opens a rotation gesture of the flap of face `face` about the line of

@@ -207,3 +207,37 @@ fn the_line_of_each_crease_is_the_one_all_the_lines_give() {
     }
     assert!(checked > 50 && lines.len() >= 6, "{checked} creases on {} lines", lines.len());
 }
+
+/// The live paper's memo of what its lines part it into (`FlapMemo`)
+/// answers as working everything out afresh does: every face's hinges, and
+/// the moving faces of each, whichever face was asked first, and again once
+/// the paper has changed under it.
+#[test]
+fn the_memo_of_flaps_answers_as_working_them_out_afresh() {
+    use tsuru_core::hinges::{hinges_of, moving_faces, FlapMemo};
+    let mut folding = common::preliminary_base();
+    let mut memo = FlapMemo::default();
+    for (round, (a, b)) in [([0.1, -1.0], [0.9, 2.0]), ([-1.0, 0.37], [2.0, 0.61])].into_iter().enumerate() {
+        folding.commit(&Gesture::Crease(top_line(a, b))).unwrap();
+        folding.settle_finish();
+        let paper = &folding.sheet.paper;
+        let mut hinged = 0;
+        // Every other face, from the last: the memo is asked in another order each round.
+        let faces: Vec<u32> = (0..paper.faces.len() as u32).rev().filter(|f| f % 2 == round as u32 % 2).collect();
+        for f in faces {
+            let press = paper.face_centroid(f);
+            let fresh = hinges_of(paper, f, press);
+            assert_eq!(memo.hinges_of(paper, f, press), fresh, "face {f}");
+            for hinge in &fresh {
+                for layers in [Layers::Lifted, Layers::Flap, Layers::All] {
+                    for upward in [true, false] {
+                        let expected = moving_faces(paper, f, &hinge.line, layers, upward);
+                        assert_eq!(memo.moving_faces(paper, f, &hinge.line, layers, upward), expected);
+                    }
+                }
+                hinged += 1;
+            }
+        }
+        assert!(hinged > 20, "{hinged} hinges in round {round}");
+    }
+}
