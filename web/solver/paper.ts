@@ -56,8 +56,8 @@ export interface Hinge {
   edge: number;
   /** The line's extent across the paper, world space. */
   ends: readonly [Vec3, Vec3];
-  /** The flap's faces, sorted. */
-  flap: readonly number[];
+  /** The flap's faces, sorted (from the solver: a view of one array for all the hinges, cheap to post). */
+  flap: readonly number[] | Uint32Array;
 }
 
 /**
@@ -518,7 +518,7 @@ export class Paper {
       const hinges = Array.from(edges, (edge, k): Hinge => ({
         edge,
         ends: [vec3(ends.subarray(6 * k, 6 * k + 3)), vec3(ends.subarray(6 * k + 3, 6 * k + 6))],
-        flap: Array.from(faces.subarray(starts[k]!, starts[k + 1]!)),
+        flap: faces.subarray(starts[k]!, starts[k + 1]!),
       }));
       return { hinges, preferred: raw.preferred };
     });

@@ -366,10 +366,15 @@ export function transferablesOf(message: SolverRequest | WorkerMessage): ArrayBu
     case 'planCollapses':
       if ('plans' in message) buffers.push(...message.plans.map((plan) => plan.operation.buffer));
       break;
+    case 'hinges':
+      // The flaps are views of one array (the solver's): moved, not copied.
+      if ('hinges' in message) {
+        for (const { flap } of message.hinges) if (flap instanceof Uint32Array && !buffers.includes(flap.buffer)) buffers.push(flap.buffer);
+      }
+      break;
     case 'hello':
     case 'cancelReplay':
     case 'replayProgress':
-    case 'hinges':
     case 'beginHingeRotation':
     case 'setRotation':
     case 'cancelRotation':
