@@ -323,7 +323,13 @@ pub struct FlapMemo {
     /// Per line, its parts found: the faces, and whether they are a flap hinged on it.
     parts: Vec<Vec<(Vec<FaceId>, bool)>>,
     finder: Option<FlapFinder>,
+    /// The last few moving faces worked out: (face, line, layers, upward) and the answer.
+    moved: Vec<((FaceId, usize, Layers, bool), Result<Vec<FaceId>, HingeError>)>,
 }
+
+/// How many answers of `moving_faces` a [`FlapMemo`] keeps (the hover's
+/// and the press's are one; a few presses about).
+const MOVED_KEPT: usize = 8;
 
 impl FlapMemo {
     /// Made again unless it is of this paper.
@@ -346,6 +352,7 @@ impl FlapMemo {
         self.part_of = vec![Vec::new(); self.lines.len()];
         self.parts = vec![Vec::new(); self.lines.len()];
         self.finder = Some(FlapFinder::new(paper));
+        self.moved.clear();
         self.key = Some((paper.pos.clone(), connections));
     }
 
@@ -393,10 +400,18 @@ impl FlapMemo {
         let k = line.creases.first().map(|&e| self.line_of_crease[e as usize]).filter(|&k| k != u32::MAX && self.lines[k as usize] == *line);
         let Some(k) = k else { return moving_faces(paper, f, line, layers, upward) };
         let k = k as usize;
-        moving_faces_with(paper, f, line, layers, upward, |g| {
+        if let Some((_, known)) = self.moved.iter().find(|(key, _)| *key == (f, k, layers, upward)) {
+            return known.clone();
+        }
+        let moving = moving_faces_with(paper, f, line, layers, upward, |g| {
             let (faces, hinged) = self.part(paper, g, k);
             hinged.then(|| faces.clone())
-        })
+        });
+        if self.moved.len() == MOVED_KEPT {
+            self.moved.drain(..1);
+        }
+        self.moved.push(((f, k, layers, upward), moving.clone()));
+        moving
     }
 }
 

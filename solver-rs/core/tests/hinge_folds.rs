@@ -232,6 +232,8 @@ fn the_memo_of_flaps_answers_as_working_them_out_afresh() {
                 for layers in [Layers::Lifted, Layers::Flap, Layers::All] {
                     for upward in [true, false] {
                         let expected = moving_faces(paper, f, &hinge.line, layers, upward);
+                        // Worked out, then known (as a hover's, then its press's).
+                        assert_eq!(memo.moving_faces(paper, f, &hinge.line, layers, upward), expected);
                         assert_eq!(memo.moving_faces(paper, f, &hinge.line, layers, upward), expected);
                     }
                 }
