@@ -253,9 +253,10 @@ impl FlapFinder {
         hinged.then_some(faces)
     }
 
-    /// The faces joined to `f` without crossing `line` (in handle order), and
-    /// whether they are a flap hinged on it: the line bounds them (no crease
-    /// of it has both its faces among them) and they touch it.
+    /// The faces joined to `f` without crossing `line`, and whether they are
+    /// a flap hinged on it: the line bounds them (no crease of it has both
+    /// its faces among them) and they touch it. A flap's faces come in
+    /// handle order; others as found.
     pub fn part(&mut self, paper: &Paper, f: FaceId, line: &CreaseLine) -> (Vec<FaceId>, bool) {
         self.call += 1;
         let call = self.call;
@@ -284,6 +285,10 @@ impl FlapFinder {
             !(reached(a) && reached(b))
         });
         let touches = line.creases.iter().any(|&e| paper.edges[e as usize].faces.iter().any(|&g| reached(g)));
+        if !(bounded && touches) {
+            // Not a flap: its faces as the flood found them.
+            return (flap, false);
+        }
         // In order: a large flap read off the marks (a pass over the faces
         // costs less than sorting it), a small one sorted.
         if flap.len() * 8 > self.reached.len() {
@@ -292,7 +297,7 @@ impl FlapFinder {
         } else {
             flap.sort_unstable();
         }
-        (flap, bounded && touches)
+        (flap, true)
     }
 }
 
@@ -307,8 +312,8 @@ pub struct Hinge {
 }
 
 /// What the lines of one paper, as it lies, part it into: its lines of
-/// creases and, per line, the parts found so far (a face's part is worked
-/// out once for every face in it). A hover, the press after it and the
+/// creases and, per line, the flaps found so far (a flap is worked out once
+/// for every face in it). A hover, the press after it and the
 /// turn's moving faces ask about the same lines of the same paper: the live
 /// paper keeps one (`Folding`), made again when the paper changes.
 #[derive(Clone, Debug, Default)]
@@ -318,10 +323,9 @@ pub struct FlapMemo {
     lines: Vec<CreaseLine>,
     /// Each crease's line (`u32::MAX`: not a crease).
     line_of_crease: Vec<u32>,
-    /// Per line (made when first asked), per face: which part holds it (`u32::MAX`: not worked out).
-    part_of: Vec<Vec<u32>>,
-    /// Per line, its parts found: the faces, and whether they are a flap hinged on it.
-    parts: Vec<Vec<(Vec<FaceId>, bool)>>,
+    /// Per line, the parts found: which faces they hold (a bit each), and
+    /// their faces in handle order when they are a flap hinged on it.
+    parts: Vec<Vec<(Vec<u64>, Option<Vec<FaceId>>)>>,
     finder: Option<FlapFinder>,
     /// The last few moving faces worked out: (face, line, layers, upward) and the answer.
     moved: Vec<((FaceId, usize, Layers, bool), Result<Vec<FaceId>, HingeError>)>,
@@ -349,29 +353,30 @@ impl FlapMemo {
                 self.line_of_crease[e as usize] = k as u32;
             }
         }
-        self.part_of = vec![Vec::new(); self.lines.len()];
         self.parts = vec![Vec::new(); self.lines.len()];
         self.finder = Some(FlapFinder::new(paper));
         self.moved.clear();
         self.key = Some((paper.pos.clone(), connections));
     }
 
-    /// Face `f`'s part for line `k` ([`FlapFinder::part`]).
-    fn part(&mut self, paper: &Paper, f: FaceId, k: usize) -> &(Vec<FaceId>, bool) {
-        if self.part_of[k].is_empty() {
-            self.part_of[k] = vec![u32::MAX; paper.faces.len()];
-        }
-        let mut found = self.part_of[k][f as usize];
-        if found == u32::MAX {
-            let finder = self.finder.as_mut().expect("made with the lines");
-            let part = finder.part(paper, f, &self.lines[k]);
-            found = self.parts[k].len() as u32;
-            for &g in &part.0 {
-                self.part_of[k][g as usize] = found;
+    /// Face `f`'s flap about line `k` ([`FlapFinder::flap`]): from the part
+    /// found before that holds it, else worked out and kept.
+    fn flap(&mut self, paper: &Paper, f: FaceId, k: usize) -> Option<&Vec<FaceId>> {
+        let holds = |bits: &[u64]| bits[f as usize / 64] >> (f % 64) & 1 == 1;
+        let index = match self.parts[k].iter().position(|(bits, _)| holds(bits)) {
+            Some(index) => index,
+            None => {
+                let finder = self.finder.as_mut().expect("made with the lines");
+                let (faces, hinged) = finder.part(paper, f, &self.lines[k]);
+                let mut bits = vec![0u64; paper.faces.len().div_ceil(64)];
+                for &g in &faces {
+                    bits[g as usize / 64] |= 1 << (g % 64);
+                }
+                self.parts[k].push((bits, hinged.then_some(faces)));
+                self.parts[k].len() - 1
             }
-            self.parts[k].push(part);
-        }
-        &self.parts[k][found as usize]
+        };
+        self.parts[k][index].1.as_ref()
     }
 
     /// [`hinges_of`], from what is known of this paper's lines.
@@ -383,10 +388,7 @@ impl FlapMemo {
         let away: Vec<usize> = (0..self.lines.len()).filter(|&k| self.lines[k].distance(press) > LINE_TOLERANCE * 10.0).collect();
         away.into_iter()
             .filter_map(|k| {
-                let (flap, hinged) = self.part(paper, f, k).clone();
-                if !hinged {
-                    return None;
-                }
+                let flap = self.flap(paper, f, k)?.clone();
                 let line = &self.lines[k];
                 let edge = *line.creases.iter().find(|&&e| paper.edges[e as usize].faces.iter().any(|g| flap.binary_search(g).is_ok()))?;
                 Some(Hinge { line: line.clone(), edge, flap })
@@ -403,10 +405,7 @@ impl FlapMemo {
         if let Some((_, known)) = self.moved.iter().find(|(key, _)| *key == (f, k, layers, upward)) {
             return known.clone();
         }
-        let moving = moving_faces_with(paper, f, line, layers, upward, |g| {
-            let (faces, hinged) = self.part(paper, g, k);
-            hinged.then(|| faces.clone())
-        });
+        let moving = moving_faces_with(paper, f, line, layers, upward, |g| self.flap(paper, g, k).cloned());
         if self.moved.len() == MOVED_KEPT {
             self.moved.drain(..1);
         }
