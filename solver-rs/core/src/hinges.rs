@@ -336,13 +336,23 @@ pub struct FlapMemo {
 const MOVED_KEPT: usize = 8;
 
 impl FlapMemo {
-    /// Made again unless it is of this paper.
-    fn refresh(&mut self, paper: &Paper) {
+    /// A hash of how the paper's faces and edges are joined, and which edges are creases.
+    fn connections(paper: &Paper) -> u64 {
         use crate::fast_hash::hash_in;
-        let connections = paper.edges.iter().fold(hash_in(paper.faces.len() as u64, paper.edges.len() as u64), |h, e| {
+        paper.edges.iter().fold(hash_in(paper.faces.len() as u64, paper.edges.len() as u64), |h, e| {
             let h = hash_in(hash_in(h, u64::from(e.a) << 32 | u64::from(e.b)), u64::from(e.faces[0]) << 32 | u64::from(e.faces[1]));
             hash_in(h, u64::from(e.is_crease()))
-        });
+        })
+    }
+
+    /// Whether it is of this paper (as it lies now).
+    pub fn is_of(&self, paper: &Paper) -> bool {
+        self.key.as_ref().is_some_and(|(pos, h)| *pos == paper.pos && *h == Self::connections(paper))
+    }
+
+    /// Made again unless it is of this paper.
+    fn refresh(&mut self, paper: &Paper) {
+        let connections = Self::connections(paper);
         if self.key.as_ref().is_some_and(|(pos, h)| *h == connections && *pos == paper.pos) {
             return;
         }

@@ -194,12 +194,29 @@ pub struct LocatedHinge {
 }
 
 pub fn locate_hinge_fold(paper: &Paper, face: [i64; 2], axis: [i64; 2], angle: i64, layers: u64) -> Result<LocatedHinge, OperationError> {
+    locate_hinge_fold_with(paper, face, axis, angle, layers, None)
+}
+
+/// [`locate_hinge_fold`], its moving faces from `flaps` when given (the
+/// live paper's memo of this paper: the press worked them out).
+fn locate_hinge_fold_with(
+    paper: &Paper,
+    face: [i64; 2],
+    axis: [i64; 2],
+    angle: i64,
+    layers: u64,
+    flaps: Option<&mut crate::hinges::FlapMemo>,
+) -> Result<LocatedHinge, OperationError> {
     let not_there = || OperationError::new("not-there", "this fold refers to paper that is not there");
     let f = paper.face_at_cp(point_of(face)).ok_or_else(not_there)?;
     let e = crease_at_cp(paper, point_of(axis)).ok_or_else(not_there)?;
     let layers = Layers::from_code(layers).ok_or_else(|| OperationError::new("invalid", "a fold of unknown layers"))?;
     let line = line_of(paper, e).ok_or_else(not_there)?;
-    let moving = moving_faces(paper, f, &line, layers, angle >= 0).map_err(|e| OperationError::new(e.reason(), e.to_string()))?;
+    let moving = match flaps {
+        Some(flaps) => flaps.moving_faces(paper, f, &line, layers, angle >= 0),
+        None => moving_faces(paper, f, &line, layers, angle >= 0),
+    }
+    .map_err(|e| OperationError::new(e.reason(), e.to_string()))?;
     let sign = towards_viewer_sign(paper, e, paper.world_of_cp(f, point_of(face)));
     Ok(LocatedHinge { face: f, edge: e, angle: sign * angle_radians(angle), moving })
 }
@@ -301,6 +318,13 @@ pub struct Applied {
 
 /// Applies a recorded operation to a sheet (not settled afterwards).
 pub fn apply(sheet: &mut Sheet, op: &Operation) -> Result<Applied, OperationError> {
+    apply_with(sheet, op, None)
+}
+
+/// [`apply`], with the live paper's memo of its lines' flaps, used when it
+/// is of the paper the operation is applied to (a turn's commit, made on the
+/// paper it was pressed on).
+fn apply_with(sheet: &mut Sheet, op: &Operation, flaps: Option<&mut crate::hinges::FlapMemo>) -> Result<Applied, OperationError> {
     match op {
         Operation::CreasePattern { segments } => {
             if sheet.paper.faces.len() != 1 {
@@ -340,7 +364,8 @@ pub fn apply(sheet: &mut Sheet, op: &Operation) -> Result<Applied, OperationErro
             Ok(Applied::default())
         }
         &Operation::HingeFold { face, axis, angle, layers } => {
-            let hinge = locate_hinge_fold(&sheet.paper, face, axis, angle, layers)?;
+            let flaps = flaps.filter(|flaps| flaps.is_of(&sheet.paper));
+            let hinge = locate_hinge_fold_with(&sheet.paper, face, axis, angle, layers, flaps)?;
             sheet.begin_flap_rotation(hinge.face, hinge.edge, &hinge.moving)?;
             sheet.set_rotation(hinge.angle)?;
             sheet.end_rotation()?;
@@ -590,7 +615,7 @@ impl Folding {
     /// Applies a recorded operation to the live paper (not settled, not
     /// counted as a change for settling: a replay settles it fully).
     pub fn apply(&mut self, op: &Operation) -> Result<Applied, OperationError> {
-        let applied = apply(&mut self.sheet, op)?;
+        let applied = apply_with(&mut self.sheet, op, Some(self.flaps.get_mut()))?;
         if matches!(op, Operation::Crease { .. } | Operation::Precrease { .. } | Operation::CreasePattern { .. }) {
             self.last_creases.clone_from(&applied.creases);
         }
