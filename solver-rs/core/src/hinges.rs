@@ -352,10 +352,10 @@ impl FlapMemo {
 
     /// Made again unless it is of this paper.
     fn refresh(&mut self, paper: &Paper) {
-        let connections = Self::connections(paper);
-        if self.key.as_ref().is_some_and(|(pos, h)| *h == connections && *pos == paper.pos) {
+        if self.is_of(paper) {
             return;
         }
+        let connections = Self::connections(paper);
         self.lines = crease_lines(paper);
         self.line_of_crease = vec![u32::MAX; paper.edges.len()];
         for (k, line) in self.lines.iter().enumerate() {
@@ -428,22 +428,7 @@ impl FlapMemo {
 /// lines through `press` (a point of the face, which could not move) left
 /// out. In the order of `crease_lines`.
 pub fn hinges_of(paper: &Paper, f: FaceId, press: DVec3) -> Vec<Hinge> {
-    if f as usize >= paper.faces.len() {
-        return Vec::new();
-    }
-    let mut finder = FlapFinder::new(paper);
-    crease_lines(paper)
-        .into_iter()
-        .filter(|line| line.distance(press) > LINE_TOLERANCE * 10.0)
-        .filter_map(|line| {
-            let flap = finder.flap(paper, f, &line)?;
-            let edge = *line
-                .creases
-                .iter()
-                .find(|&&e| paper.edges[e as usize].faces.iter().any(|g| flap.binary_search(g).is_ok()))?;
-            Some(Hinge { line, edge, flap })
-        })
-        .collect()
+    FlapMemo::default().hinges_of(paper, f, press)
 }
 
 /// Every line holding a crease of face `f` itself, as a hinge of the face

@@ -1028,11 +1028,11 @@ impl LayerProblem {
         for (k, &s) in by_low_x.iter().enumerate() {
             let members = &shape_members[s];
             let (flo, fhi) = boxes[members[0]];
-            let thin = |lo: DVec2, hi: DVec2| lo.x >= fhi.x - tol || lo.y >= fhi.y - tol || flo.y >= hi.y - tol;
-            // The shape's own faces (over one another), then the shapes after it whose boxes meet its box.
-            let own = members.len() > 1 && !thin(flo, fhi);
-            let others = by_low_x[k + 1..].iter().take_while(|&&t| boxes[first(t)].0.x < fhi.x - tol);
-            for t in own.then_some(s).into_iter().chain(others.copied()) {
+            // The shape's own faces (over one another, when its box is wider than the tolerance), then the
+            // shapes after it whose boxes meet its box.
+            let own = members.len() > 1 && flo.x < fhi.x - tol && flo.y < fhi.y - tol;
+            let after = by_low_x[k + 1..].iter().take_while(|&&t| boxes[first(t)].0.x < fhi.x - tol);
+            for t in own.then_some(s).into_iter().chain(after.copied()) {
                 let (glo, ghi) = boxes[first(t)];
                 if t != s && (glo.y >= fhi.y - tol || flo.y >= ghi.y - tol) {
                     continue;
@@ -1233,8 +1233,15 @@ impl LayerProblem {
                     if one == other && k2 <= k1 {
                         continue;
                     }
+                    // On one line as the first hinge's line has it (its segment is its segment's, bit for bit),
+                    // and four faces: a hinge sharing a face with the other is no pair.
                     let (k1, k2, on_line) = if k1 < k2 { (k1, k2, forwards) } else { (k2, k1, backwards) };
-                    if let Some(rank) = on_line.then(|| rank(k1 as usize, k2 as usize)).flatten() {
+                    let (h1, h2) = (hinges[k1 as usize].1, hinges[k2 as usize].1);
+                    let faces = [h1.f, h1.g, h2.f, h2.g];
+                    if !on_line || (0..4).any(|i| (0..i).any(|j| faces[i] == faces[j])) {
+                        continue;
+                    }
+                    if let Some(rank) = rank(k1 as usize, k2 as usize) {
                         along.push((k1, rank, k2));
                     }
                 }
@@ -1257,49 +1264,40 @@ impl LayerProblem {
         for &(k1, _, k2) in &along {
             let (k1, k2) = (k1 as usize, k2 as usize);
             let h1 = hinges[k1].1;
-            {
-                let h2 = hinges[k2].1;
-                let faces = [h1.f, h1.g, h2.f, h2.g];
-                if (0..4).any(|i| (0..i).any(|j| faces[i] == faces[j])) {
-                    continue;
+            let h2 = hinges[k2].1;
+            // Sides of h2's faces in h1's direction.
+            let turn: i8 = if (h2.b - h2.a).dot(h1.b - h1.a) > 0.0 { 1 } else { -1 };
+            let (s1, s2) = sides[k1];
+            let (s3, s4) = (sides[k2].0 * turn, sides[k2].1 * turn);
+            let (taco1, taco2) = (s1 == s2, s3 == s4);
+            let (a, b, c, d) = (h1.f, h1.g, h2.f, h2.g);
+            match (taco1, taco2) {
+                (true, true) => {
+                    if s1 == s3
+                        && push(
+                            Kind::TacoTaco,
+                            &[above(a, b), above(c, d), above(c, b), above(a, d), above(a, c), above(b, d)],
+                        )
+                    {
+                        stats.taco_taco += 1;
+                    }
                 }
-                if !collinear_overlap(h1.a, h1.b, h2.a, h2.b, tol) {
-                    continue;
+                (true, false) => {
+                    let x = if s3 == s1 { c } else { d };
+                    if push(Kind::Equal, &[above(a, x), above(b, x)]) {
+                        stats.taco_tortilla += 1;
+                    }
                 }
-                // Sides of h2's faces in h1's direction.
-                let turn: i8 = if (h2.b - h2.a).dot(h1.b - h1.a) > 0.0 { 1 } else { -1 };
-                let (s1, s2) = sides[k1];
-                let (s3, s4) = (sides[k2].0 * turn, sides[k2].1 * turn);
-                let (taco1, taco2) = (s1 == s2, s3 == s4);
-                let (a, b, c, d) = (h1.f, h1.g, h2.f, h2.g);
-                match (taco1, taco2) {
-                    (true, true) => {
-                        if s1 == s3
-                            && push(
-                                Kind::TacoTaco,
-                                &[above(a, b), above(c, d), above(c, b), above(a, d), above(a, c), above(b, d)],
-                            )
-                        {
-                            stats.taco_taco += 1;
-                        }
+                (false, true) => {
+                    let x = if s1 == s3 { a } else { b };
+                    if push(Kind::Equal, &[above(c, x), above(d, x)]) {
+                        stats.taco_tortilla += 1;
                     }
-                    (true, false) => {
-                        let x = if s3 == s1 { c } else { d };
-                        if push(Kind::Equal, &[above(a, x), above(b, x)]) {
-                            stats.taco_tortilla += 1;
-                        }
-                    }
-                    (false, true) => {
-                        let x = if s1 == s3 { a } else { b };
-                        if push(Kind::Equal, &[above(c, x), above(d, x)]) {
-                            stats.taco_tortilla += 1;
-                        }
-                    }
-                    (false, false) => {
-                        let (with_a, with_b) = if s3 == s1 { (c, d) } else { (d, c) };
-                        if push(Kind::Equal, &[above(a, with_a), above(b, with_b)]) {
-                            stats.tortilla_tortilla += 1;
-                        }
+                }
+                (false, false) => {
+                    let (with_a, with_b) = if s3 == s1 { (c, d) } else { (d, c) };
+                    if push(Kind::Equal, &[above(a, with_a), above(b, with_b)]) {
+                        stats.tortilla_tortilla += 1;
                     }
                 }
             }
