@@ -399,45 +399,66 @@ impl Paper {
     /// positions. The dihedral gives the angle modulo 2π; the value closest to
     /// the previous one is kept, so a crease folded flat stays on its side.
     pub fn update_fold_angles(&mut self) {
+        // Each face's normal once (a crease has two faces; a face, several creases).
+        let normals = self.face_normals_at(&self.pos);
         for e in 0..self.edges.len() {
-            if !self.edges[e].is_crease() {
-                continue;
+            if self.edges[e].is_crease() {
+                let [f0, f1] = self.edges[e].faces;
+                self.set_fold_angle_measured(e, self.dihedral_between(e as EdgeId, normals[f0 as usize], normals[f1 as usize]));
             }
-            let measured = self.dihedral_fold_angle(e as EdgeId);
-            let previous = self.edges[e].fold_angle;
-            let tau = std::f64::consts::TAU;
-            let mut best = measured;
-            for candidate in [measured - tau, measured + tau] {
-                if (candidate - previous).abs() < (best - previous).abs() {
-                    best = candidate;
-                }
+        }
+    }
+
+    /// [`Paper::update_fold_angles`] of the creases `creases` alone (the
+    /// others known not to have changed).
+    pub fn update_fold_angles_of(&mut self, creases: &[EdgeId]) {
+        for &e in creases {
+            if self.edges[e as usize].is_crease() {
+                self.set_fold_angle_measured(e as usize, self.dihedral_fold_angle(e));
             }
-            let pi = std::f64::consts::PI;
-            let angle = best.clamp(-pi, pi);
-            self.edges[e].fold_angle = angle;
-            // Paper remembers a fold: folded past a right angle, the crease
-            // keeps that sense when it is unfolded again (as a precrease).
-            if angle.abs() >= FOLD_REMEMBERED {
-                self.edges[e].sense = if angle > 0.0 { 1 } else { -1 };
+        }
+    }
+
+    /// Crease `e`'s fold angle from its dihedral `measured`: the turn of it
+    /// nearest the angle it had (a crease turns continuously), and the sense
+    /// it keeps once folded past a right angle.
+    fn set_fold_angle_measured(&mut self, e: usize, measured: f64) {
+        let previous = self.edges[e].fold_angle;
+        let tau = std::f64::consts::TAU;
+        let mut best = measured;
+        for candidate in [measured - tau, measured + tau] {
+            if (candidate - previous).abs() < (best - previous).abs() {
+                best = candidate;
             }
+        }
+        let pi = std::f64::consts::PI;
+        let angle = best.clamp(-pi, pi);
+        self.edges[e].fold_angle = angle;
+        // Paper remembers a fold: folded past a right angle, the crease
+        // keeps that sense when it is unfolded again (as a precrease).
+        if angle.abs() >= FOLD_REMEMBERED {
+            self.edges[e].sense = if angle > 0.0 { 1 } else { -1 };
         }
     }
 
     /// The fold angle of crease `e` from the dihedral of its two faces, in
     /// (-π, π]: positive when the front sides turn towards each other (valley).
     pub fn dihedral_fold_angle(&self, e: EdgeId) -> f64 {
-        let edge = &self.edges[e as usize];
+        let [f0, f1] = self.edges[e as usize].faces;
+        self.dihedral_between(e, self.face_normal(f0), self.face_normal(f1))
+    }
+
+    /// [`Paper::dihedral_fold_angle`] of crease `e` whose faces' normals are `n0` and `n1`.
+    fn dihedral_between(&self, e: EdgeId, n0: DVec3, n1: DVec3) -> f64 {
         // faces[0] sees the edge as a→b or b→a; orient the axis as it runs
         // in faces[0]'s counter-clockwise loop, which keeps that face on the left.
-        let f0 = edge.faces[0];
+        let f0 = self.edges[e as usize].faces[0];
         let (from, to) = self.edge_in_loop(f0, e).unwrap_or_else(|| {
             let face = &self.faces[f0 as usize];
             (face.vertices[0], face.vertices[1 % face.vertices.len()])
         });
         let (from, to) = (from as usize, to as usize);
         let axis = (self.pos[to] - self.pos[from]).normalize_or_zero();
-        let n0 = self.face_normal(f0);
-        let n1 = self.face_normal(edge.faces[1]);
         // With the left face's normal n0 and the right face's n1, a valley
         // (both halves rising towards the front) turns n0 → n1 clockwise about
         // the axis: atan2 gives a negative angle, so the sign is flipped.

@@ -154,6 +154,11 @@ struct Rotation {
     /// turn that stops (they do not move while the flap turns: made once,
     /// not every frame).
     still_faces: Option<crate::contact::StillFaces>,
+    /// The creases whose fold angle a rigid turn changes: those with a face
+    /// that turns and one that does not, or with a face holding a turning
+    /// vertex without turning whole. (The others keep theirs: two faces that
+    /// turn together keep their dihedral, two that stay are where they were.)
+    hinge_creases: Vec<EdgeId>,
 }
 
 #[derive(Clone, Debug)]
@@ -233,7 +238,12 @@ impl Sheet {
             ..self.def
         };
         let report = relax(&self.network, &mut self.paper.pos, &self.inverse_mass, &def, &mut self.scratch);
-        self.paper.update_fold_angles();
+        match &self.rotation {
+            // Nothing relaxed during a rigid turn (every turning vertex is held): only the
+            // placement moved the paper, and only its hinges' angles changed.
+            Some(rotation) if rotation.rigid && report.iterations == 0 => self.paper.update_fold_angles_of(&rotation.hinge_creases),
+            _ => self.paper.update_fold_angles(),
+        }
         report
     }
 
@@ -414,6 +424,19 @@ impl Sheet {
         let (moving, still) = (0..self.paper.faces.len() as FaceId)
             .partition(|&g| self.paper.faces[g as usize].vertices.iter().all(|&v| turning[v as usize]));
         let at = |v: &usize| (*v, self.paper.pos[*v]);
+        let mut whole = vec![false; self.paper.faces.len()];
+        for &g in &moving {
+            whole[g as usize] = true;
+        }
+        let touched = |g: FaceId| self.paper.faces[g as usize].vertices.iter().any(|&v| turning[v as usize]);
+        let hinge_creases = (0..self.paper.edges.len() as EdgeId)
+            .filter(|&e| {
+                let [f, g] = self.paper.edges[e as usize].faces;
+                self.paper.edges[e as usize].is_crease()
+                    && !(whole[f as usize] && whole[g as usize])
+                    && (touched(f) || touched(g))
+            })
+            .collect();
         self.rotation = Some(Rotation {
             face: f,
             origin,
@@ -432,6 +455,7 @@ impl Sheet {
             contact: None,
             stops: false,
             still_faces: None,
+            hinge_creases,
         });
     }
 

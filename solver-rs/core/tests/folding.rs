@@ -352,3 +352,38 @@ fn the_spring_loop_the_bench_times_computes_the_springs_products() {
     assert!(expected.abs() > 1e-3 && (timed - expected).abs() <= 1e-9 * expected.abs(), "{timed} against {expected}");
     assert!(tsuru_core::springs::spring_products_probe(network, pos, 2, true).is_finite());
 }
+
+#[test]
+fn a_flap_turned_rigidly_keeps_every_crease_at_the_angle_its_faces_make() {
+    // Folded in half, creased through both layers twice, the lifted flap
+    // beyond one of the lines turned in frames: during the turn only the
+    // hinges' angles are measured again, and every crease must still read
+    // what its two faces make.
+    let mut folding = book_fold();
+    for (a, b) in [([0.3, -0.01], [0.3, 1.01]), ([-0.01, 0.35], [1.01, 0.45])] {
+        folding.commit(&tsuru_core::recording::Gesture::Crease(top_line(a, b))).unwrap();
+        folding.settle_finish();
+    }
+    let at = DVec3::new(0.15, 0.7, 0.0);
+    let f = top_face_at(&folding.sheet.paper, at.truncate());
+    let (hinges, _) = folding.hinges(f, at, false);
+    let hinge = hinges.iter().find(|h| h.line.distance(DVec3::new(0.3, 0.5, 0.0)) < 1e-4).expect("the line x = 0.3");
+    folding.begin_hinge_rotation(f, hinge.edge, tsuru_core::hinges::Layers::Lifted, true).unwrap();
+    let sign = tsuru_core::hinges::towards_viewer_sign(&folding.sheet.paper, hinge.edge, at);
+    let mut changed = 0;
+    let start: Vec<f64> = folding.sheet.paper.edges.iter().map(|e| e.fold_angle).collect();
+    for degrees in (15..=165).step_by(15) {
+        folding.set_rotation(sign * f64::from(degrees).to_radians()).unwrap();
+        folding.settle_step();
+        let mut measured = folding.sheet.paper.clone();
+        measured.update_fold_angles();
+        for (e, (live, all)) in folding.sheet.paper.edges.iter().zip(&measured.edges).enumerate() {
+            assert!((live.fold_angle - all.fold_angle).abs() < 1e-9, "crease {e} at {degrees}°: {} against {}", live.fold_angle, all.fold_angle);
+            assert_eq!(live.sense, all.sense, "crease {e} at {degrees}°");
+        }
+        changed = folding.sheet.paper.edges.iter().zip(&start).filter(|(e, &a)| (e.fold_angle - a).abs() > 0.1).count();
+    }
+    // The hinge's creases (one per layer) turned with the flap; the rest did not.
+    assert!(changed >= 2, "{changed} creases turned");
+    assert!(changed < folding.sheet.paper.crease_count(), "{changed} creases turned");
+}
