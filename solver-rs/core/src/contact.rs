@@ -291,9 +291,44 @@ pub fn first_contact(
     // as any member's plane would see it: the test loosened by how far
     // the members' planes stray from it (a group whose members stray by
     // half the touch distance or more is looked at face by face).
-    let reaches_group = |m: FaceId, group: &PlaneGroup, a: f64, b: f64| -> bool {
+    let group_touch = |group: &PlaneGroup| -> Option<f64> {
         let stray = group.normal_spread * reach + group.offset_spread;
-        stray >= 0.5 * TOUCH || reaches_plane(m, group.plane, a, b, TOUCH - stray)
+        (stray < 0.5 * TOUCH).then_some(TOUCH - stray)
+    };
+    let reaches_group = |m: FaceId, group: &PlaneGroup, a: f64, b: f64| -> bool {
+        group_touch(group).is_none_or(|touch| reaches_plane(m, group.plane, a, b, touch))
+    };
+    // Every turning vertex once (faces share them): a group none of them
+    // reaches through on a stretch, no turning face does (a face reaches
+    // through when one of its vertices goes below the plane and one above).
+    let turning_vertices: Vec<u32> = {
+        let mut seen = vec![false; before.len()];
+        let mut list = Vec::new();
+        for &m in turning {
+            for &v in &paper.faces[m as usize].vertices {
+                if !std::mem::replace(&mut seen[v as usize], true) {
+                    list.push(v);
+                }
+            }
+        }
+        list
+    };
+    let any_reaches_group = |group: &PlaneGroup, a: f64, b: f64| -> bool {
+        let Some(touch) = group_touch(group) else { return true };
+        let (n, d) = group.plane;
+        let (mut below, mut above) = (false, false);
+        for &v in &turning_vertices {
+            let q = before[v as usize] - origin;
+            let along = axis * axis.dot(q);
+            let across = q - along;
+            let (lo, hi) = sinusoid_range(n.dot(origin + along) - d, n.dot(across), n.dot(axis.cross(across)), a, b);
+            below |= lo < -touch;
+            above |= hi > touch;
+            if below && above {
+                return true;
+            }
+        }
+        false
     };
     let steps = ((to - from).abs() / step).ceil().max(1.0) as u32;
     let at = |k: u32| from + (to - from) * f64::from(k) / f64::from(steps);
@@ -309,6 +344,12 @@ pub fn first_contact(
             .iter()
             .map(|&i| swept_box(&|angle| still_at(i, angle), a, b, radius_of(still.faces[i]) * stray + TOUCH))
             .collect();
+        let groups: Vec<&PlaneGroup> = still.groups.iter().filter(|group| any_reaches_group(group, a, b)).collect();
+        if groups.is_empty() && still.loose.is_empty() && dynamic_faces.is_empty() {
+            // Nothing still the turn could reach on this stretch.
+            k0 = k1;
+            continue;
+        }
         for (k, &m) in turning.iter().enumerate() {
             let (lo, hi) = swept_box(&|angle| outline_at(m, angle), a, b, radius[k] * stray + TOUCH);
             let start = pairs.len();
@@ -321,7 +362,7 @@ pub fn first_contact(
             for i in still.loose_index.meeting(lo, hi) {
                 look(still.loose[i as usize] as usize);
             }
-            for group in still.groups.iter().filter(|group| reaches_group(m, group, a, b)) {
+            for group in groups.iter().filter(|group| reaches_group(m, group, a, b)) {
                 for i in group.index.meeting(lo, hi) {
                     look(group.members[i as usize] as usize);
                 }
