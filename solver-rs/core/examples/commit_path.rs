@@ -36,9 +36,11 @@ fn turn(folding: &mut Folding, at: [f64; 2], layers: Layers) -> (f64, f64, f64) 
     }
     folding.begin_hinge_rotation(face, edge, layers, true).expect("begins");
     let press_ms = t.elapsed().as_secs_f64() * 1e3;
+    // Towards the viewer, as the press said (`upward`).
+    let sign = tsuru_core::hinges::towards_viewer_sign(&folding.sheet.paper, edge, press);
     let t = Instant::now();
     for k in 1..=18 {
-        folding.set_rotation(k as f64 * std::f64::consts::PI / 18.0).expect("turns");
+        folding.set_rotation(sign * k as f64 * std::f64::consts::PI / 18.0).expect("turns");
         folding.settle_step();
     }
     let frames_ms = t.elapsed().as_secs_f64() * 1e3 / 18.0;

@@ -412,6 +412,8 @@ impl FlapMemo {
         let k = line.creases.first().map(|&e| self.line_of_crease[e as usize]).filter(|&k| k != u32::MAX && self.lines[k as usize] == *line);
         let Some(k) = k else { return moving_faces(paper, f, line, layers, upward) };
         let k = k as usize;
+        // Which way the turn goes matters only to the layers lifted with it.
+        let upward = upward && layers == Layers::Lifted;
         if let Some((_, known)) = self.moved.iter().find(|(key, _)| *key == (f, k, layers, upward)) {
             return known.clone();
         }
