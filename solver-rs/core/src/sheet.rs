@@ -9,6 +9,7 @@ use glam::{DQuat, DVec2, DVec3};
 use crate::kinematics;
 use crate::layers;
 use crate::model::{EdgeId, FaceId, Paper};
+use crate::plain::MinMax;
 use crate::split::{split_faces_by_wedge, Wedge};
 use crate::springs::{relax, NewtonScratch, SolveReport, SolverDef, SpringNetwork};
 
@@ -244,7 +245,27 @@ impl Sheet {
             Some(rotation) if rotation.rigid && report.iterations == 0 => self.paper.update_fold_angles_of(&rotation.hinge_creases),
             _ => self.paper.update_fold_angles(),
         }
+        if self.rotation.is_none() {
+            self.keep_on_the_table();
+        }
         report
+    }
+
+    /// Settling a tangled sheet (a face flipped over within its plane, as a
+    /// damaged snapshot may hold) drags it off as a whole, some units per
+    /// settle; past half the bound a snapshot holds (`snapshot::MAX_COORDINATE`)
+    /// the paper is moved back as a whole, its box centred on the origin (no
+    /// spring, angle or layer changes), so that its own snapshot always opens.
+    fn keep_on_the_table(&mut self) {
+        let far = crate::snapshot::MAX_COORDINATE / 2.0;
+        if self.paper.pos.iter().all(|p| p.abs().max_element() <= far) {
+            return;
+        }
+        let (lo, hi) = self.paper.pos.iter().fold((DVec3::INFINITY, DVec3::NEG_INFINITY), |(lo, hi), p| (lo.least(*p), hi.most(*p)));
+        let centre = 0.5 * (lo + hi);
+        if centre.is_finite() {
+            self.paper.pos.iter_mut().for_each(|p| *p -= centre);
+        }
     }
 
     /// Creases every layer under a drawn fold line. Returns the new creases.

@@ -231,6 +231,44 @@ fn sound(folding: &Folding, after: &str) -> Result<(), String> {
     Ok(())
 }
 
+/// Whether the crease pattern of an accepted snapshot is one sheet lying
+/// flat: every point of the unit square (sampled on a grid, at offsets no
+/// crease of a real state runs along) inside exactly one face. The decoder
+/// checks no such thing point by point: faces convex and counter-clockwise,
+/// each crease run one way in each of its two faces, the border's edges on
+/// the square's border, the areas summing to 1 and V − E + F = 1 make the
+/// faces a one-sheeted cover of the square, and this is the check that
+/// they do.
+fn covers_the_square_once(paper: &Paper) -> Result<(), String> {
+    const N: usize = 41;
+    for i in 0..N {
+        for j in 0..N {
+            let jitter = |k: usize| 0.25 + 0.5 * (k as f64 * 0.618_034).fract();
+            let p = DVec2::new((i as f64 + jitter(j)) / N as f64, (j as f64 + jitter(i + 7)) / N as f64);
+            let mut inside = 0;
+            let mut on_edge = false;
+            for face in &paper.faces {
+                let n = face.vertices.len();
+                let sides: Vec<f64> = (0..n)
+                    .map(|k| {
+                        let (a, b) = (paper.cp[face.vertices[k] as usize], paper.cp[face.vertices[(k + 1) % n] as usize]);
+                        (b - a).perp_dot(p - a) / (b - a).length().max(1e-300)
+                    })
+                    .collect();
+                if sides.iter().all(|&s| s > 1e-9) {
+                    inside += 1;
+                } else if sides.iter().all(|&s| s > -1e-9) {
+                    on_edge = true;
+                }
+            }
+            if !on_edge && inside != 1 {
+                return Err(format!("the accepted crease pattern covers the point {p} {inside} times"));
+            }
+        }
+    }
+    Ok(())
+}
+
 /// Decodes `bytes`; when accepted, runs what a user can reach on the paper:
 /// restoring it, settling, the layer solver, a crease, a fold about a
 /// crease, relaxing. An error names what broke (a panic included).
@@ -241,6 +279,7 @@ fn exercise(bytes: &[u8], (x, y, angle): (f64, f64, f64)) -> Result<Outcome, Str
         Err(_) => return Err("decode panicked".into()),
     };
     let run = catch_unwind(AssertUnwindSafe(|| -> Result<(), String> {
+        covers_the_square_once(&decoded)?;
         if snapshot::encode(&decoded) != bytes && bytes.len() > 4 && bytes[4] == 2 {
             return Err("a version 2 snapshot does not encode back to its bytes".into());
         }
@@ -461,8 +500,17 @@ fn a_tangled_sheet_is_opened_and_survives() {
     flung.pos[5] = DVec3::new(0.0, 10.0, 0.0);
     let mut pinched = creased.clone();
     pinched.pos[3] = pinched.pos[4];
-    for paper in [flung, pinched] {
-        assert_eq!(exercise(&snapshot::encode(&paper), (0.41, 0.05, 0.31)), Ok(Outcome::Accepted));
+    // The same, lying at the edge of the bound: settling drags them across it, and the paper
+    // is brought back to the table (moved as a whole) rather than left where its own
+    // snapshot would not open.
+    let at_the_edge = |paper: &Paper| {
+        let mut far = paper.clone();
+        far.pos.iter_mut().for_each(|p| *p += DVec3::new(snapshot::MAX_COORDINATE - 1.5, -(snapshot::MAX_COORDINATE - 1.5), 0.0));
+        far
+    };
+    let far = [at_the_edge(&flung), at_the_edge(&pinched)];
+    for paper in [flung, pinched].iter().chain(&far) {
+        assert_eq!(exercise(&snapshot::encode(paper), (0.41, 0.05, 0.31)), Ok(Outcome::Accepted));
     }
 }
 
