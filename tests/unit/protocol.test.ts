@@ -32,19 +32,6 @@ describe('transferablesOf', () => {
     expect(transferablesOf({ kind: 'fatal', message: 'x' })).toEqual([]);
   });
 
-  it("moves the hinges' flaps, views of one array, as that one array", () => {
-    const paper = new Paper();
-    paper.splitOrthographic([0.5, -1, 5], [0.5, 2, 5], [0, 0, -1]);
-    paper.splitOrthographic([-1, 0.5, 5], [2, 0.5, 5], [0, 0, -1]);
-    const { hinges, preferred } = paper.hinges(paper.faceAt(0.1, 0.1), [0.1, 0.1, 0]);
-    expect(hinges.length).toBe(2);
-    const buffer = (hinges[0]!.flap as Uint32Array).buffer;
-    expect(hinges.every((h) => h.flap instanceof Uint32Array && h.flap.buffer === buffer && h.flap.length > 0)).toBe(true);
-    expect(transferablesOf({ kind: 'hinges', id: 4, ok: true, hinges, preferred })).toEqual([buffer]);
-    expect(transferablesOf({ kind: 'hinges', id: 4, face: 0, point: [0, 0, 0] })).toEqual([]);
-    paper.free();
-  });
-
   it('transfers the snapshots and models of the files requests', () => {
     const paper = new Paper();
     const [a, b] = [paper.snapshot(), paper.snapshot()];

@@ -50,14 +50,12 @@ export interface Commit {
   recorded: Uint8Array | null;
 }
 
-/** A line of creases a pressed face can turn about, with the faces that turn with it (its flap). */
+/** A line of creases a pressed face can turn about (the faces a turn about it takes: `movingFaces`). */
 export interface Hinge {
   /** A crease of the line next to the flap: the rotation's axis runs from its first vertex to its second. */
   edge: number;
   /** The line's extent across the paper, world space. */
   ends: readonly [Vec3, Vec3];
-  /** The flap's faces, sorted (from the solver: a view of one array for all the hinges, cheap to post). */
-  flap: readonly number[] | Uint32Array;
 }
 
 /**
@@ -514,11 +512,10 @@ export class Paper {
    */
   hinges(face: number, press: Vec3, own = false): { hinges: Hinge[]; preferred: number } {
     return read(call(() => this.raw.hinges(face, f64(press), own)), (raw) => {
-      const [edges, ends, starts, faces] = [raw.edges, raw.ends, raw.flapStarts, raw.flapFaces];
+      const [edges, ends] = [raw.edges, raw.ends];
       const hinges = Array.from(edges, (edge, k): Hinge => ({
         edge,
         ends: [vec3(ends.subarray(6 * k, 6 * k + 3)), vec3(ends.subarray(6 * k + 3, 6 * k + 6))],
-        flap: faces.subarray(starts[k]!, starts[k + 1]!),
       }));
       return { hinges, preferred: raw.preferred };
     });

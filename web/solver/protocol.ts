@@ -233,7 +233,7 @@ export interface ResponsePayloads {
     recorded: Uint8Array | null;
   };
   hinges: {
-    /** Every line of creases the pressed face can turn about, with its flap. */
+    /** Every line of creases the pressed face can turn about. */
     hinges: Hinge[];
     /** The one the paper's axis rule names (the line of the face's crease opposite the press), or −1. */
     preferred: number;
@@ -367,11 +367,6 @@ export function transferablesOf(message: SolverRequest | WorkerMessage): ArrayBu
       if ('plans' in message) buffers.push(...message.plans.map((plan) => plan.operation.buffer));
       break;
     case 'hinges':
-      // The flaps are views of one array (the solver's): moved, not copied.
-      if ('hinges' in message) {
-        for (const { flap } of message.hinges) if (flap instanceof Uint32Array && !buffers.includes(flap.buffer)) buffers.push(flap.buffer);
-      }
-      break;
     case 'hello':
     case 'cancelReplay':
     case 'replayProgress':

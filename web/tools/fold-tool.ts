@@ -181,7 +181,7 @@ export class FoldTool extends Tool<FoldStateId> {
       const hinge = hinges[Math.max(0, preferred)];
       if (!hinge) return null;
       // A compound fold turns the face over: what else moves is planned at the press.
-      const faces = ctx.movingFaces && !own ? await ctx.movingFaces(hit.face, hinge.edge, layers, upward) : Array.from(hinge.flap);
+      const faces = own ? [hit.face] : await ctx.movingFaces(hit.face, hinge.edge, layers, upward);
       return { line: hinge.ends, faces };
     };
     this.track(show()).then(

@@ -166,7 +166,7 @@ export interface ToolContext {
   /** Shows the paper `t` (0–1) of the way through a planned compound fold, without making it (t = 0: as it is). */
   previewFold(operation: RecordedOperation, t: number): Promise<void>;
   /** The faces that would turn so (for the highlight before a press); optional. */
-  movingFaces?(face: number, edge: number, layers: FoldLayers, upward: boolean): Promise<readonly number[]>;
+  movingFaces(face: number, edge: number, layers: FoldLayers, upward: boolean): Promise<readonly number[]>;
   /** Resolves to whether the flap has stopped against paper in its way (contexts without contact: nothing). */
   setRotation(angleRadians: number): Promise<{ stopped: boolean } | void>;
   /** Closes the rotation: the solver's state after it, and the fold as the operation log records it. */

@@ -21,7 +21,7 @@ fn turn(folding: &mut Folding, at: [f64; 2], layers: Layers) -> (f64, f64, f64) 
     let (hinges, preferred) = folding.hinges(face, press, false);
     let edge = hinges[preferred.unwrap_or(0)].edge;
     if std::env::var("TSURU_EACH").is_ok() {
-        eprintln!("hinges {:.2} ms ({} hinges, {} flap faces)", t.elapsed().as_secs_f64() * 1e3, hinges.len(), hinges.iter().map(|h| h.flap.len()).sum::<usize>());
+        eprintln!("hinges {:.2} ms ({} hinges)", t.elapsed().as_secs_f64() * 1e3, hinges.len());
         let best = (0..15)
             .map(|_| {
                 let t = Instant::now();

@@ -301,14 +301,114 @@ impl FlapFinder {
     }
 }
 
-/// A line face `f` can turn about, with its flap.
+/// A line face `f` can turn about (its flap: [`flap_about`], or the faces a
+/// turn takes: [`moving_faces`]).
 #[derive(Clone, Debug, PartialEq)]
 pub struct Hinge {
     pub line: CreaseLine,
     /// A crease of the line bounding the flap: the rotation's axis runs from
     /// its first vertex to its second.
     pub edge: EdgeId,
-    pub flap: Vec<FaceId>,
+}
+
+/// Faces joined as a union–find whose joins can be undone, last first
+/// (no path compression: the tree a join made is what is undone).
+struct JoinsUndone {
+    parent: Vec<u32>,
+    size: Vec<u32>,
+    /// Per join: the root that was put under another.
+    joined: Vec<u32>,
+}
+
+impl JoinsUndone {
+    fn new(n: usize) -> Self {
+        JoinsUndone { parent: (0..n as u32).collect(), size: vec![1; n], joined: Vec::new() }
+    }
+    fn root(&self, mut x: u32) -> u32 {
+        while self.parent[x as usize] != x {
+            x = self.parent[x as usize];
+        }
+        x
+    }
+    fn join(&mut self, a: u32, b: u32) {
+        let (mut a, mut b) = (self.root(a), self.root(b));
+        if a == b {
+            return;
+        }
+        if self.size[a as usize] < self.size[b as usize] {
+            std::mem::swap(&mut a, &mut b);
+        }
+        self.parent[b as usize] = a;
+        self.size[a as usize] += self.size[b as usize];
+        self.joined.push(b);
+    }
+    fn undo_to(&mut self, joins: usize) {
+        while self.joined.len() > joins {
+            let b = self.joined.pop().expect("a join");
+            let a = self.parent[b as usize];
+            self.size[a as usize] -= self.size[b as usize];
+            self.parent[b as usize] = b;
+        }
+    }
+}
+
+/// For every line `k`, whether face `f`'s part about it (the
+/// faces joined to `f` without crossing the line) is a flap hinged on it —
+/// the line bounds it and it touches the line — and if so the first crease
+/// of the line next to it: what flooding each line's part finds
+/// ([`FlapFinder::part`]), for all the lines together. A flood per line
+/// reads each line's part in turn (a press on a model of 16,572 faces read
+/// a million); here the faces are joined across
+/// every crease but those of one line, for each line in turn, by halving the
+/// lines: the creases of one half joined while the other half is solved,
+/// then undone. Each crease is joined once per halving: E · log L joins.
+fn flap_hinges(paper: &Paper, lines: &[CreaseLine], line_of_crease: &[u32], f: FaceId) -> Vec<Option<EdgeId>> {
+    let mut joins = JoinsUndone::new(paper.faces.len());
+    let mut out = vec![None; lines.len()];
+    // Creases on no line (none, as `crease_lines` makes them) are always crossed.
+    for (e, edge) in paper.edges.iter().enumerate() {
+        if edge.is_crease() && line_of_crease.get(e).is_none_or(|&k| k == u32::MAX) {
+            joins.join(edge.faces[0], edge.faces[1]);
+        }
+    }
+    let join_line = |joins: &mut JoinsUndone, k: usize| {
+        for &e in &lines[k].creases {
+            let [a, b] = paper.edges[e as usize].faces;
+            joins.join(a, b);
+        }
+    };
+    // Solving lines lo..hi: the creases of every line outside it are joined.
+    fn solve(lo: usize, hi: usize, joins: &mut JoinsUndone, out: &mut [Option<EdgeId>], leaf: &mut dyn FnMut(&JoinsUndone, usize) -> Option<EdgeId>, join_line: &dyn Fn(&mut JoinsUndone, usize)) {
+        if hi - lo == 1 {
+            out[lo] = leaf(joins, lo);
+            return;
+        }
+        let mid = lo + (hi - lo) / 2;
+        let before = joins.joined.len();
+        (mid..hi).for_each(|k| join_line(joins, k));
+        solve(lo, mid, joins, out, leaf, join_line);
+        joins.undo_to(before);
+        (lo..mid).for_each(|k| join_line(joins, k));
+        solve(mid, hi, joins, out, leaf, join_line);
+        joins.undo_to(before);
+    }
+    let mut leaf = |joins: &JoinsUndone, k: usize| -> Option<EdgeId> {
+        let root = joins.root(f);
+        let inside = |g: FaceId| g != NO_FACE && joins.root(g) == root;
+        let creases = &lines[k].creases;
+        let bounded = creases.iter().all(|&e| {
+            let [a, b] = paper.edges[e as usize].faces;
+            !(inside(a) && inside(b))
+        });
+        if !bounded {
+            return None;
+        }
+        creases.iter().copied().find(|&e| paper.edges[e as usize].faces.iter().any(|&g| inside(g)))
+    };
+    if !lines.is_empty() {
+        solve(0, lines.len(), &mut joins, &mut out, &mut leaf, &join_line);
+    }
+    out
 }
 
 /// What the lines of one paper, as it lies, part it into: its lines of
@@ -329,10 +429,13 @@ pub struct FlapMemo {
     finder: Option<FlapFinder>,
     /// The last few moving faces worked out: (face, line, layers, upward) and the answer.
     moved: Vec<((FaceId, usize, Layers, bool), Result<Vec<FaceId>, HingeError>)>,
+    /// The last few faces' hinges: per line, the crease its flap hinges on
+    /// ([`flap_hinges`] of every line; a press leaves out the lines through it).
+    hinged: Vec<(FaceId, Vec<Option<EdgeId>>)>,
 }
 
-/// How many answers of `moving_faces` a [`FlapMemo`] keeps (the hover's
-/// and the press's are one; a few presses about).
+/// How many answers of `moving_faces`, and faces' hinges, a [`FlapMemo`]
+/// keeps (the hover's and the press's are one; a few presses about).
 const MOVED_KEPT: usize = 8;
 
 impl FlapMemo {
@@ -366,6 +469,7 @@ impl FlapMemo {
         self.parts = vec![Vec::new(); self.lines.len()];
         self.finder = Some(FlapFinder::new(paper));
         self.moved.clear();
+        self.hinged.clear();
         self.key = Some((paper.pos.clone(), connections));
     }
 
@@ -395,14 +499,22 @@ impl FlapMemo {
             return Vec::new();
         }
         self.refresh(paper);
-        let away: Vec<usize> = (0..self.lines.len()).filter(|&k| self.lines[k].distance(press) > LINE_TOLERANCE * 10.0).collect();
-        away.into_iter()
-            .filter_map(|k| {
-                let flap = self.flap(paper, f, k)?.clone();
-                let line = &self.lines[k];
-                let edge = *line.creases.iter().find(|&&e| paper.edges[e as usize].faces.iter().any(|g| flap.binary_search(g).is_ok()))?;
-                Some(Hinge { line: line.clone(), edge, flap })
-            })
+        // A hover asks again for the face under the cursor as it moves over it.
+        let known = self.hinged.iter().position(|(g, _)| *g == f);
+        let index = known.unwrap_or_else(|| {
+            let found = flap_hinges(paper, &self.lines, &self.line_of_crease, f);
+            if self.hinged.len() == MOVED_KEPT {
+                self.hinged.drain(..1);
+            }
+            self.hinged.push((f, found));
+            self.hinged.len() - 1
+        });
+        let found = &self.hinged[index].1;
+        self.lines
+            .iter()
+            .zip(found)
+            .filter(|(line, _)| line.distance(press) > LINE_TOLERANCE * 10.0)
+            .filter_map(|(line, &edge)| Some(Hinge { line: line.clone(), edge: edge? }))
             .collect()
     }
 
@@ -444,7 +556,7 @@ pub fn face_lines(paper: &Paper, f: FaceId, press: DVec3) -> Vec<Hinge> {
         .filter(|line| line.distance(press) > LINE_TOLERANCE * 10.0)
         .filter_map(|line| {
             let edge = *face.edges.iter().find(|e| line.creases.contains(e))?;
-            Some(Hinge { line, edge, flap: vec![f] })
+            Some(Hinge { line, edge })
         })
         .collect()
 }
@@ -763,12 +875,14 @@ mod tests {
         assert_eq!(hinges.len(), 4);
         for hinge in &hinges {
             // Each flap is half the sheet: four of the eight triangles, all on the press's side.
-            assert_eq!(hinge.flap.len(), 4);
+            let flap = flap_about(&paper, f, &hinge.line).expect("a flap");
+            assert_eq!(flap.len(), 4);
             let side = |p: DVec3| (p - hinge.line.point).cross(hinge.line.direction).z.signum();
-            for &g in &hinge.flap {
+            for &g in &flap {
                 assert_eq!(side(paper.face_centroid(g)), side(press));
             }
-            assert!(paper.faces[hinge.flap[0] as usize].edges.len() >= 3);
+            // The hinge's crease bounds it.
+            assert!(paper.edges[hinge.edge as usize].faces.iter().any(|g| flap.contains(g)));
         }
         // The main diagonal is among them, though no crease of the pressed face lies on it.
         let diagonal = hinges

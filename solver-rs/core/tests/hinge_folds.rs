@@ -243,3 +243,43 @@ fn the_memo_of_flaps_answers_as_working_them_out_afresh() {
         assert!(hinged > 20, "{hinged} hinges in round {round}");
     }
 }
+
+/// A face's hinges, found for all the lines at once (the faces joined
+/// across every other line's creases, halving the lines), are those that
+/// flooding the face's part about each line in turn finds: the lines whose
+/// part is a flap, each with the first of its creases next to the flap —
+/// for every face of a layered model with lines through some layers only
+/// (parts that go round a line's end), and of the bird base.
+#[test]
+fn the_hinges_found_for_all_lines_at_once_are_those_each_line_s_flood_finds() {
+    use tsuru_core::hinges::{crease_lines, flap_about, hinges_of, LINE_TOLERANCE};
+    let mut layered = common::preliminary_base();
+    for (a, b) in [([0.1, -1.0], [0.9, 2.0]), ([-1.0, 0.37], [2.0, 0.61]), ([0.62, 0.5], [2.0, 0.9])] {
+        layered.commit(&Gesture::Crease(top_line(a, b))).unwrap();
+        layered.settle_finish();
+    }
+    let mut half_line = Folding::default();
+    half_line.commit(&Gesture::Crease(top_line([-0.1, 0.5], [1.1, 0.5]))).unwrap();
+    half_line.commit(&Gesture::Crease(top_line([0.5, 0.5], [0.5, 1.1]))).unwrap();
+    half_line.commit(&Gesture::Crease(top_line([0.2, -0.1], [0.8, 1.1]))).unwrap();
+    let mut hinged = 0;
+    for paper in [&layered.sheet.paper, &half_line.sheet.paper] {
+        let lines = crease_lines(paper);
+        for f in 0..paper.faces.len() as u32 {
+            let press = paper.face_centroid(f);
+            let flooded: Vec<(Vec<u32>, u32)> = lines
+                .iter()
+                .filter(|line| line.distance(press) > LINE_TOLERANCE * 10.0)
+                .filter_map(|line| {
+                    let flap = flap_about(paper, f, line)?;
+                    let edge = *line.creases.iter().find(|&&e| paper.edges[e as usize].faces.iter().any(|g| flap.contains(g)))?;
+                    Some((line.creases.clone(), edge))
+                })
+                .collect();
+            let found: Vec<(Vec<u32>, u32)> = hinges_of(paper, f, press).into_iter().map(|h| (h.line.creases, h.edge)).collect();
+            assert_eq!(found, flooded, "face {f}");
+            hinged += found.len();
+        }
+    }
+    assert!(hinged > 100, "{hinged} hinges");
+}

@@ -7,15 +7,14 @@ use wasm_bindgen::prelude::*;
 use crate::{fail, operation_error, vec3, PaperHandle};
 
 /// The hinges of a pressed face, as flat arrays: hinge k has the crease
-/// `edges[k]`, the line's ends `ends[6k..6k+6]` (x, y, z twice) and the faces
-/// `flapFaces[flapStarts[k]..flapStarts[k+1]]`. `preferred` is the hinge of
-/// the paper's axis rule (the line of the crease opposite the press), or −1.
+/// `edges[k]` and the line's ends `ends[6k..6k+6]` (x, y, z twice); the
+/// faces a turn about it takes are asked for the hinge chosen
+/// (`movingFaces`). `preferred` is the hinge of the paper's axis rule (the
+/// line of the crease opposite the press), or −1.
 #[wasm_bindgen]
 pub struct Hinges {
     edges: Vec<u32>,
     ends: Vec<f64>,
-    flap_starts: Vec<u32>,
-    flap_faces: Vec<u32>,
     preferred: i32,
 }
 
@@ -28,14 +27,6 @@ impl Hinges {
     #[wasm_bindgen(getter)]
     pub fn ends(&self) -> Vec<f64> {
         self.ends.clone()
-    }
-    #[wasm_bindgen(getter, js_name = flapStarts)]
-    pub fn flap_starts(&self) -> Vec<u32> {
-        self.flap_starts.clone()
-    }
-    #[wasm_bindgen(getter, js_name = flapFaces)]
-    pub fn flap_faces(&self) -> Vec<u32> {
-        self.flap_faces.clone()
     }
     #[wasm_bindgen(getter)]
     pub fn preferred(&self) -> i32 {
@@ -55,13 +46,11 @@ impl PaperHandle {
     pub fn hinges(&self, face: u32, press: &[f64], own: bool) -> Result<Hinges, JsValue> {
         let (hinges, preferred) = self.folding.hinges(face, vec3(press)?, own);
         let preferred = preferred.map_or(-1, |k| k as i32);
-        let mut out = Hinges { edges: Vec::new(), ends: Vec::new(), flap_starts: vec![0], flap_faces: Vec::new(), preferred };
+        let mut out = Hinges { edges: Vec::new(), ends: Vec::new(), preferred };
         for hinge in &hinges {
             let (a, b) = hinge.line.ends();
             out.edges.push(hinge.edge);
             out.ends.extend([a.x, a.y, a.z, b.x, b.y, b.z]);
-            out.flap_faces.extend(&hinge.flap);
-            out.flap_starts.push(out.flap_faces.len() as u32);
         }
         Ok(out)
     }

@@ -325,8 +325,8 @@ describe('the fold tool', () => {
       ]);
       ctx.hingesAnswer = {
         hinges: [
-          { edge: 4, ends: [[0, 0.5, 0], [1, 0.5, 0]], flap: [2, 3] },
-          { edge: 7, ends: [[0.5, 0, 0], [0.5, 1, 0]], flap: [1, 2] },
+          { edge: 4, ends: [[0, 0.5, 0], [1, 0.5, 0]] },
+          { edge: 7, ends: [[0.5, 0, 0], [0.5, 1, 0]] },
         ],
         preferred: 0,
       };

@@ -5,7 +5,7 @@ import type { Vec3 } from '../../../web/tools/vec3';
 import { topView } from './support/fake-context';
 
 // The four base creases of the unit square, seen from above.
-const hinge = (edge: number, a: Vec3, b: Vec3): Hinge => ({ edge, ends: [a, b], flap: [edge] });
+const hinge = (edge: number, a: Vec3, b: Vec3): Hinge => ({ edge, ends: [a, b] });
 const diagonal = hinge(1, [0, 0, 0], [1, 1, 0]);
 const antiDiagonal = hinge(2, [1, 0, 0], [0, 1, 0]);
 const vertical = hinge(3, [0.5, 0, 0], [0.5, 1, 0]);

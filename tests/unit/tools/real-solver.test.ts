@@ -103,6 +103,9 @@ class RealContext implements ToolContext {
   async hinges(face: number, w: Vec3, own: boolean): Promise<{ hinges: Hinge[]; preferred: number }> {
     return this.paper.hinges(face, w, own);
   }
+  async movingFaces(face: number, edge: number, layers: FoldLayers, upward: boolean): Promise<readonly number[]> {
+    return Array.from(this.paper.movingFaces(face, edge, layers, upward));
+  }
   async planFold(face: number, edge: number, kind: CompoundFold): Promise<RecordedOperation> {
     return operationOf(this.paper.planFold(face, edge, kind));
   }

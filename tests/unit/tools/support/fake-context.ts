@@ -122,7 +122,7 @@ export class FakeContext implements ToolContext {
       if (this.hingesAnswer) return this.hingesAnswer;
       const ends = this.edges.get(this.axisAnswer);
       if (this.axisAnswer < 0 || !ends) return { hinges: [], preferred: -1 };
-      return { hinges: [{ edge: this.axisAnswer, ends, flap: [face] }], preferred: 0 };
+      return { hinges: [{ edge: this.axisAnswer, ends }], preferred: 0 };
     });
   }
   planFold(face: number, edge: number, kind: CompoundFold): Promise<RecordedOperation> {
