@@ -155,6 +155,12 @@ struct Rotation {
     /// turn that stops (they do not move while the flap turns: made once,
     /// not every frame).
     still_faces: Option<crate::contact::StillFaces>,
+    /// The springs are ordered outward from the turning face's vertices (see
+    /// `SpringNetwork::order_outward_from`) before the first relaxation that
+    /// moves anything: a rigid turn relaxes nothing, and its springs keep
+    /// their order. The seeds until then; whether they are so ordered.
+    springs_from: Option<Vec<bool>>,
+    springs_outward: bool,
     /// The creases whose fold angle a rigid turn changes: those with a face
     /// that turns and one that does not, or with a face holding a turning
     /// vertex without turning whole. (The others keep theirs: two faces that
@@ -238,7 +244,19 @@ impl Sheet {
             tolerance,
             ..self.def
         };
-        let report = relax(&self.network, &mut self.paper.pos, &self.inverse_mass, &def, &mut self.scratch);
+        // At rest already (every frame of a rigid turn): nothing to relax.
+        let error = self.network.max_relative_error(&self.paper.pos);
+        let report = if error <= tolerance {
+            SolveReport { iterations: 0, max_error: error, settled: true }
+        } else {
+            if let Some(rotation) = self.rotation.as_mut() {
+                if let Some(seeds) = rotation.springs_from.take() {
+                    self.network.order_outward_from(&seeds);
+                    rotation.springs_outward = true;
+                }
+            }
+            relax(&self.network, &mut self.paper.pos, &self.inverse_mass, &def, &mut self.scratch)
+        };
         match &self.rotation {
             // Nothing relaxed during a rigid turn (every turning vertex is held): only the
             // placement moved the paper, and only its hinges' angles changed.
@@ -437,7 +455,6 @@ impl Sheet {
             pinned[v] = true;
             self.inverse_mass[v] = 0.0;
         }
-        self.network.order_outward_from(&pinned);
         let mut turning = pinned.clone();
         for &v in flap {
             turning[v] = true;
@@ -477,6 +494,8 @@ impl Sheet {
             stops: false,
             still_faces: None,
             hinge_creases,
+            springs_from: Some(pinned),
+            springs_outward: false,
         });
     }
 
@@ -684,7 +703,9 @@ impl Sheet {
         if let (Some(faces), true) = (rotation.contact, rotation.angle == 0.0) {
             self.paper.pos.clone_from(&rotation.before);
             self.inverse_mass.iter_mut().for_each(|w| *w = 1.0);
-            self.network.order_canonically();
+            if rotation.springs_outward {
+                self.network.order_canonically();
+            }
             return Err(SheetError::Blocked { faces });
         }
         // A crease turned by exactly a half turn lies flat both ways, and its
@@ -703,7 +724,9 @@ impl Sheet {
         let landing_direction = |p: DVec3| half_turn * (p - rotation.origin);
         layers::stack_moved_faces(&mut self.paper, &rotation.before, rotation.face, landing_direction);
         self.inverse_mass.iter_mut().for_each(|w| *w = 1.0);
-        self.network.order_canonically();
+        if rotation.springs_outward {
+            self.network.order_canonically();
+        }
         self.note_rigid_turn(&rotation);
         if let Err(error) = self.solve_layers() {
             if !rotation.rigid {
