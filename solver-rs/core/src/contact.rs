@@ -261,9 +261,9 @@ pub fn first_contact(
     // through still face i's plane (a crossing needs it): each vertex's
     // distance to the plane is a sinusoid of the angle, whose range on the
     // stretch is known exactly.
-    let reaches_plane = |m: FaceId, (n, d): (DVec3, f64), a: f64, b: f64, touch: f64| -> bool {
+    let vertices_reach_plane = |vertices: &[u32], (n, d): (DVec3, f64), a: f64, b: f64, touch: f64| -> bool {
         let (mut below, mut above) = (false, false);
-        for &v in &paper.faces[m as usize].vertices {
+        for &v in vertices {
             let q = before[v as usize] - origin;
             let along = axis * axis.dot(q);
             let across = q - along;
@@ -275,6 +275,9 @@ pub fn first_contact(
             }
         }
         false
+    };
+    let reaches_plane = |m: FaceId, plane: (DVec3, f64), a: f64, b: f64, touch: f64| -> bool {
+        vertices_reach_plane(&paper.faces[m as usize].vertices, plane, a, b, touch)
     };
     let reaches_through = |m: FaceId, i: usize, a: f64, b: f64| -> bool {
         still.planes[i].is_some_and(|plane| reaches_plane(m, plane, a, b, TOUCH))
@@ -314,21 +317,7 @@ pub fn first_contact(
         list
     };
     let any_reaches_group = |group: &PlaneGroup, a: f64, b: f64| -> bool {
-        let Some(touch) = group_touch(group) else { return true };
-        let (n, d) = group.plane;
-        let (mut below, mut above) = (false, false);
-        for &v in &turning_vertices {
-            let q = before[v as usize] - origin;
-            let along = axis * axis.dot(q);
-            let across = q - along;
-            let (lo, hi) = sinusoid_range(n.dot(origin + along) - d, n.dot(across), n.dot(axis.cross(across)), a, b);
-            below |= lo < -touch;
-            above |= hi > touch;
-            if below && above {
-                return true;
-            }
-        }
-        false
+        group_touch(group).is_none_or(|touch| vertices_reach_plane(&turning_vertices, group.plane, a, b, touch))
     };
     let steps = ((to - from).abs() / step).ceil().max(1.0) as u32;
     let at = |k: u32| from + (to - from) * f64::from(k) / f64::from(steps);
