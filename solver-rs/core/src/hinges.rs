@@ -412,10 +412,11 @@ fn flap_hinges(paper: &Paper, lines: &[CreaseLine], line_of_crease: &[u32], f: F
 }
 
 /// What the lines of one paper, as it lies, part it into: its lines of
-/// creases and, per line, the flaps found so far (a flap is worked out once
-/// for every face in it). A hover, the press after it and the
-/// turn's moving faces ask about the same lines of the same paper: the live
-/// paper keeps one (`Folding`), made again when the paper changes.
+/// creases, the last few faces' hinges ([`flap_hinges`]) and, per line, the
+/// flaps found so far for moving faces (a flap is worked out once for every
+/// face in it). A hover, the press after it and the turn's moving faces ask
+/// about the same lines of the same paper: the live paper keeps one
+/// (`Folding`), made again when the paper changes.
 #[derive(Clone, Debug, Default)]
 pub struct FlapMemo {
     /// The paper it is of: its positions, and a hash of its faces' and edges' connections.

@@ -158,9 +158,9 @@ struct Rotation {
     /// The springs are ordered outward from the turning face's vertices (see
     /// `SpringNetwork::order_outward_from`) before the first relaxation that
     /// moves anything: a rigid turn relaxes nothing, and its springs keep
-    /// their order. The seeds until then; whether they are so ordered.
+    /// their order. The seeds until then (None: so ordered, to be put back
+    /// in canonical order at the end).
     springs_from: Option<Vec<bool>>,
-    springs_outward: bool,
     /// The creases whose fold angle a rigid turn changes: those with a face
     /// that turns and one that does not, or with a face holding a turning
     /// vertex without turning whole. (The others keep theirs: two faces that
@@ -252,7 +252,6 @@ impl Sheet {
             if let Some(rotation) = self.rotation.as_mut() {
                 if let Some(seeds) = rotation.springs_from.take() {
                     self.network.order_outward_from(&seeds);
-                    rotation.springs_outward = true;
                 }
             }
             relax(&self.network, &mut self.paper.pos, &self.inverse_mass, &def, &mut self.scratch)
@@ -495,7 +494,6 @@ impl Sheet {
             still_faces: None,
             hinge_creases,
             springs_from: Some(pinned),
-            springs_outward: false,
         });
     }
 
@@ -703,7 +701,7 @@ impl Sheet {
         if let (Some(faces), true) = (rotation.contact, rotation.angle == 0.0) {
             self.paper.pos.clone_from(&rotation.before);
             self.inverse_mass.iter_mut().for_each(|w| *w = 1.0);
-            if rotation.springs_outward {
+            if rotation.springs_from.is_none() {
                 self.network.order_canonically();
             }
             return Err(SheetError::Blocked { faces });
@@ -724,7 +722,7 @@ impl Sheet {
         let landing_direction = |p: DVec3| half_turn * (p - rotation.origin);
         layers::stack_moved_faces(&mut self.paper, &rotation.before, rotation.face, landing_direction);
         self.inverse_mass.iter_mut().for_each(|w| *w = 1.0);
-        if rotation.springs_outward {
+        if rotation.springs_from.is_none() {
             self.network.order_canonically();
         }
         self.note_rigid_turn(&rotation);
